@@ -1,0 +1,192 @@
+//! Controller parameters and their validation. Parameter names in messages are
+//! the names users see (scenario keys and FMU variables).
+
+use super::impedance::ConstantImpedance;
+use super::{Matrix, Storage, TankUpdate};
+use super::impedance::min_eigenvalue;
+use nalgebra::Cholesky;
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{name}: {reason}")]
+pub struct ConfigError {
+    /// The parameter, as users name it (`K_c`, `T_min`, `tank.T_0`, ...).
+    pub name: String,
+    pub reason: String,
+}
+
+impl ConfigError {
+    pub fn new(name: impl Into<String>, reason: impl Into<String>) -> Self {
+        Self { name: name.into(), reason: reason.into() }
+    }
+}
+
+/// The robot model the controller compensates with (eq. 29): `Lambda`, `mu`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotModel<const N: usize> {
+    pub lambda: Matrix<N>,
+    pub mu: Matrix<N>,
+}
+
+/// Tank bounds and initial energy, in J.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TankParams {
+    /// `T_max` (the upper bound of eq. 8).
+    pub t_max: f64,
+    /// `T_min` (the lower bound of eq. 26).
+    pub t_min: f64,
+    /// `T_0`, the initial energy.
+    pub t_0: f64,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerConfig<const N: usize> {
+    pub lambda_c: Matrix<N>,
+    pub d_c: Matrix<N>,
+    pub k_c: Matrix<N>,
+    pub robot: RobotModel<N>,
+    pub tank: TankParams,
+    pub storage: Storage,
+    pub update: TankUpdate,
+    /// Actuator limit, applied per component: `|F_tau_i| <= F_max`.
+    pub f_max: f64,
+    /// Smallest realised desired inertia as a fraction of the smallest
+    /// eigenvalue of `Lambda_c` (tank controllers only; see docs/controller.md).
+    pub inertia_floor: f64,
+}
+
+impl<const N: usize> ControllerConfig<N> {
+    pub const DEFAULT_INERTIA_FLOOR: f64 = 0.1;
+
+    /// The paper's section 5 controller for constant parts `lambda_c, d_c, k_c`
+    /// and a robot model `lambda, mu`, all scalar (times identity).
+    pub fn scalar(lambda_c: f64, d_c: f64, k_c: f64, lambda: f64, mu: f64, tank: TankParams) -> Self {
+        let i = Matrix::<N>::identity();
+        Self {
+            lambda_c: i * lambda_c,
+            d_c: i * d_c,
+            k_c: i * k_c,
+            robot: RobotModel { lambda: i * lambda, mu: i * mu },
+            tank,
+            storage: Storage::Exponential,
+            update: TankUpdate::Exact,
+            f_max: f64::INFINITY,
+            inertia_floor: Self::DEFAULT_INERTIA_FLOOR,
+        }
+    }
+
+    /// Checks every parameter; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        spd("Lambda_c", &self.lambda_c)?;
+        psd("D_c", &self.d_c)?;
+        psd("K_c", &self.k_c)?;
+        spd("Lambda", &self.robot.lambda)?;
+        finite_matrix("mu", &self.robot.mu)?;
+        let TankParams { t_max, t_min, t_0 } = self.tank;
+        for (name, v) in [("T_max", t_max), ("T_min", t_min), ("T_0", t_0)] {
+            if !v.is_finite() {
+                return Err(ConfigError::new(name, format!("must be finite, got {v}")));
+            }
+        }
+        if t_min <= 0.0 {
+            return Err(ConfigError::new("T_min", format!("must be > 0 J, got {t_min}")));
+        }
+        if t_max <= t_min {
+            return Err(ConfigError::new("T_max", format!("must be > T_min = {t_min} J, got {t_max}")));
+        }
+        if !(0.0..=t_max).contains(&t_0) {
+            return Err(ConfigError::new("T_0", format!("must be in [0, T_max = {t_max}] J, got {t_0}")));
+        }
+        if self.f_max.is_nan() || self.f_max <= 0.0 {
+            return Err(ConfigError::new("F_max", format!("must be > 0 N (inf for unlimited), got {}", self.f_max)));
+        }
+        if !(self.inertia_floor > 0.0 && self.inertia_floor <= 1.0) {
+            return Err(ConfigError::new(
+                "inertia_floor",
+                format!("must be in (0, 1] (a fraction of Lambda_c), got {}", self.inertia_floor),
+            ));
+        }
+        Ok(())
+    }
+
+    pub(crate) fn constant_impedance(&self) -> ConstantImpedance<N> {
+        ConstantImpedance::new(self.lambda_c, self.d_c, self.k_c).expect("validated: Lambda_c is SPD")
+    }
+}
+
+fn finite_matrix<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigError> {
+    if let Some(v) = m.iter().find(|v| !v.is_finite()) {
+        return Err(ConfigError::new(name, format!("must be finite, got {v}")));
+    }
+    Ok(())
+}
+
+fn symmetric<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigError> {
+    finite_matrix(name, m)?;
+    let asym = (m - m.transpose()).amax();
+    if asym > 1e-12 * m.amax().max(1.0) {
+        return Err(ConfigError::new(name, format!("must be symmetric (asymmetry {asym:e})")));
+    }
+    Ok(())
+}
+
+fn spd<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigError> {
+    symmetric(name, m)?;
+    if Cholesky::new(*m).is_none() {
+        let min = min_eigenvalue(m);
+        return Err(ConfigError::new(name, format!("must be positive definite (smallest eigenvalue {min})")));
+    }
+    Ok(())
+}
+
+fn psd<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigError> {
+    symmetric(name, m)?;
+    let min = min_eigenvalue(m);
+    if min < -1e-12 * m.amax().max(1.0) {
+        return Err(ConfigError::new(name, format!("must be positive semidefinite (smallest eigenvalue {min})")));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ok() -> ControllerConfig<1> {
+        ControllerConfig::scalar(10.0, 1.0, 12.0, 10.0, 0.05, TankParams { t_max: 20.0, t_min: 0.1, t_0: 1.0 })
+    }
+
+    #[test]
+    fn paper_values_are_valid() {
+        ok().validate().unwrap();
+    }
+
+    #[test]
+    fn each_bad_parameter_is_named() {
+        let cases: Vec<(&str, Box<dyn Fn(&mut ControllerConfig<1>)>)> = vec![
+            ("Lambda_c", Box::new(|c| c.lambda_c[0] = 0.0)),
+            ("D_c", Box::new(|c| c.d_c[0] = -1.0)),
+            ("K_c", Box::new(|c| c.k_c[0] = f64::NAN)),
+            ("Lambda", Box::new(|c| c.robot.lambda[0] = -10.0)),
+            ("mu", Box::new(|c| c.robot.mu[0] = f64::INFINITY)),
+            ("T_min", Box::new(|c| c.tank.t_min = 0.0)),
+            ("T_max", Box::new(|c| c.tank.t_max = 0.05)),
+            ("T_0", Box::new(|c| c.tank.t_0 = 25.0)),
+            ("T_0", Box::new(|c| c.tank.t_0 = -1.0)),
+            ("F_max", Box::new(|c| c.f_max = 0.0)),
+            ("inertia_floor", Box::new(|c| c.inertia_floor = 0.0)),
+        ];
+        for (name, break_it) in cases {
+            let mut c = ok();
+            break_it(&mut c);
+            let err = c.validate().unwrap_err();
+            assert_eq!(err.name, name, "{err}");
+        }
+    }
+
+    #[test]
+    fn asymmetric_matrix_is_rejected() {
+        let mut c = ControllerConfig::<2>::scalar(10.0, 1.0, 12.0, 10.0, 0.05, ok().tank);
+        c.k_c[(0, 1)] = 1.0;
+        assert_eq!(c.validate().unwrap_err().name, "K_c");
+    }
+}

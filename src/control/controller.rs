@@ -1,0 +1,576 @@
+//! The three controllers behind one interface. Each turns a [`Sample`] into the
+//! robot force `F_tau` (eqs. 13/29) and books the energy of the step that ended
+//! at the sample.
+//!
+//! The interface separates a pure [`Controller::evaluate`] (what the force and
+//! every output are, given the inputs at t_k) from [`Controller::commit`] (the
+//! force is now held over the next step). An importer may evaluate many times
+//! for the same t_k; only a commit changes the controller.
+
+use super::config::{ConfigError, ControllerConfig, RobotModel, TankParams};
+use super::impedance::{impedance_rhs, solve_unprotected, ConstantImpedance, InertiaFloor};
+use super::tank::{Storage, TankUpdate};
+use super::{Matrix, Vector};
+use serde::{Deserialize, Serialize};
+use std::str::FromStr;
+
+/// Which controller.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ControllerKind {
+    /// The desired impedance (18) applied directly: the unprotected baseline.
+    Conventional,
+    /// Tank with `T = x_t^2/2` (eqs. 36-37), paying for the same parts as the new one.
+    Quadratic,
+    /// The paper's tank `T = exp(x_t)` (eqs. 25-29).
+    Exponential,
+}
+
+impl ControllerKind {
+    pub const ALL: [ControllerKind; 3] =
+        [ControllerKind::Conventional, ControllerKind::Quadratic, ControllerKind::Exponential];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Conventional => "conventional",
+            ControllerKind::Quadratic => "quadratic",
+            ControllerKind::Exponential => "exponential",
+        }
+    }
+
+    /// The tank's storage function, `None` for the conventional controller.
+    pub fn storage(self) -> Option<Storage> {
+        match self {
+            ControllerKind::Conventional => None,
+            ControllerKind::Quadratic => Some(Storage::Quadratic),
+            ControllerKind::Exponential => Some(Storage::Exponential),
+        }
+    }
+}
+
+impl FromStr for ControllerKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| format!("unknown controller '{s}' (conventional, quadratic, exponential)"))
+    }
+}
+
+/// Everything the controller measures or is told at one sample time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<const N: usize> {
+    /// Sample time t_k, s.
+    pub t: f64,
+    /// Measured robot position and velocity.
+    pub x: Vector<N>,
+    pub v: Vector<N>,
+    /// Measured external force, held by the plant until the next sample.
+    pub f_ext: Vector<N>,
+    /// Desired trajectory.
+    pub x_d: Vector<N>,
+    pub v_d: Vector<N>,
+    pub a_d: Vector<N>,
+    /// Desired time-varying impedance `Lambda_d(t), D_d(t), K_d(t)` of (18).
+    pub lambda_d: Matrix<N>,
+    pub d_d: Matrix<N>,
+    pub k_d: Matrix<N>,
+    /// Gravity compensation force `F_g` of (11).
+    pub f_g: Vector<N>,
+}
+
+impl<const N: usize> Sample<N> {
+    /// The first input that is NaN or infinite, by its user-facing name.
+    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        let vectors = [
+            ("x", &self.x),
+            ("v", &self.v),
+            ("F_ext", &self.f_ext),
+            ("x_d", &self.x_d),
+            ("v_d", &self.v_d),
+            ("a_d", &self.a_d),
+            ("F_g", &self.f_g),
+        ];
+        let matrices = [("Lambda_d", &self.lambda_d), ("D_d", &self.d_d), ("K_d", &self.k_d)];
+        if !self.t.is_finite() {
+            return Some(("time", self.t));
+        }
+        for (name, v) in vectors {
+            if let Some(x) = v.iter().find(|x| !x.is_finite()) {
+                return Some((name, *x));
+            }
+        }
+        for (name, m) in matrices {
+            if let Some(x) = m.iter().find(|x| !x.is_finite()) {
+                return Some((name, *x));
+            }
+        }
+        None
+    }
+}
+
+/// What the controller reports at t_k.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Output<const N: usize> {
+    /// Force to hold over the next step.
+    pub f_tau: Vector<N>,
+    /// Tracking error `e = x - x_d` and its rate.
+    pub e: Vector<N>,
+    pub e_dot: Vector<N>,
+    /// Tank energy `T`, J (`None` without a tank).
+    pub tank_energy: Option<f64>,
+    /// Tank state `x_t`.
+    pub x_t: Option<f64>,
+    /// Exact update: 1 if the step that ended stored all the energy it brought,
+    /// 0 if the full tank refused some. Paper update: eq. (8) at `T(t_k)`.
+    pub sigma: Option<f64>,
+    /// Fraction of the time-varying part the tank lets through, in [0, 1].
+    pub valve: f64,
+    /// Power drawn from the tank over the step that ended, W.
+    pub p_tank: f64,
+    /// Storage `W`: eq. (27) with a tank, eq. (19) without.
+    pub storage: f64,
+    /// `integral of e'^T F_ext dt - (W(t) - W(0))`, J: >= 0 while (34) holds.
+    pub passivity_margin: f64,
+    /// The desired inertia was raised to the floor at this sample.
+    pub inertia_limited: bool,
+}
+
+/// What a controller remembers between samples. Serializable, so that an
+/// importer can save and restore it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Memory<const N: usize> {
+    pub t: f64,
+    pub e: Vector<N>,
+    pub e_dot: Vector<N>,
+    pub f_ext: Vector<N>,
+    /// `V_c` (tanks) or `V_d` (conventional) at t.
+    pub storage: f64,
+    /// Exact update: `T`. Paper update: `x_t`.
+    pub tank: f64,
+    /// Paper update: `x_t'` evaluated at t, integrated over the next step.
+    pub x_t_rate: f64,
+    /// `integral of e'^T F_ext` up to t.
+    pub port_work: f64,
+    /// `W(0)`.
+    pub w0: f64,
+}
+
+/// `None` before the first commit.
+pub type ControllerState<const N: usize> = Option<Memory<N>>;
+
+/// The result of an evaluation: the outputs, and the memory a commit stores.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step<const N: usize> {
+    pub output: Output<N>,
+    memory: Memory<N>,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ControlError {
+    #[error("input {name} is not finite ({value})")]
+    NonFiniteInput { name: &'static str, value: f64 },
+    #[error("tank update failed at t = {t} s: {reason}")]
+    Tank { t: f64, reason: String },
+    #[error("the control force is not finite at t = {t} s")]
+    NonFiniteForce { t: f64 },
+}
+
+/// One interface for the three controllers.
+pub trait Controller<const N: usize>: Send {
+    fn kind(&self) -> ControllerKind;
+
+    /// Outputs at the sample `s`, given that the force computed now will be held
+    /// for about `horizon` seconds (the tank plans its spending over it).
+    /// Pure: calling it twice gives the same answer.
+    fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError>;
+
+    /// Accept an evaluation: its force is held from now on.
+    fn commit(&mut self, step: &Step<N>) {
+        self.set_state(Some(step.memory));
+    }
+
+    fn state(&self) -> ControllerState<N>;
+    fn set_state(&mut self, state: ControllerState<N>);
+
+    /// Back to before the first sample.
+    fn reset(&mut self) {
+        self.set_state(None);
+    }
+}
+
+/// Validates `cfg` and builds the controller of `kind`.
+pub fn build_controller<const N: usize>(
+    kind: ControllerKind,
+    cfg: &ControllerConfig<N>,
+) -> Result<Box<dyn Controller<N>>, ConfigError> {
+    Ok(match kind.storage() {
+        None => Box::new(Conventional::new(cfg)?),
+        Some(storage) => Box::new(TankController::new(&ControllerConfig { storage, ..*cfg })?),
+    })
+}
+
+/// Force of (13)/(29): the robot model accelerated to `a_d + e''`, with its
+/// damping, gravity and the measured external force compensated, then limited.
+fn robot_force<const N: usize>(
+    robot: &RobotModel<N>,
+    f_max: f64,
+    s: &Sample<N>,
+    e_dd: &Vector<N>,
+) -> Vector<N> {
+    let f = robot.lambda * (s.a_d + e_dd) + robot.mu * s.v + s.f_g - s.f_ext;
+    if f_max.is_finite() {
+        f.map(|c| c.clamp(-f_max, f_max))
+    } else {
+        f
+    }
+}
+
+fn check_inputs<const N: usize>(s: &Sample<N>) -> Result<(), ControlError> {
+    match s.first_non_finite() {
+        Some((name, value)) => Err(ControlError::NonFiniteInput { name, value }),
+        None => Ok(()),
+    }
+}
+
+/// Port work and `W(0)` carried from the previous sample.
+fn carried<const N: usize>(prev: Option<&Memory<N>>, e: &Vector<N>, w_now: f64) -> (f64, f64) {
+    match prev {
+        None => (0.0, w_now),
+        Some(m) => (m.port_work + m.f_ext.dot(&(e - m.e)), m.w0),
+    }
+}
+
+// ---------------------------------------------------------------- conventional
+
+/// The desired impedance (18) applied directly, no tank.
+#[derive(Clone, Debug)]
+pub struct Conventional<const N: usize> {
+    robot: RobotModel<N>,
+    f_max: f64,
+    memory: ControllerState<N>,
+}
+
+impl<const N: usize> Conventional<N> {
+    pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
+        cfg.validate()?;
+        Ok(Self { robot: cfg.robot, f_max: cfg.f_max, memory: None })
+    }
+}
+
+impl<const N: usize> Controller<N> for Conventional<N> {
+    fn kind(&self) -> ControllerKind {
+        ControllerKind::Conventional
+    }
+
+    fn evaluate(&self, s: &Sample<N>, _horizon: f64) -> Result<Step<N>, ControlError> {
+        check_inputs(s)?;
+        let e = s.x - s.x_d;
+        let e_dot = s.v - s.v_d;
+        // (18) solved for e'', Lambda_d(t) used as given.
+        let e_dd = solve_unprotected(&s.lambda_d, &impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext));
+        let f_tau = robot_force(&self.robot, self.f_max, s, &e_dd);
+        if f_tau.iter().any(|f| !f.is_finite()) {
+            return Err(ControlError::NonFiniteForce { t: s.t });
+        }
+        // (19)
+        let w = 0.5 * e_dot.dot(&(s.lambda_d * e_dot)) + 0.5 * e.dot(&(s.k_d * e));
+        let (port_work, w0) = carried(self.memory.as_ref(), &e, w);
+        Ok(Step {
+            output: Output {
+                f_tau,
+                e,
+                e_dot,
+                tank_energy: None,
+                x_t: None,
+                sigma: None,
+                valve: 1.0,
+                p_tank: 0.0,
+                storage: w,
+                passivity_margin: port_work - (w - w0),
+                inertia_limited: false,
+            },
+            memory: Memory {
+                t: s.t,
+                e,
+                e_dot,
+                f_ext: s.f_ext,
+                storage: w,
+                tank: 0.0,
+                x_t_rate: 0.0,
+                port_work,
+                w0,
+            },
+        })
+    }
+
+    fn state(&self) -> ControllerState<N> {
+        self.memory
+    }
+    fn set_state(&mut self, state: ControllerState<N>) {
+        self.memory = state;
+    }
+}
+
+// ---------------------------------------------------------------- tanks
+
+/// A time-varying impedance controller with an energy tank: the constant
+/// impedance (22) is always realised; the tank pays for the time-varying part
+/// through the valve, eqs. (25)-(29) with the sign of (26) corrected.
+#[derive(Clone, Debug)]
+pub struct TankController<const N: usize> {
+    imp: ConstantImpedance<N>,
+    floor: InertiaFloor<N>,
+    robot: RobotModel<N>,
+    robot_lambda_inv: Matrix<N>,
+    tank: TankParams,
+    storage: Storage,
+    update: TankUpdate,
+    f_max: f64,
+    memory: ControllerState<N>,
+}
+
+/// What the valve search needs to predict the tank over the next step.
+struct Plan<'a, const N: usize> {
+    s: &'a Sample<N>,
+    e: Vector<N>,
+    e_dot: Vector<N>,
+    v_c: f64,
+    tank: f64,
+    h: f64,
+    e_dd_closed: Vector<N>,
+    e_dd_open: Vector<N>,
+}
+
+/// The commanded error acceleration for valve `v`: the constant impedance plus
+/// the fraction `v` of the tank force `F_w = Lambda_c (e''_open - e''_closed)`.
+/// `v = 1` gives `e''_open` bit for bit, i.e. exactly (18).
+fn blend<const N: usize>(closed: &Vector<N>, open: &Vector<N>, v: f64) -> Vector<N> {
+    closed * (1.0 - v) + open * v
+}
+
+impl<const N: usize> TankController<N> {
+    pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
+        cfg.validate()?;
+        let imp = cfg.constant_impedance();
+        let floor = InertiaFloor { floor: cfg.inertia_floor * imp.min_inertia() };
+        let robot_lambda_inv = nalgebra::Cholesky::new(cfg.robot.lambda).expect("validated: Lambda is SPD").inverse();
+        Ok(Self {
+            imp,
+            floor,
+            robot: cfg.robot,
+            robot_lambda_inv,
+            tank: cfg.tank,
+            storage: cfg.storage,
+            update: cfg.update,
+            f_max: cfg.f_max,
+            memory: None,
+        })
+    }
+
+    pub fn storage_function(&self) -> Storage {
+        self.storage
+    }
+
+    /// Tank energy predicted at the end of the next step if the valve is `v`:
+    /// the same bookkeeping as [`Self::evaluate`] applies afterwards, on the
+    /// predicted error. The robot model is assumed exact and `e''` constant over
+    /// the step (the plant integrates exactly; only the variation of `a_d`, of
+    /// `mu v` and model errors are not predicted: they are the undershoot bound
+    /// documented in docs/controller.md).
+    fn predict_tank(&self, p: &Plan<N>, v: f64) -> f64 {
+        let mut e_dd = blend(&p.e_dd_closed, &p.e_dd_open, v);
+        if self.f_max.is_finite() {
+            let commanded = robot_force(&self.robot, f64::INFINITY, p.s, &e_dd);
+            let limited = commanded.map(|c| c.clamp(-self.f_max, self.f_max));
+            e_dd += self.robot_lambda_inv * (limited - commanded);
+        }
+        let de = p.e_dot * p.h + e_dd * (0.5 * p.h * p.h);
+        let e_dot_next = p.e_dot + e_dd * p.h;
+        let dv = self.imp.storage(&(p.e + de), &e_dot_next) - p.v_c;
+        p.tank + p.s.f_ext.dot(&de) - dv
+    }
+
+    /// The largest valve in [0, 1] that keeps the predicted tank at or above
+    /// `T_min` (0 when even a closed valve cannot).
+    fn choose_valve(&self, p: &Plan<N>) -> f64 {
+        let need = self.tank.t_min;
+        if self.predict_tank(p, 1.0) >= need {
+            return 1.0;
+        }
+        if self.predict_tank(p, 0.0) < need {
+            return 0.0;
+        }
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..48 {
+            let mid = 0.5 * (lo + hi);
+            if self.predict_tank(p, mid) >= need {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    }
+}
+
+impl<const N: usize> Controller<N> for TankController<N> {
+    fn kind(&self) -> ControllerKind {
+        match self.storage {
+            Storage::Quadratic => ControllerKind::Quadratic,
+            Storage::Exponential => ControllerKind::Exponential,
+        }
+    }
+
+    fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
+        check_inputs(s)?;
+        let prev = self.memory.as_ref();
+        let e = s.x - s.x_d;
+        let e_dot = s.v - s.v_d;
+        let v_c = self.imp.storage(&e, &e_dot);
+        let TankParams { t_max, t_min, t_0 } = self.tank;
+        let dt = prev.map_or(0.0, |m| s.t - m.t);
+
+        // 1. Book the step that just ended.
+        let (tank, x_t, sigma) = match self.update {
+            TankUpdate::Exact => {
+                // Everything that left V_c over the step and did not come in
+                // through the port (F_ext held, so its work is F_ext . de) went
+                // into the tank; everything that came into V_c otherwise was paid
+                // by it. Energy that would overfill the tank is dissipated.
+                let booked = match prev {
+                    None => t_0,
+                    Some(m) => m.tank + m.f_ext.dot(&(e - m.e)) - (v_c - m.storage),
+                };
+                let (tank, sigma) = if booked > t_max { (t_max, 0.0) } else { (booked, 1.0) };
+                (tank, self.storage.state(tank), sigma)
+            }
+            TankUpdate::Paper => {
+                let x_t = match prev {
+                    None => self.storage.paper_initial_state(t_0),
+                    Some(m) => m.tank + dt * m.x_t_rate,
+                };
+                if !x_t.is_finite() {
+                    return Err(ControlError::Tank {
+                        t: s.t,
+                        reason: format!(
+                            "the {} tank's state x_t = {x_t} is not finite (T_0 = {t_0} J)",
+                            self.storage.name()
+                        ),
+                    });
+                }
+                let tank = self.storage.energy(x_t);
+                if !tank.is_finite() {
+                    return Err(ControlError::Tank {
+                        t: s.t,
+                        reason: format!("T(x_t = {x_t}) overflows"),
+                    });
+                }
+                // eq. (8)
+                (tank, x_t, if tank <= t_max { 1.0 } else { 0.0 })
+            }
+        };
+
+        // 2. The force for the next step.
+        let e_dd_closed = self.imp.acceleration(&e, &e_dot, &s.f_ext);
+        let rhs = impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext);
+        let (e_dd_open, inertia_limited) = self.floor.solve(&s.lambda_d, &rhs);
+        let valve = match self.update {
+            TankUpdate::Exact => {
+                let h = if horizon.is_finite() && horizon > 0.0 { horizon } else { 0.0 };
+                self.choose_valve(&Plan { s, e, e_dot, v_c, tank, h, e_dd_closed, e_dd_open })
+            }
+            // the gate of (26)
+            TankUpdate::Paper => {
+                if tank >= t_min {
+                    1.0
+                } else {
+                    0.0
+                }
+            }
+        };
+        let e_dd = blend(&e_dd_closed, &e_dd_open, valve);
+        let f_tau = robot_force(&self.robot, self.f_max, s, &e_dd);
+        if f_tau.iter().any(|f| !f.is_finite()) {
+            return Err(ControlError::NonFiniteForce { t: s.t });
+        }
+
+        let x_t_rate = match self.update {
+            TankUpdate::Exact => 0.0,
+            TankUpdate::Paper => {
+                // (25)/(36): the tank pays F_w^T e' while open and stores
+                // e'^T D_c e' while sigma = 1.
+                let f_w = self.imp.inertia_force(&(e_dd_open - e_dd_closed)) * valve;
+                let rate = self.storage.paper_rate(
+                    x_t,
+                    sigma,
+                    e_dot.dot(&(self.imp.damping * e_dot)),
+                    f_w.dot(&e_dot),
+                );
+                if !rate.is_finite() {
+                    return Err(ControlError::Tank {
+                        t: s.t,
+                        reason: format!(
+                            "x_t' = {rate} at x_t = {x_t}: 1/y_t with y_t = {} is singular",
+                            self.storage.port_gain(x_t)
+                        ),
+                    });
+                }
+                rate
+            }
+        };
+
+        let w = v_c + tank; // (27)
+        let (port_work, w0) = carried(prev, &e, w);
+        let p_tank = match prev {
+            Some(m) if dt > 0.0 => (self.storage_energy_of(m) - tank) / dt,
+            _ => 0.0,
+        };
+        Ok(Step {
+            output: Output {
+                f_tau,
+                e,
+                e_dot,
+                tank_energy: Some(tank),
+                x_t: Some(x_t),
+                sigma: Some(sigma),
+                valve,
+                p_tank,
+                storage: w,
+                passivity_margin: port_work - (w - w0),
+                inertia_limited,
+            },
+            memory: Memory {
+                t: s.t,
+                e,
+                e_dot,
+                f_ext: s.f_ext,
+                storage: v_c,
+                tank: match self.update {
+                    TankUpdate::Exact => tank,
+                    TankUpdate::Paper => x_t,
+                },
+                x_t_rate,
+                port_work,
+                w0,
+            },
+        })
+    }
+
+    fn state(&self) -> ControllerState<N> {
+        self.memory
+    }
+    fn set_state(&mut self, state: ControllerState<N>) {
+        self.memory = state;
+    }
+}
+
+impl<const N: usize> TankController<N> {
+    fn storage_energy_of(&self, m: &Memory<N>) -> f64 {
+        match self.update {
+            TankUpdate::Exact => m.tank,
+            TankUpdate::Paper => self.storage.energy(m.tank),
+        }
+    }
+}

@@ -1,0 +1,21 @@
+//! The controller core: everything the paper describes, nothing about files or FMI.
+
+mod config;
+mod controller;
+mod impedance;
+mod plant;
+mod tank;
+
+pub use config::{ConfigError, ControllerConfig, RobotModel, TankParams};
+pub use controller::{
+    build_controller, ControlError, Controller, ControllerKind, ControllerState, Conventional,
+    Memory, Output, Sample, Step, TankController,
+};
+pub use impedance::{ConstantImpedance, InertiaFloor};
+pub use plant::{Plant, PlantParams};
+pub use tank::{Storage, TankUpdate};
+
+/// An `N`-vector of `f64` (positions, velocities, forces).
+pub type Vector<const N: usize> = nalgebra::SVector<f64, N>;
+/// An `N x N` matrix of `f64` (inertias, dampings, stiffnesses).
+pub type Matrix<const N: usize> = nalgebra::SMatrix<f64, N, N>;

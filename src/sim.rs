@@ -1,0 +1,214 @@
+//! The sampled-data closed loop, exactly as a co-simulation runs it: at each
+//! communication point t_k the controller is evaluated once, its force is held
+//! over [t_k, t_k+1), and the plant integrates exactly under it. The external
+//! force is sampled and held the same way.
+
+use crate::control::{
+    build_controller, ConfigError, ControllerKind, Output, Plant, Sample, TankUpdate, Vector,
+};
+use crate::scenario::{ForceProfile, Scenario};
+use serde::Serialize;
+use std::io::Write;
+
+/// `|e|` beyond this (m) counts as diverged.
+pub const DIVERGENCE_LIMIT: f64 = 1000.0;
+
+/// The `--json` summary: exactly these keys.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub controller: String,
+    pub scenario: String,
+    pub dt: f64,
+    pub t_end: f64,
+    pub diverged: bool,
+    pub t_diverged: Option<f64>,
+    pub rms_error: f64,
+    pub max_abs_error: f64,
+    pub tank_energy_min: Option<f64>,
+    pub tank_energy_max: Option<f64>,
+    pub tank_energy_final: Option<f64>,
+    pub passivity_margin_min: f64,
+}
+
+/// A run's summary, why it stopped early (if it did), and diagnostics that
+/// are not part of the summary's fixed schema.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunResult {
+    pub summary: Summary,
+    pub message: Option<String>,
+    pub samples: usize,
+    /// Smallest valve opening seen.
+    pub valve_min: f64,
+    /// Samples at which the desired inertia was raised to the floor.
+    pub inertia_limited: usize,
+    /// Largest `|F_tau|` component, N.
+    pub max_abs_force: f64,
+}
+
+/// What to run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunSpec {
+    pub kind: ControllerKind,
+    pub update: TankUpdate,
+    pub f_max: f64,
+}
+
+impl RunSpec {
+    pub fn new(kind: ControllerKind) -> Self {
+        Self { kind, update: TankUpdate::Exact, f_max: f64::INFINITY }
+    }
+}
+
+fn finite<const N: usize>(v: &Vector<N>) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Runs `scenario` with `spec` on `N` identical axes; `observe` sees every
+/// sample and the controller's output for it.
+pub fn run<const N: usize>(
+    scenario: &Scenario,
+    scenario_name: &str,
+    spec: RunSpec,
+    mut observe: impl FnMut(&Sample<N>, &Output<N>),
+) -> Result<RunResult, ConfigError> {
+    scenario.validate()?;
+    let mut cfg = scenario.controller_config::<N>();
+    cfg.update = spec.update;
+    cfg.f_max = spec.f_max;
+    let mut controller = build_controller(spec.kind, &cfg)?;
+    let mut plant = Plant::new(
+        scenario.plant_params::<N>(),
+        Vector::<N>::repeat(scenario.plant.x0),
+        Vector::<N>::repeat(scenario.plant.v0),
+    )?;
+    let force = ForceProfile::new(&scenario.force, N);
+    let (dt, t_end) = (scenario.dt, scenario.t_end);
+    // the last step is shortened so that the run ends at t_end exactly
+    let steps = ((t_end / dt) * (1.0 - 1e-12)).ceil() as usize;
+    let time = |k: usize| if k >= steps { t_end } else { k as f64 * dt };
+
+    let has_tank = spec.kind.storage().is_some();
+    let mut sum_sq = 0.0;
+    let mut result = RunResult {
+        summary: Summary {
+            controller: spec.kind.name().into(),
+            scenario: scenario_name.into(),
+            dt,
+            t_end,
+            diverged: false,
+            t_diverged: None,
+            rms_error: 0.0,
+            max_abs_error: 0.0,
+            tank_energy_min: None,
+            tank_energy_max: None,
+            tank_energy_final: None,
+            passivity_margin_min: f64::INFINITY,
+        },
+        message: None,
+        samples: 0,
+        valve_min: 1.0,
+        inertia_limited: 0,
+        max_abs_force: 0.0,
+    };
+    let summary = &mut result.summary;
+    for k in 0..=steps {
+        let t = time(k);
+        let h = time(k + 1) - t;
+        let sample = scenario.sample::<N>(t, plant.x, plant.v, &force);
+        let step = match controller.evaluate(&sample, h) {
+            Ok(step) => step,
+            Err(err) => {
+                summary.diverged = true;
+                summary.t_diverged = Some(t);
+                result.message = Some(err.to_string());
+                break;
+            }
+        };
+        let out = &step.output;
+        observe(&sample, out);
+        result.samples += 1;
+        sum_sq += out.e.norm_squared();
+        summary.max_abs_error = summary.max_abs_error.max(out.e.amax());
+        summary.passivity_margin_min = summary.passivity_margin_min.min(out.passivity_margin);
+        result.valve_min = result.valve_min.min(out.valve);
+        result.inertia_limited += out.inertia_limited as usize;
+        result.max_abs_force = result.max_abs_force.max(out.f_tau.amax());
+        if let Some(tank) = out.tank_energy.filter(|_| has_tank) {
+            summary.tank_energy_min = Some(summary.tank_energy_min.map_or(tank, |m| m.min(tank)));
+            summary.tank_energy_max = Some(summary.tank_energy_max.map_or(tank, |m| m.max(tank)));
+            summary.tank_energy_final = Some(tank);
+        }
+        let all_finite = finite(&out.e)
+            && finite(&out.f_tau)
+            && finite(&sample.x)
+            && finite(&sample.v)
+            && out.passivity_margin.is_finite()
+            && out.tank_energy.is_none_or(f64::is_finite);
+        if !all_finite || out.e.amax() > DIVERGENCE_LIMIT {
+            summary.diverged = true;
+            summary.t_diverged = Some(t);
+            result.message = Some(if all_finite {
+                format!("|e| = {:.4e} m exceeds {DIVERGENCE_LIMIT} m at t = {t} s", out.e.amax())
+            } else {
+                format!("a state or output became non-finite at t = {t} s")
+            });
+            break;
+        }
+        if k == steps {
+            break;
+        }
+        plant.step(&out.f_tau, &sample.f_ext, h);
+        controller.commit(&step);
+    }
+    summary.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
+    if !summary.passivity_margin_min.is_finite() {
+        summary.passivity_margin_min = 0.0;
+    }
+    Ok(result)
+}
+
+/// Writes one CSV row per sample: `time,x,v,x_d,v_d,e,F_tau,F_ext,T,x_t,sigma,valve`
+/// (vectors as `x[1]..x[N]` when N > 1). Numbers are printed at full
+/// round-trip precision; a controller without a tank leaves `T`, `x_t` and
+/// `sigma` empty.
+pub struct CsvSink<W: Write> {
+    writer: csv::Writer<W>,
+    fields: Vec<String>,
+}
+
+impl<W: Write> CsvSink<W> {
+    pub fn new(out: W, n: usize) -> csv::Result<Self> {
+        let mut writer = csv::Writer::from_writer(out);
+        let mut header = vec!["time".to_string()];
+        for name in ["x", "v", "x_d", "v_d", "e", "F_tau", "F_ext"] {
+            if n == 1 {
+                header.push(name.into());
+            } else {
+                header.extend((1..=n).map(|i| format!("{name}[{i}]")));
+            }
+        }
+        header.extend(["T", "x_t", "sigma", "valve"].map(String::from));
+        writer.write_record(&header)?;
+        Ok(Self { writer, fields: Vec::with_capacity(header.len()) })
+    }
+
+    pub fn row<const N: usize>(&mut self, s: &Sample<N>, o: &Output<N>) -> csv::Result<()> {
+        fn num(v: f64) -> String {
+            format!("{v:?}") // shortest representation that parses back to the same f64
+        }
+        self.fields.clear();
+        self.fields.push(num(s.t));
+        for v in [&s.x, &s.v, &s.x_d, &s.v_d, &o.e, &o.f_tau, &s.f_ext] {
+            self.fields.extend(v.iter().map(|&x| num(x)));
+        }
+        for v in [o.tank_energy, o.x_t, o.sigma] {
+            self.fields.push(v.map(num).unwrap_or_default());
+        }
+        self.fields.push(num(o.valve));
+        self.writer.write_record(&self.fields)
+    }
+
+    pub fn finish(mut self) -> std::io::Result<()> {
+        self.writer.flush()
+    }
+}
