@@ -145,6 +145,8 @@ pub struct Memory<const N: usize> {
     pub e: Vector<N>,
     pub e_dot: Vector<N>,
     pub f_ext: Vector<N>,
+    /// Desired acceleration at t (the tank extrapolates the reference's jerk).
+    pub a_d: Vector<N>,
     /// `V_c` (tanks) or `V_d` (conventional) at t.
     pub storage: f64,
     /// Exact update: `T`. Paper update: `x_t`.
@@ -211,19 +213,46 @@ pub fn build_controller<const N: usize>(
     })
 }
 
-/// Force of (13)/(29): the robot model accelerated to `a_d + e''`, with its
+/// Force of (13)/(29): the robot model accelerated to `a_ff + e''`, with its
 /// damping, gravity and the measured external force compensated, then limited.
 fn robot_force<const N: usize>(
     robot: &RobotModel<N>,
     f_max: f64,
     s: &Sample<N>,
+    a_ff: &Vector<N>,
     e_dd: &Vector<N>,
 ) -> Vector<N> {
-    let f = robot.lambda * (s.a_d + e_dd) + robot.mu * s.v + s.f_g - s.f_ext;
+    let f = robot.lambda * (a_ff + e_dd) + robot.mu * s.v + s.f_g - s.f_ext;
     if f_max.is_finite() {
         f.map(|c| c.clamp(-f_max, f_max))
     } else {
         f
+    }
+}
+
+/// The reference's jerk, extrapolated from the previous sample (zero at the
+/// first one).
+fn reference_jerk<const N: usize>(prev: Option<&Memory<N>>, s: &Sample<N>) -> Vector<N> {
+    match prev {
+        Some(m) if s.t > m.t => (s.a_d - m.a_d) / (s.t - m.t),
+        _ => Vector::<N>::zeros(),
+    }
+}
+
+/// Feedforward acceleration held over the next step of length `h`: the
+/// reference's mean acceleration over the step, `a_d + jerk h / 2`, not its
+/// value at the step's start. Holding `a_d(t_k)` lets the sampled reference
+/// pump `Lambda_c e' jerk h^2 / 2` per step into the error (docs/controller.md,
+/// "Sampled reference"); the mean leaves O(h^3).
+fn feedforward<const N: usize>(s: &Sample<N>, jerk: &Vector<N>, h: f64) -> Vector<N> {
+    s.a_d + jerk * (0.5 * h)
+}
+
+fn horizon_or_zero(h: f64) -> f64 {
+    if h.is_finite() && h > 0.0 {
+        h
+    } else {
+        0.0
     }
 }
 
@@ -264,13 +293,14 @@ impl<const N: usize> Controller<N> for Conventional<N> {
         ControllerKind::Conventional
     }
 
-    fn evaluate(&self, s: &Sample<N>, _horizon: f64) -> Result<Step<N>, ControlError> {
+    fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
         check_inputs(s)?;
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
         // (18) solved for e'', Lambda_d(t) used as given.
         let e_dd = solve_unprotected(&s.lambda_d, &impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext));
-        let f_tau = robot_force(&self.robot, self.f_max, s, &e_dd);
+        let a_ff = feedforward(s, &reference_jerk(self.memory.as_ref(), s), horizon_or_zero(horizon));
+        let f_tau = robot_force(&self.robot, self.f_max, s, &a_ff, &e_dd);
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }
@@ -296,6 +326,7 @@ impl<const N: usize> Controller<N> for Conventional<N> {
                 e,
                 e_dot,
                 f_ext: s.f_ext,
+                a_d: s.a_d,
                 storage: w,
                 tank: 0.0,
                 x_t_rate: 0.0,
@@ -339,6 +370,10 @@ struct Plan<'a, const N: usize> {
     v_c: f64,
     tank: f64,
     h: f64,
+    /// Jerk of the reference, extrapolated from the previous sample.
+    jerk: Vector<N>,
+    /// Feedforward acceleration held over the step.
+    a_ff: Vector<N>,
     e_dd_closed: Vector<N>,
     e_dd_open: Vector<N>,
 }
@@ -375,19 +410,24 @@ impl<const N: usize> TankController<N> {
 
     /// Tank energy predicted at the end of the next step if the valve is `v`:
     /// the same bookkeeping as [`Self::evaluate`] applies afterwards, on the
-    /// predicted error. The robot model is assumed exact and `e''` constant over
-    /// the step (the plant integrates exactly; only the variation of `a_d`, of
-    /// `mu v` and model errors are not predicted: they are the undershoot bound
-    /// documented in docs/controller.md).
+    /// predicted error. With the robot model exact, the plant follows
+    /// `x'' = a_ff + e''_cmd` up to the drift of `mu v`, while the reference
+    /// accelerates as `a_d + jerk tau`, so over the step
+    /// `e''(tau) = e''_cmd + jerk (h/2 - tau) - m tau`, `m = Lambda^{-1} mu x''`.
+    /// What this leaves out (the reference's snap, model errors) is the
+    /// undershoot bound of docs/controller.md.
     fn predict_tank(&self, p: &Plan<N>, v: f64) -> f64 {
         let mut e_dd = blend(&p.e_dd_closed, &p.e_dd_open, v);
         if self.f_max.is_finite() {
-            let commanded = robot_force(&self.robot, f64::INFINITY, p.s, &e_dd);
+            let commanded = robot_force(&self.robot, f64::INFINITY, p.s, &p.a_ff, &e_dd);
             let limited = commanded.map(|c| c.clamp(-self.f_max, self.f_max));
             e_dd += self.robot_lambda_inv * (limited - commanded);
         }
-        let de = p.e_dot * p.h + e_dd * (0.5 * p.h * p.h);
-        let e_dot_next = p.e_dot + e_dd * p.h;
+        let m = self.robot_lambda_inv * (self.robot.mu * (p.a_ff + e_dd));
+        let h = p.h;
+        let (h2, h3) = (h * h, h * h * h);
+        let de = p.e_dot * h + e_dd * (0.5 * h2) + p.jerk * (h3 / 12.0) - m * (h3 / 6.0);
+        let e_dot_next = p.e_dot + e_dd * h - m * (0.5 * h2);
         let dv = self.imp.storage(&(p.e + de), &e_dot_next) - p.v_c;
         p.tank + p.s.f_ext.dot(&de) - dv
     }
@@ -473,13 +513,15 @@ impl<const N: usize> Controller<N> for TankController<N> {
         };
 
         // 2. The force for the next step.
-        let e_dd_closed = self.imp.acceleration(&e, &e_dot, &s.f_ext);
+        let h = horizon_or_zero(horizon);
+        let e_dd_closed = self.imp.acceleration(&e, &e_dot, &s.f_ext, h);
         let rhs = impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext);
         let (e_dd_open, inertia_limited) = self.floor.solve(&s.lambda_d, &rhs);
+        let jerk = reference_jerk(prev, s);
+        let a_ff = feedforward(s, &jerk, h);
         let valve = match self.update {
             TankUpdate::Exact => {
-                let h = if horizon.is_finite() && horizon > 0.0 { horizon } else { 0.0 };
-                self.choose_valve(&Plan { s, e, e_dot, v_c, tank, h, e_dd_closed, e_dd_open })
+                self.choose_valve(&Plan { s, e, e_dot, v_c, tank, h, jerk, a_ff, e_dd_closed, e_dd_open })
             }
             // the gate of (26)
             TankUpdate::Paper => {
@@ -491,7 +533,7 @@ impl<const N: usize> Controller<N> for TankController<N> {
             }
         };
         let e_dd = blend(&e_dd_closed, &e_dd_open, valve);
-        let f_tau = robot_force(&self.robot, self.f_max, s, &e_dd);
+        let f_tau = robot_force(&self.robot, self.f_max, s, &a_ff, &e_dd);
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }
@@ -546,6 +588,7 @@ impl<const N: usize> Controller<N> for TankController<N> {
                 e,
                 e_dot,
                 f_ext: s.f_ext,
+                a_d: s.a_d,
                 storage: v_c,
                 tank: match self.update {
                     TankUpdate::Exact => tank,

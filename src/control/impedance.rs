@@ -28,9 +28,28 @@ impl<const N: usize> ConstantImpedance<N> {
     }
 
     /// Error acceleration of the constant impedance alone (eq. 28 with a closed
-    /// tank port): `Lambda_c e'' = F_ext - D_c e' - K_c e`.
-    pub fn acceleration(&self, e: &Vector<N>, e_dot: &Vector<N>, f_ext: &Vector<N>) -> Vector<N> {
-        self.lambda_chol.solve(&(f_ext - self.damping * e_dot - self.stiffness * e))
+    /// tank port) for a force held over a step of `h` seconds, discretised at
+    /// the step's midpoint (Newmark's average acceleration):
+    /// `Lambda_c e'' = F_ext - D_c e'_mid - K_c e_mid` with
+    /// `e'_mid = e' + h/2 e''` and `e_mid = e + h/2 e' + h^2/4 e''`, i.e.
+    /// `(Lambda_c + h/2 D_c + h^2/4 K_c) e'' = F_ext - D_c e' - K_c (e + h/2 e')`.
+    ///
+    /// Over the step this gives exactly
+    /// `V_c(k+1) - V_c(k) = F_ext . de - h e'_mid^T D_c e'_mid`: a closed valve
+    /// is passive at every step size, where evaluating (28) at the sample
+    /// (`h = 0`, the continuous-time law) generates `1/2 de^T K_c de` per step
+    /// and lets the held damper push when the velocity reverses within a step.
+    pub fn acceleration(&self, e: &Vector<N>, e_dot: &Vector<N>, f_ext: &Vector<N>, h: f64) -> Vector<N> {
+        let rhs = f_ext - self.damping * e_dot - self.stiffness * (e + e_dot * (0.5 * h));
+        if h == 0.0 {
+            return self.lambda_chol.solve(&rhs);
+        }
+        let m = self.lambda + self.damping * (0.5 * h) + self.stiffness * (0.25 * h * h);
+        match Cholesky::new(m) {
+            Some(chol) => chol.solve(&rhs),
+            // D_c, K_c are validated PSD, so m is SPD; kept total for safety
+            None => self.lambda_chol.solve(&rhs),
+        }
     }
 
     /// The virtual force that accelerates the constant inertia by `e_dd`.
