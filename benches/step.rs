@@ -1,1 +1,66 @@
-fn main(){}
+//! One controller step (evaluate + commit) and one plant step, N = 1, 3, 7.
+//! `cargo bench --bench step`; the README quotes the medians.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use std::hint::black_box;
+use tank_impedance::control::{build_controller, ControllerKind, Plant, Vector};
+use tank_impedance::scenario::{ForceProfile, Preset};
+
+fn controller_step<const N: usize>(c: &mut Criterion) {
+    let sc = Preset::Step.scenario();
+    let force = ForceProfile::new(&sc.force, N);
+    let mut group = c.benchmark_group(format!("controller_step/N={N}"));
+    for kind in ControllerKind::ALL {
+        let mut ctrl = build_controller(kind, &sc.controller_config::<N>()).unwrap();
+        let mut plant = Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::zeros()).unwrap();
+        // a realistic state: 10 s into the step scenario
+        let mut samples = Vec::new();
+        for k in 0..=10_000 {
+            let s = sc.sample::<N>(k as f64 * sc.dt, plant.x, plant.v, &force);
+            let step = ctrl.evaluate(&s, sc.dt).unwrap();
+            plant.step(&step.output.f_tau, &s.f_ext, sc.dt);
+            ctrl.commit(&step);
+            samples.push(s);
+        }
+        let state = ctrl.state();
+        let s = *samples.last().unwrap();
+        group.bench_function(BenchmarkId::from_parameter(kind.name()), |b| {
+            b.iter(|| {
+                ctrl.set_state(state);
+                let step = ctrl.evaluate(black_box(&s), sc.dt).unwrap();
+                ctrl.commit(&step);
+                black_box(step.output.f_tau)
+            })
+        });
+    }
+    group.finish();
+}
+
+fn plant_step<const N: usize>(c: &mut Criterion) {
+    let sc = Preset::Step.scenario();
+    let mut plant = Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::repeat(1.0)).unwrap();
+    let f = Vector::<N>::repeat(0.5);
+    plant.step(&f, &f, sc.dt);
+    c.bench_function(&format!("plant_step/N={N}"), |b| {
+        b.iter(|| {
+            plant.step(black_box(&f), black_box(&f), sc.dt);
+            black_box(plant.x)
+        })
+    });
+}
+
+fn all(c: &mut Criterion) {
+    controller_step::<1>(c);
+    controller_step::<3>(c);
+    controller_step::<7>(c);
+    plant_step::<1>(c);
+    plant_step::<3>(c);
+    plant_step::<7>(c);
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().measurement_time(std::time::Duration::from_secs(3)).warm_up_time(std::time::Duration::from_secs(1));
+    targets = all
+}
+criterion_main!(benches);
