@@ -162,7 +162,8 @@ mod tests {
 
     #[test]
     fn each_bad_parameter_is_named() {
-        let cases: Vec<(&str, Box<dyn Fn(&mut ControllerConfig<1>)>)> = vec![
+        type Breaker = Box<dyn Fn(&mut ControllerConfig<1>)>;
+        let cases: Vec<(&str, Breaker)> = vec![
             ("Lambda_c", Box::new(|c| c.lambda_c[0] = 0.0)),
             ("D_c", Box::new(|c| c.d_c[0] = -1.0)),
             ("K_c", Box::new(|c| c.k_c[0] = f64::NAN)),
