@@ -59,6 +59,27 @@ impl RunSpec {
     }
 }
 
+/// Number of communication steps from 0 to `t_end` with step `dt` (the last
+/// one shortened when `t_end` is not a multiple of `dt`).
+pub fn step_count(t_end: f64, dt: f64) -> usize {
+    ((t_end / dt) * (1.0 - 1e-12)).ceil() as usize
+}
+
+/// Length of step `k` (0-based) of `steps`: `dt`, except a shorter last step
+/// that ends the run at `t_end`. Masters that want to reproduce a native run
+/// bit for bit use the same rule (tests/python/cosim.py).
+pub fn step_length(k: usize, steps: usize, t_end: f64, dt: f64) -> f64 {
+    if k + 1 < steps {
+        return dt;
+    }
+    let last = t_end - (steps - 1) as f64 * dt;
+    if (last - dt).abs() <= 1e-9 * dt {
+        dt
+    } else {
+        last
+    }
+}
+
 fn finite<const N: usize>(v: &Vector<N>) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -83,9 +104,7 @@ pub fn run<const N: usize>(
     )?;
     let force = ForceProfile::new(&scenario.force, N);
     let (dt, t_end) = (scenario.dt, scenario.t_end);
-    // the last step is shortened so that the run ends at t_end exactly
-    let steps = ((t_end / dt) * (1.0 - 1e-12)).ceil() as usize;
-    let time = |k: usize| if k >= steps { t_end } else { k as f64 * dt };
+    let steps = step_count(t_end, dt);
 
     let has_tank = spec.kind.storage().is_some();
     let mut sum_sq = 0.0;
@@ -111,9 +130,10 @@ pub fn run<const N: usize>(
         max_abs_force: 0.0,
     };
     let summary = &mut result.summary;
+    // time is the running sum of the steps, as in a co-simulation master
+    let mut t = 0.0;
     for k in 0..=steps {
-        let t = time(k);
-        let h = time(k + 1) - t;
+        let h = step_length(k, steps, t_end, dt);
         let sample = scenario.sample::<N>(t, plant.x, plant.v, &force);
         let step = match controller.evaluate(&sample, h) {
             Ok(step) => step,
@@ -159,6 +179,7 @@ pub fn run<const N: usize>(
         }
         plant.step(&out.f_tau, &sample.f_ext, h);
         controller.commit(&step);
+        t += h;
     }
     summary.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
     if !summary.passivity_margin_min.is_finite() {

@@ -83,6 +83,11 @@ impl<const N: usize> Plant<N> {
         &self.params
     }
 
+    /// Changes the gravity force `F_g` (an input of the plant FMU).
+    pub fn set_gravity(&mut self, f_g: Vector<N>) {
+        self.params.f_g = f_g;
+    }
+
     /// Acceleration `x''` under the forces `f_tau`, `f_ext`, eq. (11).
     pub fn acceleration(&self, f_tau: &Vector<N>, f_ext: &Vector<N>) -> Vector<N> {
         self.lambda_inv * (f_tau + f_ext - self.params.f_g - self.params.mu * self.v)

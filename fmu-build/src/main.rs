@@ -1,0 +1,168 @@
+//! Packaging: builds the shared library in release mode, writes every model's
+//! modelDescription.xml from its variable table, and zips `dist/<id>.fmu`.
+//!
+//! `cargo run -p fmu-build --release -- --out dist`
+//! `cargo run -p fmu-build -- --xml-only modelDescription` (regenerate the committed XML)
+
+use clap::Parser;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+use tank_impedance::fmi::{model_description, Causality, Kind, Table, Variability};
+use tank_impedance::models::FACTORIES;
+use zip::write::SimpleFileOptions;
+
+#[derive(Parser)]
+#[command(about = "Build the tank-impedance FMUs")]
+struct Args {
+    /// Where the .fmu files go.
+    #[arg(long, default_value = "dist")]
+    out: PathBuf,
+    /// Only write <id>.xml for every model into this folder (no build, no zip).
+    #[arg(long)]
+    xml_only: Option<PathBuf>,
+    /// Use the already-built library instead of running cargo build.
+    #[arg(long)]
+    no_build: bool,
+}
+
+fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu-build lives in the workspace").to_path_buf()
+}
+
+fn build_library(root: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["build", "--release", "--locked", "-p", "tank-impedance"])
+        .current_dir(root)
+        .status()
+        .map_err(|e| format!("cannot run cargo: {e}"))?;
+    if !status.success() {
+        return Err(format!("cargo build failed ({status})"));
+    }
+    library_path(root)
+}
+
+fn library_path(root: &Path) -> Result<PathBuf, String> {
+    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let lib = target.join("release").join("libtank_impedance.so");
+    if lib.is_file() {
+        Ok(lib)
+    } else {
+        Err(format!("{} not found (build it, or drop --no-build)", lib.display()))
+    }
+}
+
+fn html_escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// documentation/index.html: what the FMU does, its variables, an example.
+fn documentation(t: &Table) -> String {
+    let mut rows = String::new();
+    for (vr, v) in t.variables.iter().enumerate() {
+        let (unit, start) = match &v.kind {
+            Kind::Real { unit, start, .. } => (unit.unwrap_or(""), if v.causality == Causality::Output { String::new() } else { format!("{start}") }),
+            Kind::Integer { start, .. } => ("", start.to_string()),
+            Kind::Enumeration { type_index, start } => {
+                let e = &t.enums[*type_index];
+                ("", format!("{} ({})", start, e.items.get(*start as usize - 1).map(|i| i.0).unwrap_or("?")))
+            }
+        };
+        let causality = format!("{:?}", v.causality).to_lowercase();
+        let variability = match v.variability {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{variability}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(&v.name),
+            html_escape(unit),
+            html_escape(&start),
+            html_escape(&v.description)
+        ));
+    }
+    let id = &t.model_identifier;
+    format!(
+        r#"<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{id}</title>
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:2px 6px;text-align:left}}</style>
+</head><body>
+<h1>{id}</h1>
+<p>{desc}</p>
+<p>FMI 2.0 Co-Simulation, part of <b>tank-impedance</b> {version}. Three FMUs work together:
+<code>ImpedanceScenario</code> (trajectory, desired impedance, external force) feeds
+<code>TankImpedanceController</code>, whose force <code>F_tau</code> drives
+<code>ImpedancePlant</code>, whose <code>x</code>, <code>v</code> go back to the controller.
+Inputs are held over each communication step; outputs at a communication point describe that
+point (the controller's <code>F_tau</code> depends directly on its inputs, so read it after setting them).
+Variable step sizes, FMU state get/set/serialize and several instances per process are supported.</p>
+<h2>Example (Python, fmpy)</h2>
+<pre>from fmpy import simulate_fmu
+result = simulate_fmu("{id}.fmu", stop_time=10.0, output_interval=1e-3)
+print(result.dtype.names)</pre>
+<p>The repository's <code>examples/paper_scenarios.py</code> couples all three FMUs in a scripted master
+and reproduces the paper's figures.</p>
+<h2>Variables</h2>
+<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>
+{rows}</table>
+</body></html>
+"#,
+        desc = html_escape(&t.description),
+        version = env!("CARGO_PKG_VERSION"),
+    )
+}
+
+fn write_fmu(out: &Path, t: &Table, lib: &[u8]) -> Result<PathBuf, String> {
+    let path = out.join(format!("{}.fmu", t.model_identifier));
+    let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    let (xml, doc) = (model_description(t), documentation(t));
+    let entries: [(String, &[u8]); 3] = [
+        ("modelDescription.xml".into(), xml.as_bytes()),
+        (format!("binaries/linux64/{}.so", t.model_identifier), lib),
+        ("documentation/index.html".into(), doc.as_bytes()),
+    ];
+    for (name, bytes) in entries {
+        zip.start_file(name.as_str(), opts).map_err(|e| e.to_string())?;
+        zip.write_all(bytes).map_err(|e| e.to_string())?;
+    }
+    zip.finish().map_err(|e| e.to_string())?;
+    Ok(path)
+}
+
+fn run(args: Args) -> Result<(), String> {
+    if let Some(dir) = args.xml_only {
+        std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        for f in FACTORIES {
+            let t = (f.table)();
+            let path = dir.join(format!("{}.xml", t.model_identifier));
+            std::fs::write(&path, model_description(&t)).map_err(|e| format!("{}: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+        }
+        return Ok(());
+    }
+    let root = workspace_root();
+    let lib_path = if args.no_build { library_path(&root)? } else { build_library(&root)? };
+    let lib = std::fs::read(&lib_path).map_err(|e| format!("{}: {e}", lib_path.display()))?;
+    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    for f in FACTORIES {
+        let t = (f.table)();
+        let path = write_fmu(&args.out, &t, &lib)?;
+        println!("wrote {}", path.display());
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(Args::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu-build: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,305 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario3" guid="{9966efae-3e98-59b8-b5a7-1724d2426208}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ImpedanceScenario3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ForceKind" description="External force profile">
+      <Enumeration>
+        <Item name="none" value="1" description="No external force (free motion)"/>
+        <Item name="step" value="2" description="force.magnitude from force.time on"/>
+        <Item name="random" value="3" description="Band-limited random force, RMS force.magnitude, up to force.bandwidth"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, and why"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard, and why"/>
+    <Category name="logEvents" description="Lifecycle: instantiation, initialization, reset, state save and restore"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="trajectory.amplitude" valueReference="0" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.omega" valueReference="1" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.Lambda.constant" valueReference="2" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.Lambda.amplitude" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.Lambda.omega" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.D.constant" valueReference="5" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.D.amplitude" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.D.omega" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.K.constant" valueReference="8" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="12.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.K.amplitude" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="impedance.K.omega" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force.kind" valueReference="11" description="External force profile: none, step or random" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ForceKind" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="force.magnitude" valueReference="12" description="Step height, or RMS of the random force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force.time" valueReference="13" description="Step time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force.bandwidth" valueReference="14" description="Upper band edge of the random force" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force.seed" valueReference="15" description="Seed of the random force (reproducible bit for bit)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="force.components" valueReference="16" description="Number of sinusoids per axis in the random force" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" start="64"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d[1]" valueReference="17" description="Desired position (axis 1)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d[2]" valueReference="18" description="Desired position (axis 2)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d[3]" valueReference="19" description="Desired position (axis 3)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_d[1]" valueReference="20" description="Desired velocity (axis 1)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_d[2]" valueReference="21" description="Desired velocity (axis 2)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_d[3]" valueReference="22" description="Desired velocity (axis 3)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_d[1]" valueReference="23" description="Desired acceleration (axis 1)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_d[2]" valueReference="24" description="Desired acceleration (axis 2)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_d[3]" valueReference="25" description="Desired acceleration (axis 3)" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[1,1]" valueReference="26" description="Desired inertia (row 1, column 1)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[1,2]" valueReference="27" description="Desired inertia (row 1, column 2)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[1,3]" valueReference="28" description="Desired inertia (row 1, column 3)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[2,1]" valueReference="29" description="Desired inertia (row 2, column 1)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[2,2]" valueReference="30" description="Desired inertia (row 2, column 2)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[2,3]" valueReference="31" description="Desired inertia (row 2, column 3)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[3,1]" valueReference="32" description="Desired inertia (row 3, column 1)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[3,2]" valueReference="33" description="Desired inertia (row 3, column 2)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d[3,3]" valueReference="34" description="Desired inertia (row 3, column 3)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[1,1]" valueReference="35" description="Desired damping (row 1, column 1)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[1,2]" valueReference="36" description="Desired damping (row 1, column 2)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[1,3]" valueReference="37" description="Desired damping (row 1, column 3)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[2,1]" valueReference="38" description="Desired damping (row 2, column 1)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[2,2]" valueReference="39" description="Desired damping (row 2, column 2)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[2,3]" valueReference="40" description="Desired damping (row 2, column 3)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[3,1]" valueReference="41" description="Desired damping (row 3, column 1)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[3,2]" valueReference="42" description="Desired damping (row 3, column 2)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d[3,3]" valueReference="43" description="Desired damping (row 3, column 3)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[1,1]" valueReference="44" description="Desired stiffness (row 1, column 1)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[1,2]" valueReference="45" description="Desired stiffness (row 1, column 2)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[1,3]" valueReference="46" description="Desired stiffness (row 1, column 3)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[2,1]" valueReference="47" description="Desired stiffness (row 2, column 1)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[2,2]" valueReference="48" description="Desired stiffness (row 2, column 2)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[2,3]" valueReference="49" description="Desired stiffness (row 2, column 3)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[3,1]" valueReference="50" description="Desired stiffness (row 3, column 1)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[3,2]" valueReference="51" description="Desired stiffness (row 3, column 2)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d[3,3]" valueReference="52" description="Desired stiffness (row 3, column 3)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext[1]" valueReference="53" description="External force (axis 1)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext[2]" valueReference="54" description="External force (axis 2)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext[3]" valueReference="55" description="External force (axis 3)" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

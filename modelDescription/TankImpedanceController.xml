@@ -1,0 +1,174 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{add72bff-fe88-5658-8daf-461f490c98a9}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TankImpedanceController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="W">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ControllerKind" description="Which controller computes F_tau">
+      <Enumeration>
+        <Item name="conventional" value="1" description="The desired impedance (18) applied directly, no tank (unprotected baseline)"/>
+        <Item name="quadratic" value="2" description="Energy tank with T = x_t^2/2 (eqs. 36-37)"/>
+        <Item name="exponential" value="3" description="Energy tank with T = exp(x_t) (eqs. 25-29)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TankUpdate" description="How the tank is updated between communication points">
+      <Enumeration>
+        <Item name="exact" value="1" description="Discrete-time energy bookkeeping: passive at any step size"/>
+        <Item name="paper" value="2" description="The paper's ODE (25)/(36), forward Euler: for testing the paper's claims"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, and why"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning or fmi2Discard, and why"/>
+    <Category name="logEvents" description="Lifecycle: instantiation, initialization, reset, state save and restore"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="controller" valueReference="0" description="Controller: conventional, quadratic or exponential tank" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ControllerKind" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="tank_update" valueReference="1" description="Tank update: exact bookkeeping or the paper's ODE" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TankUpdate" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_c" valueReference="2" description="Constant part of the desired inertia (eq. 22), SPD" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_c" valueReference="3" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_c" valueReference="4" description="Constant part of the desired stiffness (eq. 22), PSD" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="12.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_max" valueReference="5" description="Tank capacity: energy beyond it is dissipated (eq. 8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" min="0.0" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_min" valueReference="6" description="Tank reserve: the valve keeps T &gt;= T_min (eq. 26)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_0" valueReference="7" description="Initial tank energy, in [0, T_max]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" min="0.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda" valueReference="8" description="Robot inertia used for compensation (eq. 29), SPD" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu" valueReference="9" description="Robot damping/Coriolis matrix used for compensation (eq. 29)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_max" valueReference="10" description="Actuator limit per component of F_tau (INF: unlimited)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="INF"/>
+    </ScalarVariable>
+    <ScalarVariable name="inertia_floor" valueReference="11" description="Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="step_size_hint" valueReference="12" description="Communication step the tank plans its first step for; later steps plan for the previous step's size" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="13" description="Measured robot position" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v" valueReference="14" description="Measured robot velocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext" valueReference="15" description="Measured external force" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d" valueReference="16" description="Desired position" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_d" valueReference="17" description="Desired velocity" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_d" valueReference="18" description="Desired acceleration" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_d" valueReference="19" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c)" causality="input" variability="continuous">
+      <Real unit="kg" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_d" valueReference="20" description="Desired damping D_d(t) (start: the start of D_c)" causality="input" variability="continuous">
+      <Real unit="N.s/m" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_d" valueReference="21" description="Desired stiffness K_d(t) (start: the start of K_c)" causality="input" variability="continuous">
+      <Real unit="N/m" start="12.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_g" valueReference="22" description="Gravity compensation force" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_tau" valueReference="23" description="Control force, held over the next step" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="e" valueReference="24" description="Tracking error x - x_d" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="T" valueReference="25" description="Tank energy at this communication point (0 without a tank)" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_t" valueReference="26" description="Tank state: ln T or sqrt(2 T) (0 without a tank)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="sigma" valueReference="27" description="1 if the step that ended stored all its energy, 0 if the full tank refused some (paper update: eq. 8)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="valve" valueReference="28" description="Fraction of the time-varying impedance the tank lets through, in [0, 1]" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="P_tank" valueReference="29" description="Power drawn from the tank over the step that ended" causality="output" variability="continuous">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="passivity_margin" valueReference="30" description="Integral of e'.F_ext minus the storage increase W(t) - W(0); &gt;= 0 while passive" causality="output" variability="continuous">
+      <Real unit="J"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="24" dependencies="14 15 16 17 18 19 23 20 21 22"/>
+      <Unknown index="25" dependencies="14 17"/>
+      <Unknown index="26" dependencies="14 15 17 18"/>
+      <Unknown index="27" dependencies="14 15 17 18"/>
+      <Unknown index="28" dependencies="14 15 17 18"/>
+      <Unknown index="29" dependencies="14 15 16 17 18 19 23 20 21 22"/>
+      <Unknown index="30" dependencies="14 15 17 18"/>
+      <Unknown index="31" dependencies="14 15 17 18"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,270 @@
+//! `TankImpedanceController`: the controller core as an FMU.
+
+use super::{axis, diagonal, entry, identifier, input, output, param};
+use crate::control::{
+    build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, RobotModel,
+    Sample, Step, Storage, TankParams, TankUpdate,
+};
+use crate::fmi::{EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar};
+use serde::{Deserialize, Serialize};
+
+const KINDS: EnumType = EnumType {
+    name: "ControllerKind",
+    description: "Which controller computes F_tau",
+    items: &[
+        ("conventional", "The desired impedance (18) applied directly, no tank (unprotected baseline)"),
+        ("quadratic", "Energy tank with T = x_t^2/2 (eqs. 36-37)"),
+        ("exponential", "Energy tank with T = exp(x_t) (eqs. 25-29)"),
+    ],
+};
+
+const UPDATES: EnumType = EnumType {
+    name: "TankUpdate",
+    description: "How the tank is updated between communication points",
+    items: &[
+        ("exact", "Discrete-time energy bookkeeping: passive at any step size"),
+        ("paper", "The paper's ODE (25)/(36), forward Euler: for testing the paper's claims"),
+    ],
+};
+
+/// Value references of the controller FMU.
+#[derive(Clone, Copy, Debug)]
+pub struct Vars<const N: usize> {
+    controller: Var,
+    tank_update: Var,
+    lambda_c: MatVar<N>,
+    d_c: MatVar<N>,
+    k_c: MatVar<N>,
+    t_max: Var,
+    t_min: Var,
+    t_0: Var,
+    lambda: MatVar<N>,
+    mu: MatVar<N>,
+    f_max: Var,
+    inertia_floor: Var,
+    step_size_hint: Var,
+    x: VecVar<N>,
+    v: VecVar<N>,
+    f_ext: VecVar<N>,
+    x_d: VecVar<N>,
+    v_d: VecVar<N>,
+    a_d: VecVar<N>,
+    lambda_d: MatVar<N>,
+    d_d: MatVar<N>,
+    k_d: MatVar<N>,
+    f_g: VecVar<N>,
+    f_tau: VecVar<N>,
+    e: VecVar<N>,
+    tank: Var,
+    x_t: Var,
+    sigma: Var,
+    valve: Var,
+    p_tank: Var,
+    margin: Var,
+}
+
+/// The paper's section 5 values are the start values.
+fn table<const N: usize>() -> (Table, Vars<N>) {
+    let mut t = Table::new(
+        &identifier("TankImpedanceController", N),
+        &identifier("TankImpedanceController", N),
+        &format!(
+            "Time-varying impedance controller with an energy tank ({N} DOF): computes the robot force F_tau that makes \
+             the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive"
+        ),
+    );
+    t.default_experiment = (0.0, 100.0, 1e-3);
+    let kinds = t.enum_type(KINDS);
+    let updates = t.enum_type(UPDATES);
+    let controller = t.add(VarSpec { name: "controller".into(), ..VarSpec::enumeration(kinds, 3, "Controller: conventional, quadratic or exponential tank") });
+    let tank_update = t.add(VarSpec { name: "tank_update".into(), ..VarSpec::enumeration(updates, 1, "Tank update: exact bookkeeping or the paper's ODE") });
+    let mat = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
+        t.matrix::<N>(name, |i, j| param(unit, diagonal(i, j, d), &entry(desc, N, i, j)))
+    };
+    let lambda_c = mat(&mut t, "Lambda_c", Some("kg"), 10.0, "Constant part of the desired inertia (eq. 22), SPD");
+    let d_c = mat(&mut t, "D_c", Some("N.s/m"), 1.0, "Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank");
+    let k_c = mat(&mut t, "K_c", Some("N/m"), 12.0, "Constant part of the desired stiffness (eq. 22), PSD");
+    let named = |t: &mut Table, name: &str, spec: VarSpec| t.add(VarSpec { name: name.into(), ..spec });
+    let t_max = named(&mut t, "T_max", param(Some("J"), 20.0, "Tank capacity: energy beyond it is dissipated (eq. 8)").min(0.0));
+    let t_min = named(&mut t, "T_min", param(Some("J"), 0.1, "Tank reserve: the valve keeps T >= T_min (eq. 26)").min(0.0));
+    let t_0 = named(&mut t, "T_0", param(Some("J"), 1.0, "Initial tank energy, in [0, T_max]").min(0.0));
+    let lambda = mat(&mut t, "Lambda", Some("kg"), 10.0, "Robot inertia used for compensation (eq. 29), SPD");
+    let mu = mat(&mut t, "mu", Some("N.s/m"), 0.05, "Robot damping/Coriolis matrix used for compensation (eq. 29)");
+    let f_max = named(&mut t, "F_max", param(Some("N"), f64::INFINITY, "Actuator limit per component of F_tau (INF: unlimited)").min(0.0).allow_infinite());
+    let inertia_floor = named(
+        &mut t,
+        "inertia_floor",
+        param(None, 0.1, "Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)").min(0.0).max(1.0),
+    );
+    let step_size_hint = named(
+        &mut t,
+        "step_size_hint",
+        param(Some("s"), 1e-3, "Communication step the tank plans its first step for; later steps plan for the previous step's size").min(0.0),
+    );
+    let vec_in = |t: &mut Table, name: &str, unit, desc: &str| t.vector::<N>(name, |i| input(unit, 0.0, &axis(desc, N, i)));
+    let x = vec_in(&mut t, "x", Some("m"), "Measured robot position");
+    let v = vec_in(&mut t, "v", Some("m/s"), "Measured robot velocity");
+    let f_ext = vec_in(&mut t, "F_ext", Some("N"), "Measured external force");
+    let x_d = vec_in(&mut t, "x_d", Some("m"), "Desired position");
+    let v_d = vec_in(&mut t, "v_d", Some("m/s"), "Desired velocity");
+    let a_d = vec_in(&mut t, "a_d", Some("m/s2"), "Desired acceleration");
+    let mat_in = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
+        t.matrix::<N>(name, |i, j| input(unit, diagonal(i, j, d), &entry(desc, N, i, j)))
+    };
+    let lambda_d = mat_in(&mut t, "Lambda_d", Some("kg"), 10.0, "Desired inertia Lambda_d(t) (start: the start of Lambda_c)");
+    let d_d = mat_in(&mut t, "D_d", Some("N.s/m"), 1.0, "Desired damping D_d(t) (start: the start of D_c)");
+    let k_d = mat_in(&mut t, "K_d", Some("N/m"), 12.0, "Desired stiffness K_d(t) (start: the start of K_c)");
+    let f_g = vec_in(&mut t, "F_g", Some("N"), "Gravity compensation force");
+    let inputs: Vec<u32> = [x, v, f_ext, x_d, v_d, a_d, f_g]
+        .iter()
+        .flat_map(|w| w.vrs())
+        .chain([lambda_d, d_d, k_d].iter().flat_map(|m| m.vrs()))
+        .collect();
+    let kinematic: Vec<u32> = [x, v, x_d, v_d].iter().flat_map(|w| w.vrs()).collect();
+    let f_tau = t.vector::<N>("F_tau", |i| output(Some("N"), &axis("Control force, held over the next step", N, i)).depends_on(inputs.clone()));
+    let e = t.vector::<N>("e", |i| output(Some("m"), &axis("Tracking error x - x_d", N, i)).depends_on(x.vrs().chain(x_d.vrs())));
+    let out = |t: &mut Table, name: &str, unit, desc: &str, deps: &[u32]| {
+        t.add(VarSpec { name: name.into(), ..output(unit, desc).depends_on(deps.to_vec()) })
+    };
+    let tank = out(&mut t, "T", Some("J"), "Tank energy at this communication point (0 without a tank)", &kinematic);
+    let x_t = out(&mut t, "x_t", None, "Tank state: ln T or sqrt(2 T) (0 without a tank)", &kinematic);
+    let sigma = out(&mut t, "sigma", None, "1 if the step that ended stored all its energy, 0 if the full tank refused some (paper update: eq. 8)", &kinematic);
+    let valve = out(&mut t, "valve", None, "Fraction of the time-varying impedance the tank lets through, in [0, 1]", &inputs);
+    let p_tank = out(&mut t, "P_tank", Some("W"), "Power drawn from the tank over the step that ended", &kinematic);
+    let margin = out(&mut t, "passivity_margin", Some("J"), "Integral of e'.F_ext minus the storage increase W(t) - W(0); >= 0 while passive", &kinematic);
+    let vars = Vars {
+        controller, tank_update, lambda_c, d_c, k_c, t_max, t_min, t_0, lambda, mu, f_max, inertia_floor, step_size_hint,
+        x, v, f_ext, x_d, v_d, a_d, lambda_d, d_d, k_d, f_g, f_tau, e, tank, x_t, sigma, valve, p_tank, margin,
+    };
+    (t, vars)
+}
+
+/// The controller FMU's model.
+pub struct ControllerFmu<const N: usize> {
+    vars: Vars<N>,
+    controller: Option<Box<dyn Controller<N>>>,
+    hint: f64,
+    last_step: Option<f64>,
+    pending: Option<Step<N>>,
+}
+
+#[derive(Serialize, Deserialize)]
+struct Saved<const N: usize> {
+    initialized: bool,
+    memory: ControllerState<N>,
+    last_step: Option<f64>,
+}
+
+impl<const N: usize> ControllerFmu<N> {
+    pub const FACTORY: ModelFactory = ModelFactory { table: || table::<N>().0, create: || Box::new(Self::new()) };
+
+    pub fn new() -> Self {
+        Self { vars: table::<N>().1, controller: None, hint: 1e-3, last_step: None, pending: None }
+    }
+
+    fn config(&self, v: &Values) -> Result<(ControllerKind, ControllerConfig<N>), ModelError> {
+        let w = &self.vars;
+        let kind = match v.int(w.controller) {
+            1 => ControllerKind::Conventional,
+            2 => ControllerKind::Quadratic,
+            _ => ControllerKind::Exponential,
+        };
+        let cfg = ControllerConfig {
+            lambda_c: v.matrix(w.lambda_c),
+            d_c: v.matrix(w.d_c),
+            k_c: v.matrix(w.k_c),
+            robot: RobotModel { lambda: v.matrix(w.lambda), mu: v.matrix(w.mu) },
+            tank: TankParams { t_max: v.real(w.t_max), t_min: v.real(w.t_min), t_0: v.real(w.t_0) },
+            storage: kind.storage().unwrap_or(Storage::Exponential),
+            update: if v.int(w.tank_update) == 2 { TankUpdate::Paper } else { TankUpdate::Exact },
+            f_max: v.real(w.f_max),
+            inertia_floor: v.real(w.inertia_floor),
+        };
+        Ok((kind, cfg))
+    }
+
+    fn sample(&self, v: &Values, t: f64) -> Sample<N> {
+        let w = &self.vars;
+        Sample {
+            t,
+            x: v.vector(w.x),
+            v: v.vector(w.v),
+            f_ext: v.vector(w.f_ext),
+            x_d: v.vector(w.x_d),
+            v_d: v.vector(w.v_d),
+            a_d: v.vector(w.a_d),
+            lambda_d: v.matrix(w.lambda_d),
+            d_d: v.matrix(w.d_d),
+            k_d: v.matrix(w.k_d),
+            f_g: v.vector(w.f_g),
+        }
+    }
+}
+
+impl<const N: usize> Default for ControllerFmu<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> Model for ControllerFmu<N> {
+    fn initialize(&mut self, values: &Values, _start_time: f64) -> Result<(), ModelError> {
+        let (kind, cfg) = self.config(values)?;
+        self.controller = Some(build_controller(kind, &cfg)?);
+        self.hint = values.real(self.vars.step_size_hint);
+        self.last_step = None;
+        self.pending = None;
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, values: &mut Values, t: f64) -> Result<(), ModelError> {
+        let c = self.controller.as_ref().ok_or_else(|| ModelError("not initialized".into()))?;
+        let horizon = self.last_step.unwrap_or(self.hint);
+        let step = c.evaluate(&self.sample(values, t), horizon)?;
+        let o = &step.output;
+        let w = &self.vars;
+        values.set_vector(w.f_tau, &o.f_tau);
+        values.set_vector(w.e, &o.e);
+        values.set_real(w.tank, o.tank_energy.unwrap_or(0.0));
+        values.set_real(w.x_t, o.x_t.unwrap_or(0.0));
+        values.set_real(w.sigma, o.sigma.unwrap_or(0.0));
+        values.set_real(w.valve, o.valve);
+        values.set_real(w.p_tank, o.p_tank);
+        values.set_real(w.margin, o.passivity_margin);
+        self.pending = Some(step);
+        Ok(())
+    }
+
+    fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), ModelError> {
+        if self.pending.is_none() {
+            self.update_outputs(values, t)?;
+        }
+        let step = self.pending.take().expect("evaluated above");
+        self.controller.as_mut().expect("initialized").commit(&step);
+        self.last_step = Some(h);
+        Ok(())
+    }
+
+    fn save(&self) -> Vec<u8> {
+        let saved = Saved::<N> {
+            initialized: self.controller.is_some(),
+            memory: self.controller.as_ref().and_then(|c| c.state()),
+            last_step: self.last_step,
+        };
+        postcard::to_stdvec(&saved).expect("serializes")
+    }
+
+    fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8]) -> Result<(), ModelError> {
+        let saved: Saved<N> = postcard::from_bytes(bytes).map_err(|e| ModelError(format!("controller state is corrupt ({e})")))?;
+        if saved.initialized {
+            self.initialize(values, start_time)?;
+            self.controller.as_mut().expect("just built").set_state(saved.memory);
+            self.last_step = saved.last_step;
+        } else {
+            self.controller = None;
+            self.last_step = None;
+        }
+        self.pending = None;
+        Ok(())
+    }
+}

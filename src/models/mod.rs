@@ -1,0 +1,71 @@
+//! One adapter per FMU: each maps a core type onto its variable table. These
+//! are the only files that know both the science and the FMI layer's
+//! [`Model`](crate::fmi::Model) trait.
+
+mod controller;
+mod plant;
+mod scenario;
+
+use crate::fmi::{Causality, ModelFactory, VarSpec};
+
+pub use controller::ControllerFmu;
+pub use plant::PlantFmu;
+pub use scenario::ScenarioFmu;
+
+/// Every model in the shared library; `fmi2Instantiate` picks one by GUID.
+pub const FACTORIES: &[ModelFactory] = &[
+    ControllerFmu::<1>::FACTORY,
+    PlantFmu::<1>::FACTORY,
+    ScenarioFmu::<1>::FACTORY,
+    ControllerFmu::<3>::FACTORY,
+    PlantFmu::<3>::FACTORY,
+    ScenarioFmu::<3>::FACTORY,
+];
+
+/// `TankImpedanceController` for N = 1, `TankImpedanceController3` for N = 3.
+fn identifier(base: &str, n: usize) -> String {
+    if n == 1 {
+        base.to_string()
+    } else {
+        format!("{base}{n}")
+    }
+}
+
+fn axis(desc: &str, n: usize, i: usize) -> String {
+    if n == 1 {
+        desc.to_string()
+    } else {
+        format!("{desc} (axis {})", i + 1)
+    }
+}
+
+fn entry(desc: &str, n: usize, i: usize, j: usize) -> String {
+    if n == 1 {
+        desc.to_string()
+    } else {
+        format!("{desc} (row {}, column {})", i + 1, j + 1)
+    }
+}
+
+/// A real parameter.
+fn param(unit: Option<&'static str>, start: f64, desc: &str) -> VarSpec {
+    VarSpec::real(Causality::Parameter, unit, start, desc)
+}
+
+/// A real input.
+fn input(unit: Option<&'static str>, start: f64, desc: &str) -> VarSpec {
+    VarSpec::real(Causality::Input, unit, start, desc)
+}
+
+/// A real output.
+fn output(unit: Option<&'static str>, desc: &str) -> VarSpec {
+    VarSpec::real(Causality::Output, unit, 0.0, desc)
+}
+
+fn diagonal(i: usize, j: usize, v: f64) -> f64 {
+    if i == j {
+        v
+    } else {
+        0.0
+    }
+}

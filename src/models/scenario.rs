@@ -1,0 +1,163 @@
+//! `ImpedanceScenario`: the paper's experiments as a source FMU. Its
+//! parameters are the scenario file's keys, with the same names and meanings.
+
+use super::{axis, entry, identifier, output, param};
+use crate::control::Vector;
+use crate::fmi::{Causality, EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar};
+use crate::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
+
+const FORCE_KINDS: EnumType = EnumType {
+    name: "ForceKind",
+    description: "External force profile",
+    items: &[
+        ("none", "No external force (free motion)"),
+        ("step", "force.magnitude from force.time on"),
+        ("random", "Band-limited random force, RMS force.magnitude, up to force.bandwidth"),
+    ],
+};
+
+#[derive(Clone, Copy, Debug)]
+struct Vars<const N: usize> {
+    amplitude: Var,
+    omega: Var,
+    schedules: [[Var; 3]; 3],
+    kind: Var,
+    magnitude: Var,
+    time: Var,
+    bandwidth: Var,
+    seed: Var,
+    components: Var,
+    x_d: VecVar<N>,
+    v_d: VecVar<N>,
+    a_d: VecVar<N>,
+    lambda_d: MatVar<N>,
+    d_d: MatVar<N>,
+    k_d: MatVar<N>,
+    f_ext: VecVar<N>,
+}
+
+fn table<const N: usize>() -> (Table, Vars<N>) {
+    let mut t = Table::new(
+        &identifier("ImpedanceScenario", N),
+        &identifier("ImpedanceScenario", N),
+        &format!(
+            "The paper's section 5 as a source ({N} DOF): desired trajectory, time-varying desired impedance and \
+             external force, each a function of time (parameters named like the scenario file's keys)"
+        ),
+    );
+    t.default_experiment = (0.0, 100.0, 1e-3);
+    let preset = Preset::Step.scenario();
+    let named = |t: &mut Table, name: &str, spec: VarSpec| t.add(VarSpec { name: name.into(), ..spec });
+    let amplitude = named(&mut t, "trajectory.amplitude", param(Some("m"), preset.trajectory.amplitude, "x_d = amplitude sin(omega t)"));
+    let omega = named(&mut t, "trajectory.omega", param(Some("rad/s"), preset.trajectory.omega, "x_d = amplitude sin(omega t)"));
+    let imp = &preset.impedance;
+    let mut schedules = [[Var(0); 3]; 3];
+    for (k, (key, unit, s)) in [("Lambda", "kg", imp.lambda), ("D", "N.s/m", imp.damping), ("K", "N/m", imp.stiffness)].into_iter().enumerate() {
+        let desc = |what: &str| format!("{key}_d(t) = constant + amplitude sin(omega t), every diagonal entry: {what}");
+        schedules[k] = [
+            named(&mut t, &format!("impedance.{key}.constant"), param(Some(unit), s.constant, &desc("constant part (eq. 22)"))),
+            named(&mut t, &format!("impedance.{key}.amplitude"), param(Some(unit), s.amplitude, &desc("amplitude"))),
+            named(&mut t, &format!("impedance.{key}.omega"), param(Some("rad/s"), s.omega, &desc("angular frequency"))),
+        ];
+    }
+    let kinds = t.enum_type(FORCE_KINDS);
+    let kind = named(&mut t, "force.kind", VarSpec::enumeration(kinds, 2, "External force profile: none, step or random"));
+    let f = &preset.force;
+    let magnitude = named(&mut t, "force.magnitude", param(Some("N"), f.magnitude, "Step height, or RMS of the random force").min(0.0));
+    let time = named(&mut t, "force.time", param(Some("s"), f.time, "Step time").min(0.0));
+    let bandwidth = named(&mut t, "force.bandwidth", param(Some("Hz"), f.bandwidth, "Upper band edge of the random force"));
+    let seed = named(&mut t, "force.seed", VarSpec::integer(Causality::Parameter, 0, Some(0), "Seed of the random force (reproducible bit for bit)"));
+    let components = named(&mut t, "force.components", VarSpec::integer(Causality::Parameter, f.components as i32, Some(1), "Number of sinusoids per axis in the random force"));
+    let x_d = t.vector::<N>("x_d", |i| output(Some("m"), &axis("Desired position", N, i)));
+    let v_d = t.vector::<N>("v_d", |i| output(Some("m/s"), &axis("Desired velocity", N, i)));
+    let a_d = t.vector::<N>("a_d", |i| output(Some("m/s2"), &axis("Desired acceleration", N, i)));
+    let lambda_d = t.matrix::<N>("Lambda_d", |i, j| output(Some("kg"), &entry("Desired inertia", N, i, j)));
+    let d_d = t.matrix::<N>("D_d", |i, j| output(Some("N.s/m"), &entry("Desired damping", N, i, j)));
+    let k_d = t.matrix::<N>("K_d", |i, j| output(Some("N/m"), &entry("Desired stiffness", N, i, j)));
+    let f_ext = t.vector::<N>("F_ext", |i| output(Some("N"), &axis("External force", N, i)));
+    (
+        t,
+        Vars { amplitude, omega, schedules, kind, magnitude, time, bandwidth, seed, components, x_d, v_d, a_d, lambda_d, d_d, k_d, f_ext },
+    )
+}
+
+pub struct ScenarioFmu<const N: usize> {
+    vars: Vars<N>,
+    built: Option<(Scenario, ForceProfile)>,
+}
+
+impl<const N: usize> ScenarioFmu<N> {
+    pub const FACTORY: ModelFactory = ModelFactory { table: || table::<N>().0, create: || Box::new(Self::new()) };
+
+    pub fn new() -> Self {
+        Self { vars: table::<N>().1, built: None }
+    }
+}
+
+impl<const N: usize> Default for ScenarioFmu<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> Model for ScenarioFmu<N> {
+    fn initialize(&mut self, v: &Values, _start_time: f64) -> Result<(), ModelError> {
+        let w = &self.vars;
+        let mut sc = Preset::Step.scenario();
+        sc.trajectory.amplitude = v.real(w.amplitude);
+        sc.trajectory.omega = v.real(w.omega);
+        let sched = |k: usize| Schedule {
+            constant: v.real(w.schedules[k][0]),
+            amplitude: v.real(w.schedules[k][1]),
+            omega: v.real(w.schedules[k][2]),
+        };
+        sc.impedance.lambda = sched(0);
+        sc.impedance.damping = sched(1);
+        sc.impedance.stiffness = sched(2);
+        sc.force = Force {
+            kind: [ForceKind::None, ForceKind::Step, ForceKind::Random][(v.int(w.kind) as usize).clamp(1, 3) - 1],
+            magnitude: v.real(w.magnitude),
+            time: v.real(w.time),
+            bandwidth: v.real(w.bandwidth),
+            seed: v.int(w.seed) as u64,
+            components: v.int(w.components) as u32,
+        };
+        sc.validate()?;
+        let profile = ForceProfile::new(&sc.force, N);
+        self.built = Some((sc, profile));
+        Ok(())
+    }
+
+    fn update_outputs(&mut self, v: &mut Values, t: f64) -> Result<(), ModelError> {
+        let (sc, profile) = self.built.as_ref().ok_or_else(|| ModelError("not initialized".into()))?;
+        let s = sc.sample::<N>(t, Vector::zeros(), Vector::zeros(), profile);
+        let w = &self.vars;
+        v.set_vector(w.x_d, &s.x_d);
+        v.set_vector(w.v_d, &s.v_d);
+        v.set_vector(w.a_d, &s.a_d);
+        v.set_matrix(w.lambda_d, &s.lambda_d);
+        v.set_matrix(w.d_d, &s.d_d);
+        v.set_matrix(w.k_d, &s.k_d);
+        v.set_vector(w.f_ext, &s.f_ext);
+        Ok(())
+    }
+
+    fn do_step(&mut self, _v: &mut Values, _t: f64, _h: f64) -> Result<(), ModelError> {
+        Ok(()) // a pure function of time
+    }
+
+    fn save(&self) -> Vec<u8> {
+        vec![self.built.is_some() as u8]
+    }
+
+    fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8]) -> Result<(), ModelError> {
+        match bytes {
+            [1] => self.initialize(values, start_time),
+            [0] => {
+                self.built = None;
+                Ok(())
+            }
+            _ => Err(ModelError("scenario state is corrupt".into())),
+        }
+    }
+}

@@ -1,0 +1,164 @@
+"""A scripted co-simulation master for the three tank-impedance FMUs (fmpy).
+
+The loop is the native runner's, step for step: at each communication point
+the scenario's and the plant's outputs are read, set as the controller's inputs,
+the controller's force is read and set into the plant, and all three FMUs step.
+Time is the running sum of the steps (src/sim.rs, step_length), so a run here
+reproduces `tank-impedance simulate` bit for bit.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+CONTROLLERS = {"conventional": 1, "quadratic": 2, "exponential": 3}
+UPDATES = {"exact": 1, "paper": 2}
+# the scenario FMU starts at the `step` preset; these change it into the others
+PRESETS = {
+    "free": {"force.kind": 1, "force.magnitude": 0.0, "force.time": 0.0},
+    "step": {"force.kind": 2, "force.magnitude": 5.0, "force.time": 20.0},
+    "random": {"force.kind": 3, "force.magnitude": 5.0, "force.time": 0.0},
+}
+DIVERGENCE_LIMIT = 1000.0
+COLUMNS = ["time", "x", "v", "x_d", "v_d", "e", "F_tau", "F_ext", "T", "x_t", "sigma", "valve"]
+
+
+def dist_dir() -> str:
+    return os.environ.get("FMU_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "dist"))
+
+
+def step_count(t_end: float, dt: float) -> int:
+    return math.ceil((t_end / dt) * (1.0 - 1e-12))
+
+
+def step_length(k: int, steps: int, t_end: float, dt: float) -> float:
+    if k + 1 < steps:
+        return dt
+    last = t_end - (steps - 1) * dt
+    return dt if abs(last - dt) <= 1e-9 * dt else last
+
+
+class Fmu:
+    """One instance of an FMU, with variables by name."""
+
+    def __init__(self, model: str, instance: str, n: int = 1, logger=None):
+        self.n = n
+        ident = model if n == 1 else f"{model}{n}"
+        path = os.path.join(dist_dir(), f"{ident}.fmu")
+        self.md = read_model_description(path)
+        self.unzipped = extract(path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
+        self.slave = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.unzipped,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance,
+        )
+        self.slave.instantiate(loggingOn=False, callbacks=logger)
+
+    def names(self, base: str) -> list[str]:
+        if self.n == 1 or base in self.vr:
+            return [base]
+        if f"{base}[1]" in self.vr:
+            return [f"{base}[{i + 1}]" for i in range(self.n)]
+        return [f"{base}[{i + 1},{j + 1}]" for i in range(self.n) for j in range(self.n)]
+
+    def vrs(self, *bases: str) -> list[int]:
+        return [self.vr[name] for b in bases for name in self.names(b)]
+
+    def set_start(self, values: dict):
+        for name, value in values.items():
+            if self.types[name] in ("Integer", "Enumeration"):
+                self.slave.setInteger([self.vr[name]], [int(value)])
+            else:
+                self.slave.setReal([self.vr[name]], [float(value)])
+
+    def initialize(self, values: dict | None = None):
+        self.slave.setupExperiment(startTime=0.0)
+        if values:
+            self.set_start(values)
+        self.slave.enterInitializationMode()
+        self.slave.exitInitializationMode()
+
+    def free(self):
+        self.slave.terminate()
+        self.slave.freeInstance()
+
+
+@dataclass
+class Loop:
+    """The three FMUs wired as in the paper's experiments."""
+
+    controller: str = "exponential"
+    preset: str = "step"
+    n: int = 1
+    dt: float = 1e-3
+    controller_params: dict = field(default_factory=dict)
+    scenario_params: dict = field(default_factory=dict)
+    name: str = ""
+
+    def __post_init__(self):
+        tag = self.name or f"{self.preset}-{self.controller}"
+        self.sc = Fmu("ImpedanceScenario", f"scenario-{tag}", self.n)
+        self.ctrl = Fmu("TankImpedanceController", f"controller-{tag}", self.n)
+        self.plant = Fmu("ImpedancePlant", f"plant-{tag}", self.n)
+        self.sc.initialize({**PRESETS[self.preset], **self.scenario_params})
+        self.ctrl.initialize(
+            {"controller": CONTROLLERS[self.controller], "step_size_hint": self.dt, **self.controller_params}
+        )
+        self.plant.initialize()
+        sc, c, p = self.sc, self.ctrl, self.plant
+        self.sc_out = sc.vrs("x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext")
+        self.c_in = c.vrs("x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext")
+        self.p_out = p.vrs("x", "v")
+        self.c_state_in = c.vrs("x", "v")
+        self.c_out = c.vrs("F_tau", "e", "T", "x_t", "sigma", "valve", "passivity_margin")
+        self.p_in = p.vrs("F_tau", "F_ext")
+        self.time = 0.0
+
+    def sample(self):
+        """Exchange values at the current communication point; returns one row."""
+        n = self.n
+        s = self.sc.slave.getReal(self.sc_out)
+        xv = self.plant.slave.getReal(self.p_out)
+        self.ctrl.slave.setReal(self.c_in + self.c_state_in, s + xv)
+        out = self.ctrl.slave.getReal(self.c_out)
+        f_tau, f_ext = out[:n], s[-n:]
+        self.plant.slave.setReal(self.p_in, f_tau + f_ext)
+        x, v = xv[:n], xv[n:]
+        x_d, v_d = s[:n], s[n : 2 * n]
+        e = out[n : 2 * n]
+        tank, x_t, sigma, valve, margin = out[2 * n :]
+        return [self.time, *x, *v, *x_d, *v_d, *e, *f_tau, *f_ext, tank, x_t, sigma, valve, margin]
+
+    def step(self, h: float):
+        for f in (self.sc, self.ctrl, self.plant):
+            f.slave.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        self.time += h
+
+    def run(self, t_end: float) -> np.ndarray:
+        """Rows as the native CSV has them (plus passivity_margin), stopping on divergence."""
+        steps = step_count(t_end, self.dt)
+        rows = []
+        n = self.n
+        for k in range(steps + 1):
+            row = self.sample()
+            rows.append(row)
+            e = row[1 + 4 * n : 1 + 5 * n]
+            if not all(math.isfinite(v) for v in row) or max(abs(v) for v in e) > DIVERGENCE_LIMIT:
+                break
+            if k == steps:
+                break
+            self.step(step_length(k, steps, t_end, self.dt))
+        return np.array(rows)
+
+    def free(self):
+        for f in (self.sc, self.ctrl, self.plant):
+            f.free()
