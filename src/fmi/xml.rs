@@ -51,8 +51,8 @@ struct ModelDescription {
     event_indicators: u32,
     #[serde(rename = "CoSimulation")]
     co_simulation: CoSimulation,
-    #[serde(rename = "UnitDefinitions")]
-    units: UnitDefinitions,
+    #[serde(rename = "UnitDefinitions", skip_serializing_if = "Option::is_none")]
+    units: Option<UnitDefinitions>,
     #[serde(rename = "TypeDefinitions", skip_serializing_if = "Option::is_none")]
     types: Option<TypeDefinitions>,
     #[serde(rename = "LogCategories")]
@@ -271,11 +271,13 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
             _ => None,
         })
         .collect();
-    let units = UNITS
+    let units: Vec<Unit> = UNITS
         .iter()
         .filter(|(n, ..)| used.contains(n))
         .map(|&(name, kg, m, s)| Unit { name, base: BaseUnit { kg, m, s } })
         .collect();
+    // an empty UnitDefinitions element is not valid FMI 2.0
+    let units = (!units.is_empty()).then_some(UnitDefinitions { units });
     let variables = t
         .variables
         .iter()
@@ -376,7 +378,7 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
             serialize_state: true,
             directional_derivative: false,
         },
-        units: UnitDefinitions { units },
+        units,
         types,
         log_categories: LogCategories {
             categories: LOG_CATEGORIES.iter().map(|&(name, description)| Category { name, description }).collect(),

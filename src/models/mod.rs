@@ -3,12 +3,14 @@
 //! [`Model`](crate::fmi::Model) trait.
 
 mod controller;
+mod null;
 mod plant;
 mod scenario;
 
 use crate::fmi::{Causality, ModelFactory, VarSpec};
 
 pub use controller::ControllerFmu;
+pub use null::NullFmu;
 pub use plant::PlantFmu;
 pub use scenario::ScenarioFmu;
 
@@ -20,6 +22,7 @@ pub const FACTORIES: &[ModelFactory] = &[
     ControllerFmu::<3>::FACTORY,
     PlantFmu::<3>::FACTORY,
     ScenarioFmu::<3>::FACTORY,
+    NullFmu::FACTORY,
 ];
 
 /// `TankImpedanceController` for N = 1, `TankImpedanceController3` for N = 3.
