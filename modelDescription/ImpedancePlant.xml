@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedancePlant" guid="{9b6c4087-3a82-5be6-94d0-1e582e6c8484}" description="Robot of eq. (11), 1 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedancePlant" guid="{6349af7d-c899-5c2c-9c1d-c4061475988e}" description="Robot of eq. (11), 1 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedancePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -29,25 +29,25 @@
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="Lambda" valueReference="0" description="Inertia, SPD" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu" valueReference="1" description="Damping / Coriolis matrix" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="2" description="Initial position" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v0" valueReference="3" description="Initial velocity" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_tau" valueReference="4" description="Actuator force" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext" valueReference="5" description="External force" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g" valueReference="6" description="Gravity force" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="7" description="Position" causality="output" variability="continuous">
       <Real unit="m"/>

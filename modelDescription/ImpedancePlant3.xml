@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedancePlant3" guid="{67d11269-dec1-5834-875f-fded9206d795}" description="Robot of eq. (11), 3 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedancePlant3" guid="{985496fe-1ae5-5a47-aaaf-1b1e95b80023}" description="Robot of eq. (11), 3 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedancePlant3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -29,103 +29,103 @@
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="Lambda[1,1]" valueReference="0" description="Inertia, SPD (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[1,2]" valueReference="1" description="Inertia, SPD (row 1, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[1,3]" valueReference="2" description="Inertia, SPD (row 1, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[2,1]" valueReference="3" description="Inertia, SPD (row 2, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[2,2]" valueReference="4" description="Inertia, SPD (row 2, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[2,3]" valueReference="5" description="Inertia, SPD (row 2, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[3,1]" valueReference="6" description="Inertia, SPD (row 3, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[3,2]" valueReference="7" description="Inertia, SPD (row 3, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[3,3]" valueReference="8" description="Inertia, SPD (row 3, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[1,1]" valueReference="9" description="Damping / Coriolis matrix (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="mu[1,2]" valueReference="10" description="Damping / Coriolis matrix (row 1, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[1,3]" valueReference="11" description="Damping / Coriolis matrix (row 1, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[2,1]" valueReference="12" description="Damping / Coriolis matrix (row 2, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[2,2]" valueReference="13" description="Damping / Coriolis matrix (row 2, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="mu[2,3]" valueReference="14" description="Damping / Coriolis matrix (row 2, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[3,1]" valueReference="15" description="Damping / Coriolis matrix (row 3, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[3,2]" valueReference="16" description="Damping / Coriolis matrix (row 3, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[3,3]" valueReference="17" description="Damping / Coriolis matrix (row 3, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="x0[1]" valueReference="18" description="Initial position (axis 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x0[2]" valueReference="19" description="Initial position (axis 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x0[3]" valueReference="20" description="Initial position (axis 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v0[1]" valueReference="21" description="Initial velocity (axis 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v0[2]" valueReference="22" description="Initial velocity (axis 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v0[3]" valueReference="23" description="Initial velocity (axis 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_tau[1]" valueReference="24" description="Actuator force (axis 1)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_tau[2]" valueReference="25" description="Actuator force (axis 2)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_tau[3]" valueReference="26" description="Actuator force (axis 3)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[1]" valueReference="27" description="External force (axis 1)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[2]" valueReference="28" description="External force (axis 2)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[3]" valueReference="29" description="External force (axis 3)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g[1]" valueReference="30" description="Gravity force (axis 1)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g[2]" valueReference="31" description="Gravity force (axis 2)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g[3]" valueReference="32" description="Gravity force (axis 3)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x[1]" valueReference="33" description="Position (axis 1)" causality="output" variability="continuous">
       <Real unit="m"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario" guid="{a2719535-5616-5777-93aa-9ceefb596d0b}" description="The paper's section 5 as a source (1 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario" guid="{d660eef0-6347-5fa2-b916-cc7646beed90}" description="The paper's section 5 as a source (1 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -50,49 +50,49 @@
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="trajectory.amplitude" valueReference="0" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="10.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.omega" valueReference="1" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.1"/>
+      <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.Lambda.constant" valueReference="2" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.Lambda.amplitude" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.Lambda.omega" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.1"/>
+      <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.constant" valueReference="5" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.amplitude" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.6"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.omega" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1.0"/>
+      <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.constant" valueReference="8" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.amplitude" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="10.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.omega" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="1.0"/>
+      <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="force.kind" valueReference="11" description="External force profile: none, step or random" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="ForceKind" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="force.magnitude" valueReference="12" description="Step height, or RMS of the random force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="5.0"/>
+      <Real unit="N" min="0.0" max="1000000000000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="force.time" valueReference="13" description="Step time" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="20.0"/>
+      <Real unit="s" min="0.0" max="1000000000000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="force.bandwidth" valueReference="14" description="Upper band edge of the random force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="1.0"/>
+      <Real unit="Hz" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="force.seed" valueReference="15" description="Seed of the random force (reproducible bit for bit)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" start="0"/>

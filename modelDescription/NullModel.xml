@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="NullModel" guid="{96b09747-8328-5fd9-a500-73e1d261109c}" description="Does nothing: 16 inputs, 16 outputs held at 0 (a baseline for measuring a master's own cost per step)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="NullModel" guid="{08dbd050-e900-5812-b1e2-1b72ddff6472}" description="Does nothing: 16 inputs, 16 outputs held at 0 (a baseline for measuring a master's own cost per step)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="NullModel" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, and why"/>
@@ -9,52 +9,52 @@
   <DefaultExperiment startTime="0.0" stopTime="1.0" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="u[1]" valueReference="0" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[2]" valueReference="1" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[3]" valueReference="2" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[4]" valueReference="3" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[5]" valueReference="4" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[6]" valueReference="5" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[7]" valueReference="6" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[8]" valueReference="7" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[9]" valueReference="8" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[10]" valueReference="9" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[11]" valueReference="10" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[12]" valueReference="11" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[13]" valueReference="12" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[14]" valueReference="13" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[15]" valueReference="14" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="u[16]" valueReference="15" description="Ignored input" causality="input" variability="continuous">
-      <Real start="0.0"/>
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="y[1]" valueReference="16" description="Always 0" causality="output" variability="continuous">
       <Real/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{add72bff-fe88-5658-8daf-461f490c98a9}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{eebc4c51-6e29-5427-99ed-2ef1ba45f961}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -62,28 +62,28 @@
       <Enumeration declaredType="TankUpdate" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c" valueReference="2" description="Constant part of the desired inertia (eq. 22), SPD" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c" valueReference="3" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c" valueReference="4" description="Constant part of the desired stiffness (eq. 22), PSD" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max" valueReference="5" description="Tank capacity: energy beyond it is dissipated (eq. 8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" min="0.0" start="20.0"/>
+      <Real unit="J" min="0.0" max="1000000000000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="T_min" valueReference="6" description="Tank reserve: the valve keeps T &gt;= T_min (eq. 26)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" min="0.0" start="0.1"/>
+      <Real unit="J" min="0.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="T_0" valueReference="7" description="Initial tank energy, in [0, T_max]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" min="0.0" start="1.0"/>
+      <Real unit="J" min="0.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda" valueReference="8" description="Robot inertia used for compensation (eq. 29), SPD" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu" valueReference="9" description="Robot damping/Coriolis matrix used for compensation (eq. 29)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="F_max" valueReference="10" description="Actuator limit per component of F_tau (INF: unlimited)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" start="INF"/>
@@ -92,37 +92,37 @@
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="step_size_hint" valueReference="12" description="Communication step the tank plans its first step for; later steps plan for the previous step's size" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.001"/>
+      <Real unit="s" min="0.0" max="1000000000000000.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="13" description="Measured robot position" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v" valueReference="14" description="Measured robot velocity" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext" valueReference="15" description="Measured external force" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_d" valueReference="16" description="Desired position" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v_d" valueReference="17" description="Desired velocity" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_d" valueReference="18" description="Desired acceleration" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d" valueReference="19" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c)" causality="input" variability="continuous">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d" valueReference="20" description="Desired damping D_d(t) (start: the start of D_c)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d" valueReference="21" description="Desired stiffness K_d(t) (start: the start of K_c)" causality="input" variability="continuous">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g" valueReference="22" description="Gravity compensation force" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_tau" valueReference="23" description="Control force, held over the next step" causality="output" variability="continuous">
       <Real unit="N"/>

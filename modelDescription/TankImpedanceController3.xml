@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{8c424c61-5bae-517e-9906-73c0d6250d38}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{5495d747-3fc4-5727-8e3e-ac7b0bc84a7a}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -62,148 +62,148 @@
       <Enumeration declaredType="TankUpdate" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[1,1]" valueReference="2" description="Constant part of the desired inertia (eq. 22), SPD (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[1,2]" valueReference="3" description="Constant part of the desired inertia (eq. 22), SPD (row 1, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[1,3]" valueReference="4" description="Constant part of the desired inertia (eq. 22), SPD (row 1, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[2,1]" valueReference="5" description="Constant part of the desired inertia (eq. 22), SPD (row 2, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[2,2]" valueReference="6" description="Constant part of the desired inertia (eq. 22), SPD (row 2, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[2,3]" valueReference="7" description="Constant part of the desired inertia (eq. 22), SPD (row 2, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[3,1]" valueReference="8" description="Constant part of the desired inertia (eq. 22), SPD (row 3, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[3,2]" valueReference="9" description="Constant part of the desired inertia (eq. 22), SPD (row 3, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_c[3,3]" valueReference="10" description="Constant part of the desired inertia (eq. 22), SPD (row 3, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[1,1]" valueReference="11" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[1,2]" valueReference="12" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 1, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[1,3]" valueReference="13" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 1, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[2,1]" valueReference="14" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 2, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[2,2]" valueReference="15" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 2, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[2,3]" valueReference="16" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 2, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[3,1]" valueReference="17" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 3, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[3,2]" valueReference="18" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 3, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_c[3,3]" valueReference="19" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank (row 3, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[1,1]" valueReference="20" description="Constant part of the desired stiffness (eq. 22), PSD (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[1,2]" valueReference="21" description="Constant part of the desired stiffness (eq. 22), PSD (row 1, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[1,3]" valueReference="22" description="Constant part of the desired stiffness (eq. 22), PSD (row 1, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[2,1]" valueReference="23" description="Constant part of the desired stiffness (eq. 22), PSD (row 2, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[2,2]" valueReference="24" description="Constant part of the desired stiffness (eq. 22), PSD (row 2, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[2,3]" valueReference="25" description="Constant part of the desired stiffness (eq. 22), PSD (row 2, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[3,1]" valueReference="26" description="Constant part of the desired stiffness (eq. 22), PSD (row 3, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[3,2]" valueReference="27" description="Constant part of the desired stiffness (eq. 22), PSD (row 3, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_c[3,3]" valueReference="28" description="Constant part of the desired stiffness (eq. 22), PSD (row 3, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="T_max" valueReference="29" description="Tank capacity: energy beyond it is dissipated (eq. 8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" min="0.0" start="20.0"/>
+      <Real unit="J" min="0.0" max="1000000000000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="T_min" valueReference="30" description="Tank reserve: the valve keeps T &gt;= T_min (eq. 26)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" min="0.0" start="0.1"/>
+      <Real unit="J" min="0.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="T_0" valueReference="31" description="Initial tank energy, in [0, T_max]" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" min="0.0" start="1.0"/>
+      <Real unit="J" min="0.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[1,1]" valueReference="32" description="Robot inertia used for compensation (eq. 29), SPD (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[1,2]" valueReference="33" description="Robot inertia used for compensation (eq. 29), SPD (row 1, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[1,3]" valueReference="34" description="Robot inertia used for compensation (eq. 29), SPD (row 1, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[2,1]" valueReference="35" description="Robot inertia used for compensation (eq. 29), SPD (row 2, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[2,2]" valueReference="36" description="Robot inertia used for compensation (eq. 29), SPD (row 2, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[2,3]" valueReference="37" description="Robot inertia used for compensation (eq. 29), SPD (row 2, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[3,1]" valueReference="38" description="Robot inertia used for compensation (eq. 29), SPD (row 3, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[3,2]" valueReference="39" description="Robot inertia used for compensation (eq. 29), SPD (row 3, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[3,3]" valueReference="40" description="Robot inertia used for compensation (eq. 29), SPD (row 3, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[1,1]" valueReference="41" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="mu[1,2]" valueReference="42" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 1, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[1,3]" valueReference="43" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 1, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[2,1]" valueReference="44" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 2, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[2,2]" valueReference="45" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 2, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="mu[2,3]" valueReference="46" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 2, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[3,1]" valueReference="47" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 3, column 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[3,2]" valueReference="48" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 3, column 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="mu[3,3]" valueReference="49" description="Robot damping/Coriolis matrix used for compensation (eq. 29) (row 3, column 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" start="0.05"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="F_max" valueReference="50" description="Actuator limit per component of F_tau (INF: unlimited)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="0.0" start="INF"/>
@@ -212,151 +212,151 @@
       <Real min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="step_size_hint" valueReference="52" description="Communication step the tank plans its first step for; later steps plan for the previous step's size" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.001"/>
+      <Real unit="s" min="0.0" max="1000000000000000.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="x[1]" valueReference="53" description="Measured robot position (axis 1)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x[2]" valueReference="54" description="Measured robot position (axis 2)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x[3]" valueReference="55" description="Measured robot position (axis 3)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v[1]" valueReference="56" description="Measured robot velocity (axis 1)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v[2]" valueReference="57" description="Measured robot velocity (axis 2)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v[3]" valueReference="58" description="Measured robot velocity (axis 3)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[1]" valueReference="59" description="Measured external force (axis 1)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[2]" valueReference="60" description="Measured external force (axis 2)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[3]" valueReference="61" description="Measured external force (axis 3)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[1]" valueReference="62" description="Desired position (axis 1)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[2]" valueReference="63" description="Desired position (axis 2)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[3]" valueReference="64" description="Desired position (axis 3)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[1]" valueReference="65" description="Desired velocity (axis 1)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[2]" valueReference="66" description="Desired velocity (axis 2)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[3]" valueReference="67" description="Desired velocity (axis 3)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[1]" valueReference="68" description="Desired acceleration (axis 1)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[2]" valueReference="69" description="Desired acceleration (axis 2)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[3]" valueReference="70" description="Desired acceleration (axis 3)" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,1]" valueReference="71" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 1, column 1)" causality="input" variability="continuous">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,2]" valueReference="72" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 1, column 2)" causality="input" variability="continuous">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,3]" valueReference="73" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 1, column 3)" causality="input" variability="continuous">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,1]" valueReference="74" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 2, column 1)" causality="input" variability="continuous">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,2]" valueReference="75" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 2, column 2)" causality="input" variability="continuous">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,3]" valueReference="76" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 2, column 3)" causality="input" variability="continuous">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,1]" valueReference="77" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 3, column 1)" causality="input" variability="continuous">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,2]" valueReference="78" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 3, column 2)" causality="input" variability="continuous">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,3]" valueReference="79" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 3, column 3)" causality="input" variability="continuous">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,1]" valueReference="80" description="Desired damping D_d(t) (start: the start of D_c) (row 1, column 1)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,2]" valueReference="81" description="Desired damping D_d(t) (start: the start of D_c) (row 1, column 2)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,3]" valueReference="82" description="Desired damping D_d(t) (start: the start of D_c) (row 1, column 3)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,1]" valueReference="83" description="Desired damping D_d(t) (start: the start of D_c) (row 2, column 1)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,2]" valueReference="84" description="Desired damping D_d(t) (start: the start of D_c) (row 2, column 2)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,3]" valueReference="85" description="Desired damping D_d(t) (start: the start of D_c) (row 2, column 3)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,1]" valueReference="86" description="Desired damping D_d(t) (start: the start of D_c) (row 3, column 1)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,2]" valueReference="87" description="Desired damping D_d(t) (start: the start of D_c) (row 3, column 2)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,3]" valueReference="88" description="Desired damping D_d(t) (start: the start of D_c) (row 3, column 3)" causality="input" variability="continuous">
-      <Real unit="N.s/m" start="1.0"/>
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,1]" valueReference="89" description="Desired stiffness K_d(t) (start: the start of K_c) (row 1, column 1)" causality="input" variability="continuous">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,2]" valueReference="90" description="Desired stiffness K_d(t) (start: the start of K_c) (row 1, column 2)" causality="input" variability="continuous">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,3]" valueReference="91" description="Desired stiffness K_d(t) (start: the start of K_c) (row 1, column 3)" causality="input" variability="continuous">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,1]" valueReference="92" description="Desired stiffness K_d(t) (start: the start of K_c) (row 2, column 1)" causality="input" variability="continuous">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,2]" valueReference="93" description="Desired stiffness K_d(t) (start: the start of K_c) (row 2, column 2)" causality="input" variability="continuous">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,3]" valueReference="94" description="Desired stiffness K_d(t) (start: the start of K_c) (row 2, column 3)" causality="input" variability="continuous">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,1]" valueReference="95" description="Desired stiffness K_d(t) (start: the start of K_c) (row 3, column 1)" causality="input" variability="continuous">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,2]" valueReference="96" description="Desired stiffness K_d(t) (start: the start of K_c) (row 3, column 2)" causality="input" variability="continuous">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,3]" valueReference="97" description="Desired stiffness K_d(t) (start: the start of K_c) (row 3, column 3)" causality="input" variability="continuous">
-      <Real unit="N/m" start="12.0"/>
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g[1]" valueReference="98" description="Gravity compensation force (axis 1)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g[2]" valueReference="99" description="Gravity compensation force (axis 2)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g[3]" valueReference="100" description="Gravity compensation force (axis 3)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_tau[1]" valueReference="101" description="Control force, held over the next step (axis 1)" causality="output" variability="continuous">
       <Real unit="N"/>

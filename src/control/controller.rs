@@ -231,11 +231,11 @@ fn robot_force<const N: usize>(
 }
 
 /// The reference's jerk, extrapolated from the previous sample (zero at the
-/// first one).
-fn reference_jerk<const N: usize>(prev: Option<&Memory<N>>, s: &Sample<N>) -> Vector<N> {
+/// first one), and the interval it was measured over.
+fn reference_jerk<const N: usize>(prev: Option<&Memory<N>>, s: &Sample<N>) -> (Vector<N>, f64) {
     match prev {
-        Some(m) if s.t > m.t => (s.a_d - m.a_d) / (s.t - m.t),
-        _ => Vector::<N>::zeros(),
+        Some(m) if s.t > m.t => ((s.a_d - m.a_d) / (s.t - m.t), s.t - m.t),
+        _ => (Vector::<N>::zeros(), 0.0),
     }
 }
 
@@ -243,9 +243,10 @@ fn reference_jerk<const N: usize>(prev: Option<&Memory<N>>, s: &Sample<N>) -> Ve
 /// reference's mean acceleration over the step, `a_d + jerk h / 2`, not its
 /// value at the step's start. Holding `a_d(t_k)` lets the sampled reference
 /// pump `Lambda_c e' jerk h^2 / 2` per step into the error (docs/controller.md,
-/// "Sampled reference"); the mean leaves O(h^3).
-fn feedforward<const N: usize>(s: &Sample<N>, jerk: &Vector<N>, h: f64) -> Vector<N> {
-    s.a_d + jerk * (0.5 * h)
+/// "Sampled reference"); the mean leaves O(h^3). The jerk is extrapolated no
+/// further than the interval it was measured over.
+fn feedforward<const N: usize>(s: &Sample<N>, jerk: &(Vector<N>, f64), h: f64) -> Vector<N> {
+    s.a_d + jerk.0 * (0.5 * h.min(jerk.1))
 }
 
 fn horizon_or_zero(h: f64) -> f64 {
@@ -370,8 +371,9 @@ struct Plan<'a, const N: usize> {
     v_c: f64,
     tank: f64,
     h: f64,
-    /// Jerk of the reference, extrapolated from the previous sample.
-    jerk: Vector<N>,
+    /// Jerk of the reference, extrapolated from the previous sample, and the
+    /// interval it was measured over.
+    jerk: (Vector<N>, f64),
     /// Feedforward acceleration held over the step.
     a_ff: Vector<N>,
     e_dd_closed: Vector<N>,
@@ -426,7 +428,7 @@ impl<const N: usize> TankController<N> {
         let m = self.robot_lambda_inv * (self.robot.mu * (p.a_ff + e_dd));
         let h = p.h;
         let (h2, h3) = (h * h, h * h * h);
-        let de = p.e_dot * h + e_dd * (0.5 * h2) + p.jerk * (h3 / 12.0) - m * (h3 / 6.0);
+        let de = p.e_dot * h + e_dd * (0.5 * h2) + p.jerk.0 * (h3 / 12.0) - m * (h3 / 6.0);
         let e_dot_next = p.e_dot + e_dd * h - m * (0.5 * h2);
         let dv = self.imp.storage(&(p.e + de), &e_dot_next) - p.v_c;
         p.tank + p.s.f_ext.dot(&de) - dv
@@ -439,7 +441,8 @@ impl<const N: usize> TankController<N> {
         if self.predict_tank(p, 1.0) >= need {
             return 1.0;
         }
-        if self.predict_tank(p, 0.0) < need {
+        // (a prediction that is not a number, e.g. for an absurd horizon, closes it)
+        if !(self.predict_tank(p, 0.0) >= need) {
             return 0.0;
         }
         let (mut lo, mut hi) = (0.0, 1.0);

@@ -45,10 +45,11 @@ impl<const N: usize> ConstantImpedance<N> {
             return self.lambda_chol.solve(&rhs);
         }
         let m = self.lambda + self.damping * (0.5 * h) + self.stiffness * (0.25 * h * h);
-        match Cholesky::new(m) {
-            Some(chol) => chol.solve(&rhs),
-            // D_c, K_c are validated PSD, so m is SPD; kept total for safety
-            None => self.lambda_chol.solve(&rhs),
+        // D_c, K_c are validated PSD, so m is SPD; an absurd h (overflow) falls
+        // back to the continuous-time law rather than to a non-finite force
+        match Cholesky::new(m).map(|chol| chol.solve(&rhs)) {
+            Some(a) if a.iter().all(|v| v.is_finite()) => a,
+            _ => self.acceleration(e, e_dot, f_ext, 0.0),
         }
     }
 

@@ -111,8 +111,9 @@ pub unsafe fn instantiate(
         };
         for f in factories {
             let table = (f.table)();
-            if super::xml::guid(&table) == guid {
-                let inst = Box::new(Instance::new(cname.clone(), callbacks, logging_on != 0, table, f.create));
+            let model_guid = super::xml::guid(&table);
+            if model_guid == guid {
+                let inst = Box::new(Instance::new(cname.clone(), callbacks, logging_on != 0, table, model_guid, f.create));
                 inst.log(OK, "logEvents", &format!("instantiated {} as '{name}'", inst.table.model_identifier));
                 return Box::into_raw(inst) as fmi2Component;
             }

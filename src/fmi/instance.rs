@@ -4,7 +4,7 @@
 use super::model::{Model, ModelError, Values};
 use super::table::{Causality, Kind, Table, VarSpec, Variability};
 use super::abi::send_log;
-use super::xml::{guid, LOG_CATEGORIES};
+use super::xml::LOG_CATEGORIES;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
 
@@ -83,6 +83,7 @@ impl Instance {
         callbacks: fmi2CallbackFunctions,
         logging_on: bool,
         table: Table,
+        guid: String,
         create: fn() -> Box<dyn Model>,
     ) -> Self {
         let values = Values::start(&table);
@@ -92,7 +93,7 @@ impl Instance {
             callbacks,
             logging_on,
             enabled: vec![true; LOG_CATEGORIES.len()],
-            guid: guid(&table),
+            guid,
             table,
             create,
             model: create(),
@@ -257,21 +258,19 @@ impl Instance {
                 Ok(s) => s,
                 Err(st) => return st,
             };
-            let Kind::Real { min, max, allow_infinite, .. } = spec.kind else {
+            let Kind::Real { allow_infinite, .. } = spec.kind else {
                 return self.error(F, format!("{} (value reference {vr}) is not a Real", spec.name));
             };
             if let Err(st) = self.settable(F, spec) {
                 return st;
             }
-            let finite_ok = x.is_finite() || (allow_infinite && !x.is_nan());
-            if !finite_ok {
+            if !(x.is_finite() || (allow_infinite && !x.is_nan())) {
                 return self.error(F, format!("{} = {x} rejected: the value must be finite", spec.name));
             }
-            if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
-                return self.error(
-                    F,
-                    format!("{} = {x} rejected: outside [{}, {}]", spec.name, min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY)),
-                );
+            if let Some((lo, hi)) = spec.bounds() {
+                if !(lo..=hi).contains(&x) {
+                    return self.error(F, format!("{} = {x:e} rejected: outside [{lo:e}, {hi:e}]", spec.name));
+                }
             }
         }
         for (&vr, &x) in vrs.iter().zip(vals) {

@@ -78,16 +78,40 @@ impl Snapshot {
         Ok(())
     }
 
+    /// `MAGIC_BYTES`, the format version (u32 LE), the CRC-32 of the payload
+    /// (u32 LE), then the postcard payload. The checksum makes any corruption
+    /// of a stored blob an error instead of a silently different state.
     pub fn to_bytes(&self) -> Vec<u8> {
-        postcard::to_stdvec(self).expect("a snapshot always serializes")
+        let payload = postcard::to_stdvec(self).expect("a snapshot always serializes");
+        let mut out = Vec::with_capacity(HEADER + payload.len());
+        out.extend_from_slice(MAGIC_BYTES);
+        out.extend_from_slice(&VERSION.to_le_bytes());
+        out.extend_from_slice(&crc32fast::hash(&payload).to_le_bytes());
+        out.extend_from_slice(&payload);
+        out
     }
 
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
+        if bytes.len() < HEADER || &bytes[..4] != MAGIC_BYTES {
+            return Err(format!("not a serialized FMU state of this library ({} bytes, no header)", bytes.len()));
+        }
+        let word = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().expect("4 bytes"));
+        let (version, crc, payload) = (word(4), word(8), &bytes[HEADER..]);
+        if version != VERSION {
+            return Err(format!("serialized FMU state version {version} is not supported (this build reads {VERSION})"));
+        }
+        if crc32fast::hash(payload) != crc {
+            return Err("the serialized FMU state is corrupt or truncated (checksum mismatch)".into());
+        }
         let (snap, rest): (Snapshot, &[u8]) =
-            postcard::take_from_bytes(bytes).map_err(|e| format!("the serialized FMU state is corrupt ({e})"))?;
+            postcard::take_from_bytes(payload).map_err(|e| format!("the serialized FMU state is corrupt ({e})"))?;
         if !rest.is_empty() {
             return Err(format!("the serialized FMU state has {} trailing bytes", rest.len()));
         }
         Ok(snap)
     }
 }
+
+/// The first bytes of every serialized FMU state.
+pub const MAGIC_BYTES: &[u8; 4] = b"TIFS";
+const HEADER: usize = 12;

@@ -2,6 +2,11 @@
 //! causality, variability, unit, start and description are written. The
 //! value-reference dispatch and the modelDescription.xml both come from it.
 
+/// Largest magnitude an importer may set on a real input or parameter that
+/// declares no tighter bounds. Every energy computation squares its inputs;
+/// beyond this they would overflow. Declared as min/max in the XML.
+pub const MAGNITUDE_LIMIT: f64 = 1e15;
+
 /// FMI 2.0 causality (the subset these models use).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -214,6 +219,20 @@ impl VarSpec {
     pub fn depends_on(mut self, vrs: impl IntoIterator<Item = u32>) -> Self {
         self.depends_on = vrs.into_iter().collect();
         self
+    }
+
+    /// The bounds enforced on values set by an importer (declared in the XML):
+    /// the variable's own, else +-[`MAGNITUDE_LIMIT`] (+-inf where allowed).
+    /// Outputs have none.
+    pub fn bounds(&self) -> Option<(f64, f64)> {
+        match (&self.kind, self.causality) {
+            (_, Causality::Output) => None,
+            (Kind::Real { min, max, allow_infinite, .. }, _) => {
+                let limit = if *allow_infinite { f64::INFINITY } else { MAGNITUDE_LIMIT };
+                Some((min.unwrap_or(-limit), max.unwrap_or(limit)))
+            }
+            _ => None,
+        }
     }
 
     pub fn is_real(&self) -> bool {

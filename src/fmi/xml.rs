@@ -297,11 +297,12 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
             let (mut real, mut integer, mut enumeration) = (None, None, None);
             let has_start = v.causality != Causality::Output;
             match &v.kind {
-                Kind::Real { unit, start, min, max, .. } => {
+                Kind::Real { unit, start, .. } => {
+                    let bounds = v.bounds();
                     real = Some(RealElement {
                         unit: *unit,
-                        min: min.map(num),
-                        max: max.map(num),
+                        min: bounds.map(|b| num(b.0)),
+                        max: bounds.map(|b| b.1).filter(|m| m.is_finite()).map(num),
                         start: has_start.then(|| num(*start)),
                     })
                 }

@@ -210,6 +210,12 @@ impl<const N: usize> Default for ControllerFmu<N> {
 impl<const N: usize> Model for ControllerFmu<N> {
     fn initialize(&mut self, values: &Values, _start_time: f64) -> Result<(), ModelError> {
         let (kind, cfg) = self.config(values)?;
+        let TankParams { t_min, t_max, t_0 } = cfg.tank;
+        // The exact tank must start inside its bounds; only the paper update
+        // (an experiment on the paper's claims) may start below T_min.
+        if kind != ControllerKind::Conventional && cfg.update == TankUpdate::Exact && !(t_min..=t_max).contains(&t_0) {
+            return Err(ModelError(format!("T_0 = {t_0} J rejected: must be in [T_min, T_max] = [{t_min}, {t_max}] J (tank_update = paper allows [0, T_max])")));
+        }
         self.controller = Some(build_controller(kind, &cfg)?);
         self.hint = values.real(self.vars.step_size_hint);
         self.last_step = None;
