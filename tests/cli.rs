@@ -13,6 +13,15 @@ fn tmp(name: &str) -> PathBuf {
     dir.join(name)
 }
 
+/// Runs `simulate` with `args` and `--json`; returns the run and its summary.
+fn simulate_json(name: &str, args: &[&str]) -> (std::process::Output, serde_json::Value) {
+    let json = tmp(name);
+    let out = bin().arg("simulate").args(args).arg("--json").arg(&json).output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let summary = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    (out, summary)
+}
+
 #[test]
 fn simulate_writes_csv_and_json_with_the_documented_schema() {
     let (csv, json) = (tmp("run.csv"), tmp("run.json"));
@@ -53,14 +62,7 @@ fn simulate_writes_csv_and_json_with_the_documented_schema() {
 
 #[test]
 fn conventional_divergence_is_reported() {
-    let json = tmp("conv.json");
-    let out = bin()
-        .args(["simulate", "--controller", "conventional", "--scenario", "free", "--json"])
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let (out, s) = simulate_json("conv.json", &["--controller", "conventional", "--scenario", "free"]);
     assert_eq!(s["diverged"], true);
     let t = s["t_diverged"].as_f64().unwrap();
     assert!((46.0..48.5).contains(&t), "{t}");
@@ -106,14 +108,8 @@ fn bad_scenario_files_are_rejected_naming_the_key() {
 
 #[test]
 fn paper_mode_singularity_is_a_clean_divergence() {
-    let json = tmp("paper0.json");
-    let out = bin()
-        .args(["simulate", "--controller", "quadratic", "--scenario", "step", "--tank-update", "paper", "--t0", "0", "--json"])
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert!(out.status.success());
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let args = ["--controller", "quadratic", "--scenario", "step", "--tank-update", "paper", "--t0", "0"];
+    let (out, s) = simulate_json("paper0.json", &args);
     assert_eq!(s["diverged"], true);
     assert!(String::from_utf8_lossy(&out.stderr).contains("singular"));
 }

@@ -162,3 +162,33 @@ fn a_diverging_loop_ends_in_a_clean_error_never_nan() {
         }
     }
 }
+
+#[test]
+fn absurd_steps_end_cleanly_on_every_model() {
+    let lib = load();
+    for f in tank_impedance::models::FACTORIES {
+        let t = (f.table)();
+        let id = t.model_identifier.clone();
+        for h in [1e300, 0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let name = format!("steps-{id}-{h}");
+            let c = fmu_harness::ready(&id, &name);
+            let outputs: Vec<u32> = (0..t.variables.len() as u32)
+                .filter(|&v| t.variables[v as usize].causality == tank_impedance::fmi::Causality::Output)
+                .collect();
+            let st = unsafe { lib.fmi2DoStep(c.0, 0.0, h, 0) };
+            assert!(st == OK || st == ERROR, "{id} h={h}: {st}");
+            if !(h.is_finite() && h > 0.0) {
+                assert_eq!(st, ERROR, "{id} h={h}");
+            }
+            if st == ERROR {
+                assert!(messages_for(&name).iter().any(|m| m.level == log::Level::Error), "{id} h={h}: not logged");
+            }
+            let mut out = vec![0.0; outputs.len()];
+            let got = unsafe { lib.fmi2GetReal(c.0, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()) };
+            if got == OK {
+                assert!(out.iter().all(|v| !v.is_nan()), "{id} h={h}: NaN output {out:?}");
+            }
+            unsafe { lib.fmi2FreeInstance(c.0) };
+        }
+    }
+}

@@ -209,17 +209,23 @@ impl Instance {
         }
     }
 
+    /// May `vrs` be read now, all being Reals (`real`) or all not?
+    fn check_gettable(&self, function: &str, vrs: &[fmi2ValueReference], real: bool) -> Result<(), fmi2Status> {
+        self.check_phase(function, Call::Get)?;
+        for &vr in vrs {
+            let spec = self.spec(function, vr)?;
+            if spec.is_real() != real {
+                let what = if real { "is not a Real" } else { "is a Real" };
+                return Err(self.error(function, format!("{} (value reference {vr}) {what}", spec.name)));
+            }
+        }
+        Ok(())
+    }
+
     pub fn get_reals(&mut self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> fmi2Status {
         const F: &str = "fmi2GetReal";
-        if let Err(s) = self.check_phase(F, Call::Get) {
+        if let Err(s) = self.check_gettable(F, vrs, true) {
             return s;
-        }
-        for &vr in vrs {
-            match self.spec(F, vr) {
-                Ok(s) if s.is_real() => {}
-                Ok(s) => return self.error(F, format!("{} (value reference {vr}) is not a Real", s.name)),
-                Err(st) => return st,
-            }
         }
         if let Err(s) = self.refresh(F) {
             return s;
@@ -231,15 +237,8 @@ impl Instance {
     }
 
     pub fn get_ints(&mut self, function: &str, vrs: &[fmi2ValueReference], out: &mut [i32]) -> fmi2Status {
-        if let Err(s) = self.check_phase(function, Call::Get) {
+        if let Err(s) = self.check_gettable(function, vrs, false) {
             return s;
-        }
-        for &vr in vrs {
-            match self.spec(function, vr) {
-                Ok(s) if !s.is_real() => {}
-                Ok(s) => return self.error(function, format!("{} (value reference {vr}) is a Real", s.name)),
-                Err(st) => return st,
-            }
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.values.ints[vr as usize];
