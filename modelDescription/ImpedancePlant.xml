@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedancePlant" guid="{6349af7d-c899-5c2c-9c1d-c4061475988e}" description="Robot of eq. (11), 1 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedancePlant" guid="{040a468f-39a1-5959-9a16-e800a3928e47}" description="Robot of eq. (11), 1 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedancePlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -66,9 +66,9 @@
       <Unknown index="10" dependencies="5 6 7"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
+      <Unknown index="8" dependencies="1 2 3 4"/>
+      <Unknown index="9" dependencies="1 2 3 4"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 6 7"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -53,3 +53,26 @@ fn instantiate_refuses_a_wrong_guid_type_or_callbacks() {
         assert!(lib.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, std::ptr::null(), std::ptr::null(), &cb, 0, 0).is_null());
     }
 }
+
+#[test]
+fn foreign_memory_passed_as_an_instance_or_state_is_refused() {
+    // readable memory that is not ours: a zeroed buffer and a real instance of
+    // this library misused as a state
+    let lib = load();
+    let fake = vec![0u64; 512];
+    let p = fake.as_ptr() as fmi2Component;
+    unsafe {
+        assert_eq!(lib.fmi2DoStep(p, 0.0, 1e-3, 0), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2Reset(p), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2SetReal(p, &0, 1, &1.0), fmi2Status_fmi2Error);
+        lib.fmi2FreeInstance(p); // ignored, not freed
+        let c = fmu_harness::ready("TankImpedanceController", "foreign-state");
+        assert_eq!(lib.fmi2SetFMUstate(c.0, p as fmi2FMUstate), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2SetFMUstate(c.0, c.0 as fmi2FMUstate), fmi2Status_fmi2Error);
+        let mut not_a_state = p as fmi2FMUstate;
+        assert_eq!(lib.fmi2FreeFMUstate(c.0, &mut not_a_state), fmi2Status_fmi2Error);
+        assert_eq!(lib.fmi2DoStep(c.0, 0.0, 1e-3, 0), fmi2Status_fmi2OK, "still usable");
+        lib.fmi2FreeInstance(c.0);
+    }
+    assert!(fake.iter().all(|&w| w == 0), "the foreign memory was not written");
+}

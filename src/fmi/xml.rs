@@ -337,8 +337,20 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
             dependencies: Some(v.depends_on.iter().map(|d| index(*d).to_string()).collect::<Vec<_>>().join(" ")),
         })
         .collect();
-    let initial_unknowns =
-        outputs.iter().map(|u| Unknown { index: u.index, dependencies: None }).collect();
+    // in initialization an output depends on its direct inputs and on every parameter
+    let parameters: Vec<u32> = (0..t.variables.len() as u32).filter(|&vr| t.variables[vr as usize].causality == Causality::Parameter).collect();
+    let initial_unknowns = t
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(vr, v)| {
+            let mut deps: Vec<u32> = v.depends_on.iter().chain(&parameters).copied().collect();
+            deps.sort_unstable();
+            deps.dedup();
+            Unknown { index: index(vr as u32), dependencies: Some(deps.iter().map(|d| index(*d).to_string()).collect::<Vec<_>>().join(" ")) }
+        })
+        .collect();
     let types = (!t.enums.is_empty()).then(|| TypeDefinitions {
         types: t
             .enums
