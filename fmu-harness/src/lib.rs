@@ -3,7 +3,7 @@
 //! logger (fmi-sys's `callback_logger_handler`, which formats with vsnprintf),
 //! and keeps a reference model of what the FMI 2.0 standard says each call
 //! must return, so that a random call sequence can be checked call by call.
-#![allow(clippy::missing_safety_doc)]
+#![allow(clippy::missing_safety_doc, clippy::manual_is_multiple_of, clippy::large_enum_variant)]
 
 pub mod oracle;
 

@@ -44,9 +44,9 @@ fn hundred_thousand_random_calls_do_what_the_standard_says() {
     let expected: Vec<f64> = (0..calls).map(|_| reference.step()).collect();
     let mut witness = Witness::new("witness");
     let mut driver = Driver::new(seed, 4);
-    for k in 0..calls {
+    for (k, want) in expected.iter().enumerate() {
         driver.step();
-        assert_eq!(witness.step().to_bits(), expected[k].to_bits(), "the witness was disturbed at call {k}");
+        assert_eq!(witness.step().to_bits(), want.to_bits(), "the witness was disturbed at call {k}");
     }
     let cov = &driver.coverage;
     println!("calls: {} (ok {}, errors {}), call/phase pairs covered: {}", cov.calls, cov.ok, cov.errors, cov.by_call.len());

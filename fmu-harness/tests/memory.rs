@@ -13,7 +13,7 @@ fn ten_thousand_lifecycles_do_not_grow_the_heap() {
         for i in 0..10 {
             assert_eq!(lib.fmi2DoStep(c.0, i as f64 * 1e-3, 1e-3, 0), 0);
         }
-        if k % 2 == 0 {
+        if k.is_multiple_of(2) {
             assert_eq!(lib.fmi2GetFMUstate(c.0, &mut s), 0);
             assert_eq!(lib.fmi2FreeFMUstate(c.0, &mut s), 0);
         }

@@ -441,9 +441,11 @@ impl<const N: usize> TankController<N> {
         if self.predict_tank(p, 1.0) >= need {
             return 1.0;
         }
-        // (a prediction that is not a number, e.g. for an absurd horizon, closes it)
-        if !(self.predict_tank(p, 0.0) >= need) {
-            return 0.0;
+        // closed when even a closed valve cannot keep T_min, and when the
+        // prediction is not a number (an absurd horizon)
+        match self.predict_tank(p, 0.0).partial_cmp(&need) {
+            Some(std::cmp::Ordering::Less) | None => return 0.0,
+            _ => {}
         }
         let (mut lo, mut hi) = (0.0, 1.0);
         for _ in 0..48 {

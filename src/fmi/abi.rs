@@ -20,6 +20,10 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 macro_rules! export_fmi2_models {
     ($factories:expr) => {
         /// FMI 2.0 `fmi2Instantiate`: picks the model whose GUID is `fmuGUID`.
+        ///
+        /// # Safety
+        /// The arguments are what the FMI 2.0 standard says they are: strings
+        /// NUL-terminated or null, `functions` null or valid for the call.
         #[allow(unsafe_code, non_snake_case)]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn fmi2Instantiate(
@@ -31,9 +35,10 @@ macro_rules! export_fmi2_models {
             visible: fmi_sys::fmi2::fmi2Boolean,
             loggingOn: fmi_sys::fmi2::fmi2Boolean,
         ) -> fmi_sys::fmi2::fmi2Component {
+            let factories: &[$crate::fmi::ModelFactory] = $factories;
             unsafe {
                 $crate::fmi::abi::instantiate(
-                    $factories,
+                    factories,
                     instanceName,
                     fmuType,
                     fmuGUID,
