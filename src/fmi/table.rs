@@ -121,6 +121,11 @@ impl Table {
         Var(vr)
     }
 
+    /// A scalar variable called `name`.
+    pub fn scalar(&mut self, name: &str, spec: VarSpec) -> Var {
+        self.add(VarSpec { name: name.into(), ..spec })
+    }
+
     pub fn enum_type(&mut self, t: EnumType) -> usize {
         self.enums.push(t);
         self.enums.len() - 1

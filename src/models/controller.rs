@@ -76,28 +76,25 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     t.default_experiment = (0.0, 100.0, 1e-3);
     let kinds = t.enum_type(KINDS);
     let updates = t.enum_type(UPDATES);
-    let controller = t.add(VarSpec { name: "controller".into(), ..VarSpec::enumeration(kinds, 3, "Controller: conventional, quadratic or exponential tank") });
-    let tank_update = t.add(VarSpec { name: "tank_update".into(), ..VarSpec::enumeration(updates, 1, "Tank update: exact bookkeeping or the paper's ODE") });
+    let controller = t.scalar("controller", VarSpec::enumeration(kinds, 3, "Controller: conventional, quadratic or exponential tank"));
+    let tank_update = t.scalar("tank_update", VarSpec::enumeration(updates, 1, "Tank update: exact bookkeeping or the paper's ODE"));
     let mat = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
         t.matrix::<N>(name, |i, j| param(unit, diagonal(i, j, d), &entry(desc, N, i, j)))
     };
     let lambda_c = mat(&mut t, "Lambda_c", Some("kg"), 10.0, "Constant part of the desired inertia (eq. 22), SPD");
     let d_c = mat(&mut t, "D_c", Some("N.s/m"), 1.0, "Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank");
     let k_c = mat(&mut t, "K_c", Some("N/m"), 12.0, "Constant part of the desired stiffness (eq. 22), PSD");
-    let named = |t: &mut Table, name: &str, spec: VarSpec| t.add(VarSpec { name: name.into(), ..spec });
-    let t_max = named(&mut t, "T_max", param(Some("J"), 20.0, "Tank capacity: energy beyond it is dissipated (eq. 8)").min(0.0));
-    let t_min = named(&mut t, "T_min", param(Some("J"), 0.1, "Tank reserve: the valve keeps T >= T_min (eq. 26)").min(0.0));
-    let t_0 = named(&mut t, "T_0", param(Some("J"), 1.0, "Initial tank energy, in [0, T_max]").min(0.0));
+    let t_max = t.scalar("T_max", param(Some("J"), 20.0, "Tank capacity: energy beyond it is dissipated (eq. 8)").min(0.0));
+    let t_min = t.scalar("T_min", param(Some("J"), 0.1, "Tank reserve: the valve keeps T >= T_min (eq. 26)").min(0.0));
+    let t_0 = t.scalar("T_0", param(Some("J"), 1.0, "Initial tank energy, in [0, T_max]").min(0.0));
     let lambda = mat(&mut t, "Lambda", Some("kg"), 10.0, "Robot inertia used for compensation (eq. 29), SPD");
     let mu = mat(&mut t, "mu", Some("N.s/m"), 0.05, "Robot damping/Coriolis matrix used for compensation (eq. 29)");
-    let f_max = named(&mut t, "F_max", param(Some("N"), f64::INFINITY, "Actuator limit per component of F_tau (INF: unlimited)").min(0.0).allow_infinite());
-    let inertia_floor = named(
-        &mut t,
+    let f_max = t.scalar("F_max", param(Some("N"), f64::INFINITY, "Actuator limit per component of F_tau (INF: unlimited)").min(0.0).allow_infinite());
+    let inertia_floor = t.scalar(
         "inertia_floor",
         param(None, 0.1, "Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)").min(0.0).max(1.0),
     );
-    let step_size_hint = named(
-        &mut t,
+    let step_size_hint = t.scalar(
         "step_size_hint",
         param(Some("s"), 1e-3, "Communication step the tank plans its first step for; later steps plan for the previous step's size").min(0.0),
     );
@@ -124,7 +121,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let f_tau = t.vector::<N>("F_tau", |i| output(Some("N"), &axis("Control force, held over the next step", N, i)).depends_on(inputs.clone()));
     let e = t.vector::<N>("e", |i| output(Some("m"), &axis("Tracking error x - x_d", N, i)).depends_on(x.vrs().chain(x_d.vrs())));
     let out = |t: &mut Table, name: &str, unit, desc: &str, deps: &[u32]| {
-        t.add(VarSpec { name: name.into(), ..output(unit, desc).depends_on(deps.to_vec()) })
+        t.scalar(name, output(unit, desc).depends_on(deps.to_vec()))
     };
     let tank = out(&mut t, "T", Some("J"), "Tank energy at this communication point (0 without a tank)", &kinematic);
     let x_t = out(&mut t, "x_t", None, "Tank state: ln T or sqrt(2 T) (0 without a tank)", &kinematic);

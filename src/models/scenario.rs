@@ -47,27 +47,26 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     );
     t.default_experiment = (0.0, 100.0, 1e-3);
     let preset = Preset::Step.scenario();
-    let named = |t: &mut Table, name: &str, spec: VarSpec| t.add(VarSpec { name: name.into(), ..spec });
-    let amplitude = named(&mut t, "trajectory.amplitude", param(Some("m"), preset.trajectory.amplitude, "x_d = amplitude sin(omega t)"));
-    let omega = named(&mut t, "trajectory.omega", param(Some("rad/s"), preset.trajectory.omega, "x_d = amplitude sin(omega t)"));
+    let amplitude = t.scalar("trajectory.amplitude", param(Some("m"), preset.trajectory.amplitude, "x_d = amplitude sin(omega t)"));
+    let omega = t.scalar("trajectory.omega", param(Some("rad/s"), preset.trajectory.omega, "x_d = amplitude sin(omega t)"));
     let imp = &preset.impedance;
     let mut schedules = [[Var(0); 3]; 3];
     for (k, (key, unit, s)) in [("Lambda", "kg", imp.lambda), ("D", "N.s/m", imp.damping), ("K", "N/m", imp.stiffness)].into_iter().enumerate() {
         let desc = |what: &str| format!("{key}_d(t) = constant + amplitude sin(omega t), every diagonal entry: {what}");
         schedules[k] = [
-            named(&mut t, &format!("impedance.{key}.constant"), param(Some(unit), s.constant, &desc("constant part (eq. 22)"))),
-            named(&mut t, &format!("impedance.{key}.amplitude"), param(Some(unit), s.amplitude, &desc("amplitude"))),
-            named(&mut t, &format!("impedance.{key}.omega"), param(Some("rad/s"), s.omega, &desc("angular frequency"))),
+            t.scalar(&format!("impedance.{key}.constant"), param(Some(unit), s.constant, &desc("constant part (eq. 22)"))),
+            t.scalar(&format!("impedance.{key}.amplitude"), param(Some(unit), s.amplitude, &desc("amplitude"))),
+            t.scalar(&format!("impedance.{key}.omega"), param(Some("rad/s"), s.omega, &desc("angular frequency"))),
         ];
     }
     let kinds = t.enum_type(FORCE_KINDS);
-    let kind = named(&mut t, "force.kind", VarSpec::enumeration(kinds, 2, "External force profile: none, step or random"));
+    let kind = t.scalar("force.kind", VarSpec::enumeration(kinds, 2, "External force profile: none, step or random"));
     let f = &preset.force;
-    let magnitude = named(&mut t, "force.magnitude", param(Some("N"), f.magnitude, "Step height, or RMS of the random force").min(0.0));
-    let time = named(&mut t, "force.time", param(Some("s"), f.time, "Step time").min(0.0));
-    let bandwidth = named(&mut t, "force.bandwidth", param(Some("Hz"), f.bandwidth, "Upper band edge of the random force"));
-    let seed = named(&mut t, "force.seed", VarSpec::integer(Causality::Parameter, 0, Some(0), "Seed of the random force (reproducible bit for bit)"));
-    let components = named(&mut t, "force.components", VarSpec::integer(Causality::Parameter, f.components as i32, Some(1), "Number of sinusoids per axis in the random force"));
+    let magnitude = t.scalar("force.magnitude", param(Some("N"), f.magnitude, "Step height, or RMS of the random force").min(0.0));
+    let time = t.scalar("force.time", param(Some("s"), f.time, "Step time").min(0.0));
+    let bandwidth = t.scalar("force.bandwidth", param(Some("Hz"), f.bandwidth, "Upper band edge of the random force"));
+    let seed = t.scalar("force.seed", VarSpec::integer(Causality::Parameter, 0, Some(0), "Seed of the random force (reproducible bit for bit)"));
+    let components = t.scalar("force.components", VarSpec::integer(Causality::Parameter, f.components as i32, Some(1), "Number of sinusoids per axis in the random force"));
     let x_d = t.vector::<N>("x_d", |i| output(Some("m"), &axis("Desired position", N, i)));
     let v_d = t.vector::<N>("v_d", |i| output(Some("m/s"), &axis("Desired velocity", N, i)));
     let a_d = t.vector::<N>("a_d", |i| output(Some("m/s2"), &axis("Desired acceleration", N, i)));
