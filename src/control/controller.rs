@@ -406,10 +406,6 @@ impl<const N: usize> TankController<N> {
         })
     }
 
-    pub fn storage_function(&self) -> Storage {
-        self.storage
-    }
-
     /// Tank energy predicted at the end of the next step if the valve is `v`:
     /// the same bookkeeping as [`Self::evaluate`] applies afterwards, on the
     /// predicted error. With the robot model exact, the plant follows

@@ -114,7 +114,7 @@ impl<const N: usize> InertiaFloor<N> {
             }
         }
         // lambda_min(sym) >= lower (to rounding), so sym + (floor - lower) I >= floor.
-        let lower = min_eigenvalue_lower_bound(&sym);
+        let lower = min_eigenvalue(&sym);
         let lifted = sym + eye * (self.floor - lower);
         let chol = Cholesky::new(lifted).or_else(|| Cholesky::new(lifted + eye * self.floor));
         match chol {
@@ -128,7 +128,7 @@ impl<const N: usize> InertiaFloor<N> {
 /// The smallest eigenvalue of a symmetric matrix, approached from below (up to
 /// the rounding of the Cholesky test): bisection on "is `m - s I` positive
 /// definite", started from Gershgorin's disc bound. Allocation-free.
-pub(crate) fn min_eigenvalue_lower_bound<const N: usize>(m: &Matrix<N>) -> f64 {
+pub(crate) fn min_eigenvalue<const N: usize>(m: &Matrix<N>) -> f64 {
     let bound = (0..N)
         .map(|i| m.row(i).iter().map(|v| v.abs()).sum::<f64>())
         .fold(0.0, f64::max);
@@ -146,11 +146,6 @@ pub(crate) fn min_eigenvalue_lower_bound<const N: usize>(m: &Matrix<N>) -> f64 {
         }
     }
     lo
-}
-
-/// The smallest eigenvalue of a symmetric matrix (to bisection precision).
-pub(crate) fn min_eigenvalue<const N: usize>(m: &Matrix<N>) -> f64 {
-    min_eigenvalue_lower_bound(m)
 }
 
 /// The conventional controller's solve: `Lambda_d` exactly as given, with only
@@ -211,7 +206,7 @@ mod tests {
     fn min_eigenvalue_by_bisection() {
         let m = Matrix::<3>::new(4.0, 1.0, 0.0, 1.0, 3.0, 0.5, 0.0, 0.5, -2.0);
         let exact = nalgebra::SymmetricEigen::new(nalgebra::Matrix3::from(m)).eigenvalues.min();
-        let lb = min_eigenvalue_lower_bound(&m);
+        let lb = min_eigenvalue(&m);
         assert!((exact - lb).abs() < 1e-12, "{lb} {exact}");
     }
 

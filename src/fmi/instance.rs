@@ -181,10 +181,6 @@ impl Instance {
         }
     }
 
-    fn outputs_changed(&mut self) {
-        self.outputs_stale = true;
-    }
-
     /// Brings the outputs up to date with the current inputs.
     pub fn refresh(&mut self, function: &str) -> Result<(), fmi2Status> {
         if !self.outputs_stale {
@@ -275,7 +271,7 @@ impl Instance {
         for (&vr, &x) in vrs.iter().zip(vals) {
             self.values.reals[vr as usize] = x;
         }
-        self.outputs_changed();
+        self.mark_outputs_stale();
         OK
     }
 
@@ -311,7 +307,7 @@ impl Instance {
         for (&vr, &x) in vrs.iter().zip(vals) {
             self.values.ints[vr as usize] = x;
         }
-        self.outputs_changed();
+        self.mark_outputs_stale();
         OK
     }
 
@@ -339,7 +335,7 @@ impl Instance {
             return s;
         }
         self.phase = Phase::Initialization;
-        self.outputs_changed();
+        self.mark_outputs_stale();
         OK
     }
 
@@ -353,7 +349,7 @@ impl Instance {
         }
         self.phase = Phase::StepComplete;
         self.time = self.start_time;
-        self.outputs_changed();
+        self.mark_outputs_stale();
         if let Err(s) = self.refresh(F) {
             return s;
         }
@@ -387,7 +383,7 @@ impl Instance {
             return self.fail(F, m);
         }
         self.time = t + h;
-        self.outputs_changed();
+        self.mark_outputs_stale();
         OK
     }
 
@@ -412,12 +408,14 @@ impl Instance {
         self.time = 0.0;
         self.start_time = 0.0;
         self.stop_time = None;
-        self.outputs_changed();
+        self.mark_outputs_stale();
         self.log(OK, "logEvents", "reset to the instantiated state");
         OK
     }
 
+    /// Inputs, parameters or the state changed: outputs are recomputed before
+    /// they are next read or committed.
     pub fn mark_outputs_stale(&mut self) {
-        self.outputs_changed();
+        self.outputs_stale = true;
     }
 }
