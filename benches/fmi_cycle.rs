@@ -6,11 +6,17 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
 use std::hint::black_box;
-use tank_impedance::fmi::abi::{fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance, fmi2GetReal, fmi2SetReal, fmi2SetupExperiment};
+use tank_impedance::fmi::abi::{
+    fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
+    fmi2GetReal, fmi2SetReal, fmi2SetupExperiment,
+};
 use tank_impedance::models::FACTORIES;
 
 fn instantiate(id: &str) -> (fmi2Component, Vec<u32>, Vec<f64>, Vec<u32>) {
-    let f = FACTORIES.iter().find(|f| (f.table)().model_identifier == id).unwrap();
+    let f = FACTORIES
+        .iter()
+        .find(|f| (f.table)().model_identifier == id)
+        .unwrap();
     let table = (f.table)();
     let guid = CString::new(tank_impedance::fmi::guid(&table)).unwrap();
     let name = CString::new("bench").unwrap();
@@ -22,7 +28,15 @@ fn instantiate(id: &str) -> (fmi2Component, Vec<u32>, Vec<f64>, Vec<u32>) {
         componentEnvironment: std::ptr::null_mut(),
     };
     let c = unsafe {
-        tank_impedance::fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0)
+        tank_impedance::fmi2Instantiate(
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        )
     };
     assert!(!c.is_null());
     unsafe {
@@ -37,11 +51,20 @@ fn instantiate(id: &str) -> (fmi2Component, Vec<u32>, Vec<f64>, Vec<u32>) {
         .filter(|(_, v)| v.causality == tank_impedance::fmi::Causality::Input)
         .map(|(i, _)| i as u32)
         .collect();
-    let start: Vec<f64> = inputs.iter().map(|&vr| match table.variables[vr as usize].kind {
-        tank_impedance::fmi::Kind::Real { start, .. } => start,
-        _ => 0.0,
-    }).collect();
-    let f_tau: Vec<u32> = table.variables.iter().enumerate().filter(|(_, v)| v.name.starts_with("F_tau")).map(|(i, _)| i as u32).collect();
+    let start: Vec<f64> = inputs
+        .iter()
+        .map(|&vr| match table.variables[vr as usize].kind {
+            tank_impedance::fmi::Kind::Real { start, .. } => start,
+            _ => 0.0,
+        })
+        .collect();
+    let f_tau: Vec<u32> = table
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.name.starts_with("F_tau"))
+        .map(|(i, _)| i as u32)
+        .collect();
     (c, inputs, start, f_tau)
 }
 

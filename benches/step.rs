@@ -12,7 +12,8 @@ fn controller_step<const N: usize>(c: &mut Criterion) {
     let mut group = c.benchmark_group(format!("controller_step/N={N}"));
     for kind in ControllerKind::ALL {
         let mut ctrl = build_controller(kind, &sc.controller_config::<N>()).unwrap();
-        let mut plant = Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::zeros()).unwrap();
+        let mut plant =
+            Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::zeros()).unwrap();
         // a realistic state: 10 s into the step scenario
         let mut samples = Vec::new();
         for k in 0..=10_000 {
@@ -38,7 +39,8 @@ fn controller_step<const N: usize>(c: &mut Criterion) {
 
 fn plant_step<const N: usize>(c: &mut Criterion) {
     let sc = Preset::Step.scenario();
-    let mut plant = Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::repeat(1.0)).unwrap();
+    let mut plant =
+        Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::repeat(1.0)).unwrap();
     let f = Vector::<N>::repeat(0.5);
     plant.step(&f, &f, sc.dt);
     c.bench_function(&format!("plant_step/N={N}"), |b| {

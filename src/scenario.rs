@@ -2,7 +2,9 @@
 //! schedule, plant, external force, tank. For an N-DOF run every scalar means
 //! that value on every axis (or on the diagonal).
 
-use crate::control::{ConfigError, ControllerConfig, Matrix, PlantParams, Sample, TankParams, Vector};
+use crate::control::{
+    ConfigError, ControllerConfig, Matrix, PlantParams, Sample, TankParams, Vector,
+};
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -143,7 +145,11 @@ impl Preset {
     }
 
     pub fn scenario(self) -> Scenario {
-        let sched = |constant, amplitude, omega| Schedule { constant, amplitude, omega };
+        let sched = |constant, amplitude, omega| Schedule {
+            constant,
+            amplitude,
+            omega,
+        };
         let kind = match self {
             Preset::Free => ForceKind::None,
             Preset::Step => ForceKind::Step,
@@ -152,14 +158,23 @@ impl Preset {
         Scenario {
             t_end: 100.0,
             dt: 0.001,
-            trajectory: Trajectory { amplitude: 10.0, omega: 0.1 },
+            trajectory: Trajectory {
+                amplitude: 10.0,
+                omega: 0.1,
+            },
             impedance: Impedance {
                 lambda: sched(10.0, 10.0, 0.1),
                 damping: sched(1.0, 0.6, 1.0),
                 stiffness: sched(12.0, 10.0, 1.0),
                 inertia_floor: default_inertia_floor(),
             },
-            plant: Plant { lambda: 10.0, mu: 0.05, f_g: 0.0, x0: 0.0, v0: 0.0 },
+            plant: Plant {
+                lambda: 10.0,
+                mu: 0.05,
+                f_g: 0.0,
+                x0: 0.0,
+                v0: 0.0,
+            },
             force: Force {
                 kind,
                 magnitude: if kind == ForceKind::None { 0.0 } else { 5.0 },
@@ -168,7 +183,11 @@ impl Preset {
                 seed: 0,
                 components: default_components(),
             },
-            tank: Tank { t_max: 20.0, t_min: 0.1, t_0: 1.0 },
+            tank: Tank {
+                t_max: 20.0,
+                t_min: 0.1,
+                t_0: 1.0,
+            },
         }
     }
 }
@@ -202,8 +221,18 @@ impl Scenario {
         let s: Scenario = toml::from_str(text).map_err(|e| {
             let msg = e.message().to_string();
             // serde names the unknown or missing key; say where it is too
-            let key = e.span().map(|r| text[r].trim().to_string()).unwrap_or_default();
-            ConfigError::new(if key.is_empty() { "scenario".into() } else { key }, msg)
+            let key = e
+                .span()
+                .map(|r| text[r].trim().to_string())
+                .unwrap_or_default();
+            ConfigError::new(
+                if key.is_empty() {
+                    "scenario".into()
+                } else {
+                    key
+                },
+                msg,
+            )
         })?;
         s.validate()?;
         Ok(s)
@@ -216,17 +245,51 @@ impl Scenario {
     /// Every value in range; the error names the key.
     pub fn validate(&self) -> Result<(), ConfigError> {
         check("t_end", self.t_end > 0.0, self.t_end, "> 0 s")?;
-        check("dt", self.dt > 0.0 && self.dt <= self.t_end, self.dt, "in (0, t_end] s")?;
-        check("trajectory.amplitude", true, self.trajectory.amplitude, "finite")?;
+        check(
+            "dt",
+            self.dt > 0.0 && self.dt <= self.t_end,
+            self.dt,
+            "in (0, t_end] s",
+        )?;
+        check(
+            "trajectory.amplitude",
+            true,
+            self.trajectory.amplitude,
+            "finite",
+        )?;
         check("trajectory.omega", true, self.trajectory.omega, "finite")?;
         let imp = &self.impedance;
-        for (key, s) in [("Lambda", &imp.lambda), ("D", &imp.damping), ("K", &imp.stiffness)] {
-            check(&format!("impedance.{key}.amplitude"), true, s.amplitude, "finite")?;
+        for (key, s) in [
+            ("Lambda", &imp.lambda),
+            ("D", &imp.damping),
+            ("K", &imp.stiffness),
+        ] {
+            check(
+                &format!("impedance.{key}.amplitude"),
+                true,
+                s.amplitude,
+                "finite",
+            )?;
             check(&format!("impedance.{key}.omega"), true, s.omega, "finite")?;
         }
-        check("impedance.Lambda.constant", imp.lambda.constant > 0.0, imp.lambda.constant, "> 0 kg")?;
-        check("impedance.D.constant", imp.damping.constant >= 0.0, imp.damping.constant, ">= 0 N s/m")?;
-        check("impedance.K.constant", imp.stiffness.constant >= 0.0, imp.stiffness.constant, ">= 0 N/m")?;
+        check(
+            "impedance.Lambda.constant",
+            imp.lambda.constant > 0.0,
+            imp.lambda.constant,
+            "> 0 kg",
+        )?;
+        check(
+            "impedance.D.constant",
+            imp.damping.constant >= 0.0,
+            imp.damping.constant,
+            ">= 0 N s/m",
+        )?;
+        check(
+            "impedance.K.constant",
+            imp.stiffness.constant >= 0.0,
+            imp.stiffness.constant,
+            ">= 0 N/m",
+        )?;
         check(
             "impedance.inertia_floor",
             imp.inertia_floor > 0.0 && imp.inertia_floor <= 1.0,
@@ -248,8 +311,18 @@ impl Scenario {
         }
         let t = &self.tank;
         check("tank.T_min", t.t_min > 0.0, t.t_min, "> 0 J")?;
-        check("tank.T_max", t.t_max > t.t_min, t.t_max, &format!("> tank.T_min = {}", t.t_min))?;
-        check("tank.T_0", (0.0..=t.t_max).contains(&t.t_0), t.t_0, &format!("in [0, tank.T_max = {}] J", t.t_max))?;
+        check(
+            "tank.T_max",
+            t.t_max > t.t_min,
+            t.t_max,
+            &format!("> tank.T_min = {}", t.t_min),
+        )?;
+        check(
+            "tank.T_0",
+            (0.0..=t.t_max).contains(&t.t_0),
+            t.t_0,
+            &format!("in [0, tank.T_max = {}] J", t.t_max),
+        )?;
         Ok(())
     }
 
@@ -263,7 +336,11 @@ impl Scenario {
             imp.stiffness.constant,
             self.plant.lambda,
             self.plant.mu,
-            TankParams { t_max: self.tank.t_max, t_min: self.tank.t_min, t_0: self.tank.t_0 },
+            TankParams {
+                t_max: self.tank.t_max,
+                t_min: self.tank.t_min,
+                t_0: self.tank.t_0,
+            },
         );
         c.inertia_floor = imp.inertia_floor;
         c
@@ -278,7 +355,13 @@ impl Scenario {
     }
 
     /// Everything the controller is told at t, for a robot at `(x, v)`.
-    pub fn sample<const N: usize>(&self, t: f64, x: Vector<N>, v: Vector<N>, f_ext: &ForceProfile) -> Sample<N> {
+    pub fn sample<const N: usize>(
+        &self,
+        t: f64,
+        x: Vector<N>,
+        v: Vector<N>,
+        f_ext: &ForceProfile,
+    ) -> Sample<N> {
         let (x_d, v_d, a_d) = self.trajectory.at(t);
         let i = Matrix::<N>::identity();
         let imp = &self.impedance;
@@ -308,15 +391,24 @@ impl Scenario {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ForceProfile {
     None,
-    Step { magnitude: f64, time: f64 },
-    Random { scale: f64, axes: Vec<Vec<(f64, f64)>> },
+    Step {
+        magnitude: f64,
+        time: f64,
+    },
+    Random {
+        scale: f64,
+        axes: Vec<Vec<(f64, f64)>>,
+    },
 }
 
 impl ForceProfile {
     pub fn new(f: &Force, axes: usize) -> Self {
         match f.kind {
             ForceKind::None => ForceProfile::None,
-            ForceKind::Step => ForceProfile::Step { magnitude: f.magnitude, time: f.time },
+            ForceKind::Step => ForceProfile::Step {
+                magnitude: f.magnitude,
+                time: f.time,
+            },
             ForceKind::Random => {
                 let mut rng = ChaCha8Rng::seed_from_u64(f.seed);
                 // 53 random bits -> [0, 1)
@@ -332,7 +424,10 @@ impl ForceProfile {
                             .collect()
                     })
                     .collect();
-                ForceProfile::Random { scale: f.magnitude * (2.0 / f.components as f64).sqrt(), axes }
+                ForceProfile::Random {
+                    scale: f.magnitude * (2.0 / f.components as f64).sqrt(),
+                    axes,
+                }
             }
         }
     }
@@ -348,7 +443,11 @@ impl ForceProfile {
                 }
             }
             ForceProfile::Random { scale, axes } => {
-                scale * axes[axis].iter().map(|(w, p)| (w * t + p).cos()).sum::<f64>()
+                scale
+                    * axes[axis]
+                        .iter()
+                        .map(|(w, p)| (w * t + p).cos())
+                        .sum::<f64>()
             }
         }
     }
@@ -386,14 +485,22 @@ T_0 = 1.0
 
     #[test]
     fn the_issue_example_is_the_step_preset() {
-        assert_eq!(Scenario::from_toml(EXAMPLE).unwrap(), Preset::Step.scenario());
+        assert_eq!(
+            Scenario::from_toml(EXAMPLE).unwrap(),
+            Preset::Step.scenario()
+        );
     }
 
     #[test]
     fn presets_round_trip_through_toml() {
         for p in Preset::ALL {
             let s = p.scenario();
-            assert_eq!(Scenario::from_toml(&s.to_toml()).unwrap(), s, "{}", p.name());
+            assert_eq!(
+                Scenario::from_toml(&s.to_toml()).unwrap(),
+                s,
+                "{}",
+                p.name()
+            );
         }
     }
 
@@ -403,7 +510,10 @@ T_0 = 1.0
         let err = Scenario::from_toml(&text).unwrap_err();
         assert!(err.to_string().contains("sede"), "{err}");
         let text = EXAMPLE.replace("mu = 0.05", "mu = 0.05\nmass = 3.0");
-        assert!(Scenario::from_toml(&text).unwrap_err().to_string().contains("mass"));
+        assert!(Scenario::from_toml(&text)
+            .unwrap_err()
+            .to_string()
+            .contains("mass"));
     }
 
     #[test]
@@ -413,7 +523,11 @@ T_0 = 1.0
             ("T_min = 0.1", "T_min = 30.0", "tank.T_max"),
             ("T_0 = 1.0", "T_0 = -1.0", "tank.T_0"),
             ("Lambda = 10.0\n", "Lambda = 0.0\n", "plant.Lambda"),
-            ("constant = 12.0", "constant = -12.0", "impedance.K.constant"),
+            (
+                "constant = 12.0",
+                "constant = -12.0",
+                "impedance.K.constant",
+            ),
             ("bandwidth = 1.0", "bandwidth = 0.0", "force.bandwidth"),
         ] {
             assert!(EXAMPLE.contains(from), "{from}");

@@ -55,7 +55,11 @@ pub struct RunSpec {
 
 impl RunSpec {
     pub fn new(kind: ControllerKind) -> Self {
-        Self { kind, update: TankUpdate::Exact, f_max: f64::INFINITY }
+        Self {
+            kind,
+            update: TankUpdate::Exact,
+            f_max: f64::INFINITY,
+        }
     }
 }
 
@@ -168,7 +172,10 @@ pub fn run<const N: usize>(
             summary.diverged = true;
             summary.t_diverged = Some(t);
             result.message = Some(if all_finite {
-                format!("|e| = {:.4e} m exceeds {DIVERGENCE_LIMIT} m at t = {t} s", out.e.amax())
+                format!(
+                    "|e| = {:.4e} m exceeds {DIVERGENCE_LIMIT} m at t = {t} s",
+                    out.e.amax()
+                )
             } else {
                 format!("a state or output became non-finite at t = {t} s")
             });
@@ -210,7 +217,10 @@ impl<W: Write> CsvSink<W> {
         }
         header.extend(["T", "x_t", "sigma", "valve"].map(String::from));
         writer.write_record(&header)?;
-        Ok(Self { writer, fields: Vec::with_capacity(header.len()) })
+        Ok(Self {
+            writer,
+            fields: Vec::with_capacity(header.len()),
+        })
     }
 
     pub fn row<const N: usize>(&mut self, s: &Sample<N>, o: &Output<N>) -> csv::Result<()> {

@@ -16,8 +16,18 @@ fn tmp(name: &str) -> PathBuf {
 /// Runs `simulate` with `args` and `--json`; returns the run and its summary.
 fn simulate_json(name: &str, args: &[&str]) -> (std::process::Output, serde_json::Value) {
     let json = tmp(name);
-    let out = bin().arg("simulate").args(args).arg("--json").arg(&json).output().unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = bin()
+        .arg("simulate")
+        .args(args)
+        .arg("--json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let summary = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     (out, summary)
 }
@@ -26,20 +36,43 @@ fn simulate_json(name: &str, args: &[&str]) -> (std::process::Output, serde_json
 fn simulate_writes_csv_and_json_with_the_documented_schema() {
     let (csv, json) = (tmp("run.csv"), tmp("run.json"));
     let out = bin()
-        .args(["simulate", "--controller", "exponential", "--scenario", "step", "--t-end", "30"])
+        .args([
+            "simulate",
+            "--controller",
+            "exponential",
+            "--scenario",
+            "step",
+            "--t-end",
+            "30",
+        ])
         .arg("--csv")
         .arg(&csv)
         .arg("--json")
         .arg(&json)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    let summary: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let mut keys: Vec<_> = summary.as_object().unwrap().keys().cloned().collect();
     keys.sort();
     let mut expected = vec![
-        "controller", "scenario", "dt", "t_end", "diverged", "t_diverged", "rms_error", "max_abs_error",
-        "tank_energy_min", "tank_energy_max", "tank_energy_final", "passivity_margin_min",
+        "controller",
+        "scenario",
+        "dt",
+        "t_end",
+        "diverged",
+        "t_diverged",
+        "rms_error",
+        "max_abs_error",
+        "tank_energy_min",
+        "tank_energy_max",
+        "tank_energy_final",
+        "passivity_margin_min",
     ];
     expected.sort();
     assert_eq!(keys, expected);
@@ -49,20 +82,31 @@ fn simulate_writes_csv_and_json_with_the_documented_schema() {
 
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next().unwrap(), "time,x,v,x_d,v_d,e,F_tau,F_ext,T,x_t,sigma,valve");
-    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(
+        lines.next().unwrap(),
+        "time,x,v,x_d,v_d,e,F_tau,F_ext,T,x_t,sigma,valve"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
     assert_eq!(rows.len(), 30_001);
     // round-trip precision: e is exactly x - x_d as the controller computed it
     for r in &rows {
         assert_eq!(r[5], r[1] - r[3]);
     }
     // the last T equals the summary's final tank energy, bit for bit
-    assert_eq!(rows.last().unwrap()[8], summary["tank_energy_final"].as_f64().unwrap());
+    assert_eq!(
+        rows.last().unwrap()[8],
+        summary["tank_energy_final"].as_f64().unwrap()
+    );
 }
 
 #[test]
 fn conventional_divergence_is_reported() {
-    let (out, s) = simulate_json("conv.json", &["--controller", "conventional", "--scenario", "free"]);
+    let (out, s) = simulate_json(
+        "conv.json",
+        &["--controller", "conventional", "--scenario", "free"],
+    );
     assert_eq!(s["diverged"], true);
     let t = s["t_diverged"].as_f64().unwrap();
     assert!((46.0..48.5).contains(&t), "{t}");
@@ -79,27 +123,48 @@ fn printed_presets_are_valid_scenario_files() {
         std::fs::write(&file, &out.stdout).unwrap();
         let json = tmp(&format!("{p}.json"));
         let run = bin()
-            .args(["simulate", "--controller", "quadratic", "--t-end", "5", "--scenario-file"])
+            .args([
+                "simulate",
+                "--controller",
+                "quadratic",
+                "--t-end",
+                "5",
+                "--scenario-file",
+            ])
             .arg(&file)
             .arg("--json")
             .arg(&json)
             .output()
             .unwrap();
-        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
     }
 }
 
 #[test]
 fn bad_scenario_files_are_rejected_naming_the_key() {
-    let out = bin().args(["scenario", "--print", "step"]).output().unwrap();
+    let out = bin()
+        .args(["scenario", "--print", "step"])
+        .output()
+        .unwrap();
     let text = String::from_utf8(out.stdout).unwrap();
     for (bad, key) in [
-        (text.replace("T_min = 0.1", "T_min = 0.1\nT_mni = 3.0"), "T_mni"),
+        (
+            text.replace("T_min = 0.1", "T_min = 0.1\nT_mni = 3.0"),
+            "T_mni",
+        ),
         (text.replace("mu = 0.05", "mu = nan"), "plant.mu"),
     ] {
         let file = tmp("bad.toml");
         std::fs::write(&file, bad).unwrap();
-        let run = bin().args(["simulate", "--controller", "exponential", "--scenario-file"]).arg(&file).output().unwrap();
+        let run = bin()
+            .args(["simulate", "--controller", "exponential", "--scenario-file"])
+            .arg(&file)
+            .output()
+            .unwrap();
         assert_eq!(run.status.code(), Some(2));
         let err = String::from_utf8_lossy(&run.stderr);
         assert!(err.contains(key), "{err}");
@@ -108,7 +173,16 @@ fn bad_scenario_files_are_rejected_naming_the_key() {
 
 #[test]
 fn paper_mode_singularity_is_a_clean_divergence() {
-    let args = ["--controller", "quadratic", "--scenario", "step", "--tank-update", "paper", "--t0", "0"];
+    let args = [
+        "--controller",
+        "quadratic",
+        "--scenario",
+        "step",
+        "--tank-update",
+        "paper",
+        "--t0",
+        "0",
+    ];
     let (out, s) = simulate_json("paper0.json", &args);
     assert_eq!(s["diverged"], true);
     assert!(String::from_utf8_lossy(&out.stderr).contains("singular"));
@@ -118,11 +192,26 @@ fn paper_mode_singularity_is_a_clean_divergence() {
 fn multi_dof_csv_names_each_axis() {
     let csv = tmp("dof3.csv");
     let out = bin()
-        .args(["simulate", "--controller", "exponential", "--scenario", "random", "--dof", "3", "--t-end", "1", "--csv"])
+        .args([
+            "simulate",
+            "--controller",
+            "exponential",
+            "--scenario",
+            "random",
+            "--dof",
+            "3",
+            "--t-end",
+            "1",
+            "--csv",
+        ])
         .arg(&csv)
         .output()
         .unwrap();
     assert!(out.status.success());
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(text.starts_with("time,x[1],x[2],x[3],v[1],"), "{}", &text[..60]);
+    assert!(
+        text.starts_with("time,x[1],x[2],x[3],v[1],"),
+        "{}",
+        &text[..60]
+    );
 }

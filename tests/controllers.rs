@@ -15,7 +15,14 @@ use tank_impedance::sim::{self, RunSpec};
 const TANKS: [ControllerKind; 2] = [ControllerKind::Quadratic, ControllerKind::Exponential];
 
 fn config(t_min: f64, t_max: f64, t_0: f64) -> ControllerConfig<1> {
-    ControllerConfig::scalar(10.0, 1.0, 12.0, 10.0, 0.05, TankParams { t_max, t_min, t_0 })
+    ControllerConfig::scalar(
+        10.0,
+        1.0,
+        12.0,
+        10.0,
+        0.05,
+        TankParams { t_max, t_min, t_0 },
+    )
 }
 
 /// e = 0.2, e' = 0.2, F_ext = 3; Lambda_d = 5, D_d = 2, K_d = 4; F_g = 2.
@@ -76,7 +83,11 @@ fn empty_tank_realises_the_constant_impedance_by_hand() {
         for (h, f) in [(0.0, 0.425), (0.1, 10.0 * (0.1 + 0.28 / 10.08) - 0.975)] {
             let out = c.evaluate(&hand_sample(0.0), h).unwrap().output;
             assert_eq!(out.valve, 0.0, "{kind:?}");
-            assert!(close(out.f_tau[0], f), "{kind:?} h={h}: {} vs {f}", out.f_tau[0]);
+            assert!(
+                close(out.f_tau[0], f),
+                "{kind:?} h={h}: {} vs {f}",
+                out.f_tau[0]
+            );
         }
     }
 }
@@ -95,7 +106,11 @@ fn closed_valve_is_passive_over_one_step_by_hand() {
     s.a_d[0] = 0.0;
     let h = 0.05;
     let out = c.evaluate(&s, h).unwrap().output;
-    let params = PlantParams { lambda: cfg.robot.lambda, mu: Matrix::<1>::zeros(), f_g: s.f_g };
+    let params = PlantParams {
+        lambda: cfg.robot.lambda,
+        mu: Matrix::<1>::zeros(),
+        f_g: s.f_g,
+    };
     let mut plant = Plant::new(params, s.x, s.v).unwrap();
     // a plant without mu, so the controller's mu v compensation is taken back out
     plant.step(&(out.f_tau - cfg.robot.mu * s.v), &s.f_ext, h);
@@ -127,8 +142,16 @@ fn exact_booking_by_hand() {
         let out = c.evaluate(&s, 1e-3).unwrap().output;
         let t = out.tank_energy.unwrap();
         assert!(close(t, 1.01961976), "{kind:?}: {t}");
-        assert!(close(out.p_tank, (1.0 - 1.01961976) / 1e-3), "{}", out.p_tank);
-        assert!(out.passivity_margin.abs() < 1e-15, "{}", out.passivity_margin);
+        assert!(
+            close(out.p_tank, (1.0 - 1.01961976) / 1e-3),
+            "{}",
+            out.p_tank
+        );
+        assert!(
+            out.passivity_margin.abs() < 1e-15,
+            "{}",
+            out.passivity_margin
+        );
         assert_eq!(out.sigma, Some(1.0));
         let storage = kind.storage().unwrap();
         assert!(close(out.x_t.unwrap(), storage.state(t)));
@@ -147,7 +170,11 @@ fn a_full_tank_refuses_energy() {
     let out = c.evaluate(&s, 1e-3).unwrap().output;
     assert_eq!(out.tank_energy, Some(20.0));
     assert_eq!(out.sigma, Some(0.0));
-    assert!(close(out.passivity_margin, 0.01961976), "{}", out.passivity_margin);
+    assert!(
+        close(out.passivity_margin, 0.01961976),
+        "{}",
+        out.passivity_margin
+    );
 }
 
 #[test]
@@ -201,14 +228,22 @@ fn non_finite_inputs_are_errors_not_forces() {
 /// With a tank that never runs dry the closed loop is the desired impedance
 /// (18): the same trajectory as the conventional controller, bit for bit.
 fn never_empty_equals_conventional<const N: usize>(seed: u64) {
-    let tank = TankParams { t_max: 1e12, t_min: 0.1, t_0: 1e12 };
+    let tank = TankParams {
+        t_max: 1e12,
+        t_min: 0.1,
+        t_0: 1e12,
+    };
     let mut lp = Loop::<N>::paper_like(seed, tank);
     lp.steps = 20_000;
     let reference = lp.run(ControllerKind::Conventional);
     assert!(reference.error.is_none() && reference.outputs.len() == lp.steps + 1);
     for kind in TANKS {
         let trace = lp.run(kind);
-        assert_eq!(trace.outputs.len(), reference.outputs.len(), "N={N} {kind:?}");
+        assert_eq!(
+            trace.outputs.len(),
+            reference.outputs.len(),
+            "N={N} {kind:?}"
+        );
         for (k, (a, b)) in trace.outputs.iter().zip(&reference.outputs).enumerate() {
             assert_eq!(a.valve, 1.0, "N={N} {kind:?} k={k}");
             assert_eq!(a.f_tau, b.f_tau, "N={N} {kind:?} k={k}");
@@ -233,7 +268,14 @@ fn never_empty_tank_equals_conventional_n7() {
 /// The paper's tank bounds on coupled N-DOF matrices: bounded, passive, the
 /// tank never below zero.
 fn coupled_tanks_are_passive<const N: usize>(seed: u64) {
-    let lp = Loop::<N>::paper_like(seed, TankParams { t_max: 20.0, t_min: 0.1, t_0: 1.0 });
+    let lp = Loop::<N>::paper_like(
+        seed,
+        TankParams {
+            t_max: 20.0,
+            t_min: 0.1,
+            t_0: 1.0,
+        },
+    );
     for kind in TANKS {
         let trace = lp.run(kind);
         assert!(trace.error.is_none(), "{:?}", trace.error);
@@ -270,7 +312,12 @@ fn tanks_ride_through_the_zero_crossing_of_lambda_d() {
         for kind in TANKS {
             let mut t_min_seen = f64::INFINITY;
             let r = sim::run::<1>(&sc, "step", RunSpec::new(kind), |s, o| {
-                assert!(o.f_tau.iter().all(|f| f.is_finite() && f.abs() < 500.0), "t={} F={}", s.t, o.f_tau);
+                assert!(
+                    o.f_tau.iter().all(|f| f.is_finite() && f.abs() < 500.0),
+                    "t={} F={}",
+                    s.t,
+                    o.f_tau
+                );
                 if (s.t - 15.0 * std::f64::consts::PI).abs() < 0.5 * dt {
                     assert!(o.inertia_limited, "floor active at the crossing");
                 }
@@ -280,14 +327,23 @@ fn tanks_ride_through_the_zero_crossing_of_lambda_d() {
             assert!(!r.summary.diverged, "dt={dt} {kind:?}: {:?}", r.message);
             assert!(r.inertia_limited > 0);
             assert!(r.summary.passivity_margin_min >= -1e-9, "dt={dt}");
-            assert!(t_min_seen >= 0.0 && t_min_seen >= sc.tank.t_min - 1e-3, "dt={dt} {kind:?}: {t_min_seen}");
+            assert!(
+                t_min_seen >= 0.0 && t_min_seen >= sc.tank.t_min - 1e-3,
+                "dt={dt} {kind:?}: {t_min_seen}"
+            );
         }
     }
 }
 
 #[test]
 fn conventional_blows_up_at_the_zero_crossing() {
-    let r = sim::run::<1>(&Preset::Free.scenario(), "free", RunSpec::new(ControllerKind::Conventional), |_, _| {}).unwrap();
+    let r = sim::run::<1>(
+        &Preset::Free.scenario(),
+        "free",
+        RunSpec::new(ControllerKind::Conventional),
+        |_, _| {},
+    )
+    .unwrap();
     assert!(r.summary.diverged);
     let t = r.summary.t_diverged.unwrap();
     assert!((46.0..48.5).contains(&t), "{t}");
@@ -298,10 +354,17 @@ fn paper_update_with_an_empty_tank_ends_as_diverged() {
     for kind in TANKS {
         let mut sc = Preset::Step.scenario();
         sc.tank.t_0 = 0.0;
-        let spec = RunSpec { update: TankUpdate::Paper, ..RunSpec::new(kind) };
+        let spec = RunSpec {
+            update: TankUpdate::Paper,
+            ..RunSpec::new(kind)
+        };
         let r = sim::run::<1>(&sc, "step", spec, |_, _| {}).unwrap();
         assert!(r.summary.diverged, "{kind:?}");
-        assert!(r.message.as_deref().unwrap().contains("tank"), "{:?}", r.message);
+        assert!(
+            r.message.as_deref().unwrap().contains("tank"),
+            "{:?}",
+            r.message
+        );
     }
 }
 
@@ -309,12 +372,21 @@ fn paper_update_with_an_empty_tank_ends_as_diverged() {
 fn paper_update_of_the_exponential_tank_overflows_from_a_tiny_tank() {
     let mut sc = Preset::Step.scenario();
     sc.tank.t_0 = 1e-6;
-    let spec = RunSpec { update: TankUpdate::Paper, ..RunSpec::new(ControllerKind::Exponential) };
+    let spec = RunSpec {
+        update: TankUpdate::Paper,
+        ..RunSpec::new(ControllerKind::Exponential)
+    };
     let r = sim::run::<1>(&sc, "step", spec, |_, _| {}).unwrap();
     assert!(r.summary.diverged);
     assert!(r.message.unwrap().contains("overflows"));
     // while the exact update of the same tank starts from 1e-6 J and is fine
-    let r = sim::run::<1>(&sc, "step", RunSpec::new(ControllerKind::Exponential), |_, _| {}).unwrap();
+    let r = sim::run::<1>(
+        &sc,
+        "step",
+        RunSpec::new(ControllerKind::Exponential),
+        |_, _| {},
+    )
+    .unwrap();
     assert!(!r.summary.diverged && r.summary.passivity_margin_min >= -1e-9);
 }
 
@@ -322,16 +394,27 @@ fn paper_update_of_the_exponential_tank_overflows_from_a_tiny_tank() {
 fn exact_tanks_differ_only_in_the_reported_state() {
     let sc = Preset::Random.scenario();
     let mut quad = Vec::new();
-    sim::run::<1>(&sc, "random", RunSpec::new(ControllerKind::Quadratic), |_, o| quad.push(*o)).unwrap();
+    sim::run::<1>(
+        &sc,
+        "random",
+        RunSpec::new(ControllerKind::Quadratic),
+        |_, o| quad.push(*o),
+    )
+    .unwrap();
     let mut k = 0;
-    sim::run::<1>(&sc, "random", RunSpec::new(ControllerKind::Exponential), |_, o| {
-        assert_eq!(o.f_tau, quad[k].f_tau);
-        assert_eq!(o.tank_energy, quad[k].tank_energy);
-        let t = o.tank_energy.unwrap();
-        assert!(close(o.x_t.unwrap(), Storage::Exponential.state(t)));
-        assert!(close(quad[k].x_t.unwrap(), Storage::Quadratic.state(t)));
-        k += 1;
-    })
+    sim::run::<1>(
+        &sc,
+        "random",
+        RunSpec::new(ControllerKind::Exponential),
+        |_, o| {
+            assert_eq!(o.f_tau, quad[k].f_tau);
+            assert_eq!(o.tank_energy, quad[k].tank_energy);
+            let t = o.tank_energy.unwrap();
+            assert!(close(o.x_t.unwrap(), Storage::Exponential.state(t)));
+            assert!(close(quad[k].x_t.unwrap(), Storage::Quadratic.state(t)));
+            k += 1;
+        },
+    )
     .unwrap();
     assert_eq!(k, quad.len());
 }
@@ -340,9 +423,27 @@ fn exact_tanks_differ_only_in_the_reported_state() {
 fn presets_run_on_3_and_7_axes() {
     for p in Preset::ALL {
         let sc = p.scenario();
-        let r1 = sim::run::<1>(&sc, p.name(), RunSpec::new(ControllerKind::Exponential), |_, _| {}).unwrap();
-        let r3 = sim::run::<3>(&sc, p.name(), RunSpec::new(ControllerKind::Exponential), |_, _| {}).unwrap();
-        let r7 = sim::run::<7>(&sc, p.name(), RunSpec::new(ControllerKind::Exponential), |_, _| {}).unwrap();
+        let r1 = sim::run::<1>(
+            &sc,
+            p.name(),
+            RunSpec::new(ControllerKind::Exponential),
+            |_, _| {},
+        )
+        .unwrap();
+        let r3 = sim::run::<3>(
+            &sc,
+            p.name(),
+            RunSpec::new(ControllerKind::Exponential),
+            |_, _| {},
+        )
+        .unwrap();
+        let r7 = sim::run::<7>(
+            &sc,
+            p.name(),
+            RunSpec::new(ControllerKind::Exponential),
+            |_, _| {},
+        )
+        .unwrap();
         for r in [&r1, &r3, &r7] {
             assert!(!r.summary.diverged);
             assert!(r.summary.max_abs_error < 5.0);
@@ -355,7 +456,10 @@ fn presets_run_on_3_and_7_axes() {
 fn force_limit_is_respected_and_booked() {
     // 20 N binds at thousands of samples of the step preset (unlimited: 35 N)
     let sc = Preset::Step.scenario();
-    let spec = RunSpec { f_max: 20.0, ..RunSpec::new(ControllerKind::Exponential) };
+    let spec = RunSpec {
+        f_max: 20.0,
+        ..RunSpec::new(ControllerKind::Exponential)
+    };
     let mut saturated = 0;
     let r = sim::run::<1>(&sc, "step", spec, |_, o| {
         assert!(o.f_tau[0].abs() <= 20.0);
@@ -376,7 +480,10 @@ fn a_limit_too_tight_to_track_puts_the_tank_in_debt_honestly() {
     // the debt instead of hiding it (docs/controller.md, "Actuator limit").
     let mut sc = Preset::Step.scenario();
     sc.t_end = 60.0;
-    let spec = RunSpec { f_max: 8.0, ..RunSpec::new(ControllerKind::Exponential) };
+    let spec = RunSpec {
+        f_max: 8.0,
+        ..RunSpec::new(ControllerKind::Exponential)
+    };
     let r = sim::run::<1>(&sc, "step", spec, |_, o| {
         assert!(o.f_tau[0].abs() <= 8.0);
         assert!(o.x_t.unwrap().is_finite());

@@ -12,7 +12,8 @@ fn committed_model_descriptions_match_the_tables() {
     for f in FACTORIES {
         let t = (f.table)();
         let path = dir.join(format!("{}.xml", t.model_identifier));
-        let committed = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let committed =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
             committed == model_description(&t),
             "{} differs from what the table generates; regenerate with \
@@ -23,7 +24,13 @@ fn committed_model_descriptions_match_the_tables() {
     }
     let mut files: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().trim_end_matches(".xml").to_string())
+        .map(|e| {
+            e.unwrap()
+                .file_name()
+                .to_string_lossy()
+                .trim_end_matches(".xml")
+                .to_string()
+        })
         .collect();
     files.sort();
     ids.sort();
@@ -32,7 +39,9 @@ fn committed_model_descriptions_match_the_tables() {
 
 #[test]
 fn guids_differ_between_models() {
-    let guids: std::collections::BTreeSet<String> =
-        FACTORIES.iter().map(|f| tank_impedance::fmi::guid(&(f.table)())).collect();
+    let guids: std::collections::BTreeSet<String> = FACTORIES
+        .iter()
+        .map(|f| tank_impedance::fmi::guid(&(f.table)()))
+        .collect();
     assert_eq!(guids.len(), FACTORIES.len());
 }

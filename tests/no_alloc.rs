@@ -30,7 +30,12 @@ fn steps_allocate_nothing<const N: usize>() {
             let mut cfg = sc.controller_config::<N>();
             cfg.update = update;
             let mut c = build_controller(kind, &cfg).unwrap();
-            let mut plant = Plant::new(sc.plant_params::<N>(), Vector::<N>::zeros(), Vector::<N>::zeros()).unwrap();
+            let mut plant = Plant::new(
+                sc.plant_params::<N>(),
+                Vector::<N>::zeros(),
+                Vector::<N>::zeros(),
+            )
+            .unwrap();
             // run from t = 0 (the plant caches its discretisation for dt), and
             // count over 46 s..48 s, across the zero of Lambda_d at 47.12 s
             let dt = sc.dt;

@@ -4,7 +4,9 @@
 
 use proptest::prelude::*;
 use tank_impedance::control::ControllerKind;
-use tank_impedance::scenario::{Force, ForceKind, Impedance, Plant, Scenario, Schedule, Tank, Trajectory};
+use tank_impedance::scenario::{
+    Force, ForceKind, Impedance, Plant, Scenario, Schedule, Tank, Trajectory,
+};
 use tank_impedance::sim::{self, RunSpec};
 
 #[derive(Debug, Clone)]
@@ -23,20 +25,49 @@ fn case() -> impl Strategy<Value = Case> {
     let tank = (0.01..1.0f64, 1.5..100.0f64, 0.0..1.0f64, any::<bool>());
     let motion = (0.0..5.0f64, 0.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64);
     (timing, lambda, damping, stiffness, force, tank, motion).prop_map(
-        |((dt, t_end), (lc, la, lw), (dc, da, dw), (kf, ka, kw), (fk, fm, ft, fb, seed), (tmin, tmax_f, t0_f, quad), (amp, w, x0, v0))| {
+        |(
+            (dt, t_end),
+            (lc, la, lw),
+            (dc, da, dw),
+            (kf, ka, kw),
+            (fk, fm, ft, fb, seed),
+            (tmin, tmax_f, t0_f, quad),
+            (amp, w, x0, v0),
+        )| {
             let kc = kf * 50.0;
             let t_max = tmin * tmax_f;
             let scenario = Scenario {
                 t_end: t_end.min(2000.0 * dt),
                 dt,
-                trajectory: Trajectory { amplitude: amp, omega: w },
+                trajectory: Trajectory {
+                    amplitude: amp,
+                    omega: w,
+                },
                 impedance: Impedance {
-                    lambda: Schedule { constant: lc, amplitude: la * lc, omega: lw },
-                    damping: Schedule { constant: dc, amplitude: da * dc, omega: dw },
-                    stiffness: Schedule { constant: kc, amplitude: ka * kc, omega: kw },
+                    lambda: Schedule {
+                        constant: lc,
+                        amplitude: la * lc,
+                        omega: lw,
+                    },
+                    damping: Schedule {
+                        constant: dc,
+                        amplitude: da * dc,
+                        omega: dw,
+                    },
+                    stiffness: Schedule {
+                        constant: kc,
+                        amplitude: ka * kc,
+                        omega: kw,
+                    },
                     inertia_floor: 0.1,
                 },
-                plant: Plant { lambda: lc * 0.8, mu: 0.05, f_g: 1.0, x0, v0 },
+                plant: Plant {
+                    lambda: lc * 0.8,
+                    mu: 0.05,
+                    f_g: 1.0,
+                    x0,
+                    v0,
+                },
                 force: Force {
                     kind: [ForceKind::None, ForceKind::Step, ForceKind::Random][fk as usize],
                     magnitude: fm,
@@ -45,9 +76,17 @@ fn case() -> impl Strategy<Value = Case> {
                     seed,
                     components: 16,
                 },
-                tank: Tank { t_max, t_min: tmin, t_0: tmin + t0_f * (t_max - tmin) },
+                tank: Tank {
+                    t_max,
+                    t_min: tmin,
+                    t_0: tmin + t0_f * (t_max - tmin),
+                },
             };
-            let kind = if quad { ControllerKind::Quadratic } else { ControllerKind::Exponential };
+            let kind = if quad {
+                ControllerKind::Quadratic
+            } else {
+                ControllerKind::Exponential
+            };
             Case { scenario, kind }
         },
     )

@@ -27,7 +27,10 @@ struct Args {
 }
 
 fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("fmu-build lives in the workspace").to_path_buf()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("fmu-build lives in the workspace")
+        .to_path_buf()
 }
 
 fn build_library(root: &Path) -> Result<PathBuf, String> {
@@ -44,17 +47,25 @@ fn build_library(root: &Path) -> Result<PathBuf, String> {
 }
 
 fn library_path(root: &Path) -> Result<PathBuf, String> {
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root.join("target"));
     let lib = target.join("release").join("libtank_impedance.so");
     if lib.is_file() {
         Ok(lib)
     } else {
-        Err(format!("{} not found (build it, or drop --no-build)", lib.display()))
+        Err(format!(
+            "{} not found (build it, or drop --no-build)",
+            lib.display()
+        ))
     }
 }
 
 fn html_escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// documentation/index.html: what the FMU does, its variables, an example.
@@ -62,11 +73,25 @@ fn documentation(t: &Table) -> String {
     let mut rows = String::new();
     for (vr, v) in t.variables.iter().enumerate() {
         let (unit, start) = match &v.kind {
-            Kind::Real { unit, start, .. } => (unit.unwrap_or(""), if v.causality == Causality::Output { String::new() } else { format!("{start}") }),
+            Kind::Real { unit, start, .. } => (
+                unit.unwrap_or(""),
+                if v.causality == Causality::Output {
+                    String::new()
+                } else {
+                    format!("{start}")
+                },
+            ),
             Kind::Integer { start, .. } => ("", start.to_string()),
             Kind::Enumeration { type_index, start } => {
                 let e = &t.enums[*type_index];
-                ("", format!("{} ({})", start, e.items.get(*start as usize - 1).map(|i| i.0).unwrap_or("?")))
+                (
+                    "",
+                    format!(
+                        "{} ({})",
+                        start,
+                        e.items.get(*start as usize - 1).map(|i| i.0).unwrap_or("?")
+                    ),
+                )
             }
         };
         let causality = format!("{:?}", v.causality).to_lowercase();
@@ -127,7 +152,8 @@ fn write_fmu(out: &Path, t: &Table, lib: &[u8]) -> Result<PathBuf, String> {
         ("documentation/index.html".into(), doc.as_bytes()),
     ];
     for (name, bytes) in entries {
-        zip.start_file(name.as_str(), opts).map_err(|e| e.to_string())?;
+        zip.start_file(name.as_str(), opts)
+            .map_err(|e| e.to_string())?;
         zip.write_all(bytes).map_err(|e| e.to_string())?;
     }
     zip.finish().map_err(|e| e.to_string())?;
@@ -140,13 +166,18 @@ fn run(args: Args) -> Result<(), String> {
         for f in FACTORIES {
             let t = (f.table)();
             let path = dir.join(format!("{}.xml", t.model_identifier));
-            std::fs::write(&path, model_description(&t)).map_err(|e| format!("{}: {e}", path.display()))?;
+            std::fs::write(&path, model_description(&t))
+                .map_err(|e| format!("{}: {e}", path.display()))?;
             println!("wrote {}", path.display());
         }
         return Ok(());
     }
     let root = workspace_root();
-    let lib_path = if args.no_build { library_path(&root)? } else { build_library(&root)? };
+    let lib_path = if args.no_build {
+        library_path(&root)?
+    } else {
+        build_library(&root)?
+    };
     let lib = std::fs::read(&lib_path).map_err(|e| format!("{}: {e}", lib_path.display()))?;
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     for f in FACTORIES {

@@ -16,17 +16,41 @@ struct Witness {
 impl Witness {
     fn new(name: &str) -> Self {
         let (_, t) = model("TankImpedanceController");
-        let inputs = ["x", "v", "x_d", "v_d", "a_d", "F_ext", "K_d"].iter().map(|n| vr(&t, n)).collect();
-        Witness { c: ready("TankImpedanceController", name), inputs, f_tau: vr(&t, "F_tau"), k: 0 }
+        let inputs = ["x", "v", "x_d", "v_d", "a_d", "F_ext", "K_d"]
+            .iter()
+            .map(|n| vr(&t, n))
+            .collect();
+        Witness {
+            c: ready("TankImpedanceController", name),
+            inputs,
+            f_tau: vr(&t, "F_tau"),
+            k: 0,
+        }
     }
 
     fn step(&mut self) -> f64 {
         let lib = load();
         let t = self.k as f64 * 1e-3;
-        let vals = [0.3 * t.sin(), 0.3 * t.cos(), (0.1 * t).sin(), 0.1 * (0.1 * t).cos(), -0.01 * (0.1 * t).sin(), if t > 20.0 { 5.0 } else { 0.0 }, 12.0 + 10.0 * t.sin()];
+        let vals = [
+            0.3 * t.sin(),
+            0.3 * t.cos(),
+            (0.1 * t).sin(),
+            0.1 * (0.1 * t).cos(),
+            -0.01 * (0.1 * t).sin(),
+            if t > 20.0 { 5.0 } else { 0.0 },
+            12.0 + 10.0 * t.sin(),
+        ];
         let mut f = 0.0;
         unsafe {
-            assert_eq!(lib.fmi2SetReal(self.c.0, self.inputs.as_ptr(), self.inputs.len(), vals.as_ptr()), 0);
+            assert_eq!(
+                lib.fmi2SetReal(
+                    self.c.0,
+                    self.inputs.as_ptr(),
+                    self.inputs.len(),
+                    vals.as_ptr()
+                ),
+                0
+            );
             assert_eq!(lib.fmi2GetReal(self.c.0, &self.f_tau, 1, &mut f), 0);
             assert_eq!(lib.fmi2DoStep(self.c.0, t, 1e-3, 0), 0);
         }
@@ -37,8 +61,14 @@ impl Witness {
 
 #[test]
 fn hundred_thousand_random_calls_do_what_the_standard_says() {
-    let calls: usize = std::env::var("HOSTILE_CALLS").ok().and_then(|v| v.parse().ok()).unwrap_or(100_000);
-    let seed: u64 = std::env::var("HOSTILE_SEED").ok().and_then(|v| v.parse().ok()).unwrap_or(20261213);
+    let calls: usize = std::env::var("HOSTILE_CALLS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(100_000);
+    let seed: u64 = std::env::var("HOSTILE_SEED")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(20261213);
     // the undisturbed reference
     let mut reference = Witness::new("reference");
     let expected: Vec<f64> = (0..calls).map(|_| reference.step()).collect();
@@ -46,14 +76,31 @@ fn hundred_thousand_random_calls_do_what_the_standard_says() {
     let mut driver = Driver::new(seed, 4);
     for (k, want) in expected.iter().enumerate() {
         driver.step();
-        assert_eq!(witness.step().to_bits(), want.to_bits(), "the witness was disturbed at call {k}");
+        assert_eq!(
+            witness.step().to_bits(),
+            want.to_bits(),
+            "the witness was disturbed at call {k}"
+        );
     }
     let cov = &driver.coverage;
-    println!("calls: {} (ok {}, errors {}), call/phase pairs covered: {}", cov.calls, cov.ok, cov.errors, cov.by_call.len());
+    println!(
+        "calls: {} (ok {}, errors {}), call/phase pairs covered: {}",
+        cov.calls,
+        cov.ok,
+        cov.errors,
+        cov.by_call.len()
+    );
     for ((call, phase), (ok, err)) in &cov.by_call {
         println!("  {call:32} {phase:?}: {ok} ok, {err} errors");
     }
     assert_eq!(cov.calls, calls);
-    assert!(cov.by_call.len() >= 60, "the sequence covers most call/state pairs ({})", cov.by_call.len());
-    assert!(cov.ok > calls / 5 && cov.errors > calls / 5, "both outcomes are exercised");
+    assert!(
+        cov.by_call.len() >= 60,
+        "the sequence covers most call/state pairs ({})",
+        cov.by_call.len()
+    );
+    assert!(
+        cov.ok > calls / 5 && cov.errors > calls / 5,
+        "both outcomes are exercised"
+    );
 }

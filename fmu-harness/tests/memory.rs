@@ -22,13 +22,19 @@ fn ten_thousand_lifecycles_do_not_grow_the_heap() {
     for k in 0..200 {
         cycle(k); // warm-up: allocator caches, logger buffers
     }
-    let n: usize = std::env::var("LIFECYCLES").ok().and_then(|v| v.parse().ok()).unwrap_or(10_000);
+    let n: usize = std::env::var("LIFECYCLES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10_000);
     let before = heap_in_use();
     for k in 0..n {
         cycle(k);
     }
     let after = heap_in_use();
     println!("heap in use: {before} bytes before, {after} after {n} lifecycles");
-    assert!(after <= before + 64 * 1024, "heap grew by {} bytes", after as i64 - before as i64);
+    assert!(
+        after <= before + 64 * 1024,
+        "heap grew by {} bytes",
+        after as i64 - before as i64
+    );
 }
-

@@ -10,12 +10,23 @@ const ERROR: fmi2Status = fmi2Status_fmi2Error;
 fn steps(c: fmi_sys::fmi2::fmi2Component, from: usize, n: usize) -> Vec<u64> {
     let lib = load();
     let (_, t) = model("TankImpedanceController");
-    let ins: Vec<u32> = ["x", "v", "x_d", "F_ext"].iter().map(|n| vr(&t, n)).collect();
-    let outs: Vec<u32> = ["F_tau", "T", "passivity_margin"].iter().map(|n| vr(&t, n)).collect();
+    let ins: Vec<u32> = ["x", "v", "x_d", "F_ext"]
+        .iter()
+        .map(|n| vr(&t, n))
+        .collect();
+    let outs: Vec<u32> = ["F_tau", "T", "passivity_margin"]
+        .iter()
+        .map(|n| vr(&t, n))
+        .collect();
     let mut trace = Vec::new();
     for k in from..from + n {
         let tk = k as f64 * 1e-3;
-        let vals = [tk.sin(), tk.cos(), 0.5, if k % 700 < 350 { 3.0 } else { -2.0 }];
+        let vals = [
+            tk.sin(),
+            tk.cos(),
+            0.5,
+            if k % 700 < 350 { 3.0 } else { -2.0 },
+        ];
         let mut out = [0.0; 3];
         unsafe {
             assert_eq!(lib.fmi2SetReal(c, ins.as_ptr(), 4, vals.as_ptr()), OK);
@@ -35,7 +46,10 @@ fn serialize(c: fmi2Component) -> Vec<u8> {
         let mut size = 0;
         assert_eq!(lib.fmi2SerializedFMUstateSize(c, s, &mut size), OK);
         let mut buf = vec![0u8; size];
-        assert_eq!(lib.fmi2SerializeFMUstate(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size), OK);
+        assert_eq!(
+            lib.fmi2SerializeFMUstate(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size),
+            OK
+        );
         assert_eq!(lib.fmi2FreeFMUstate(c, &mut s), OK);
         assert!(s.is_null());
         buf
@@ -45,7 +59,9 @@ fn serialize(c: fmi2Component) -> Vec<u8> {
 fn deserialize(c: fmi2Component, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
     let lib = load();
     let mut s: fmi2FMUstate = std::ptr::null_mut();
-    let st = unsafe { lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+    let st = unsafe {
+        lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
+    };
     (st, s)
 }
 
@@ -67,7 +83,11 @@ fn round_trip_continues_bit_identically_and_bad_blobs_are_refused() {
     // every truncation, and every single-bit flip, is refused
     let mut refused = 0;
     for len in 0..blob.len() {
-        assert_eq!(deserialize(fresh.0, &blob[..len]).0, ERROR, "truncated to {len}");
+        assert_eq!(
+            deserialize(fresh.0, &blob[..len]).0,
+            ERROR,
+            "truncated to {len}"
+        );
         refused += 1;
     }
     for k in 0..blob.len() {
@@ -82,16 +102,27 @@ fn round_trip_continues_bit_identically_and_bad_blobs_are_refused() {
     let mut other_version = blob.clone();
     other_version[4..8].copy_from_slice(&7u32.to_le_bytes());
     assert_eq!(deserialize(fresh.0, &other_version).0, ERROR);
-    assert!(messages_for("state-fresh").last().unwrap().text.contains("version 7"));
+    assert!(messages_for("state-fresh")
+        .last()
+        .unwrap()
+        .text
+        .contains("version 7"));
     // a blob of another model is refused by GUID
     let plant = ready("ImpedancePlant", "state-plant");
     let plant_blob = serialize(plant.0);
     assert_eq!(deserialize(fresh.0, &plant_blob).0, ERROR);
-    assert!(messages_for("state-fresh").last().unwrap().text.contains("another model"));
+    assert!(messages_for("state-fresh")
+        .last()
+        .unwrap()
+        .text
+        .contains("another model"));
     let mut ps: fmi2FMUstate = std::ptr::null_mut();
     assert_eq!(unsafe { lib.fmi2GetFMUstate(plant.0, &mut ps) }, OK);
     assert_eq!(unsafe { lib.fmi2SetFMUstate(fresh.0, ps) }, ERROR);
-    println!("refused {refused} damaged blobs of a {}-byte state", blob.len());
+    println!(
+        "refused {refused} damaged blobs of a {}-byte state",
+        blob.len()
+    );
 
     // after all that, the instance is still usable and still exact
     let (st, s2) = deserialize(fresh.0, &blob);

@@ -10,7 +10,10 @@ use tank_impedance::scenario::{Preset, Scenario};
 use tank_impedance::sim::{self, CsvSink, RunResult, RunSpec};
 
 #[derive(Parser)]
-#[command(version, about = "Time-varying impedance control with energy tanks: the paper's scenarios, sampled as in a co-simulation")]
+#[command(
+    version,
+    about = "Time-varying impedance control with energy tanks: the paper's scenarios, sampled as in a co-simulation"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -53,7 +56,12 @@ enum Command {
         #[arg(long, value_enum)]
         controller: Kind,
         /// A built-in preset of the paper's section 5.
-        #[arg(long, value_enum, conflicts_with = "scenario_file", required_unless_present = "scenario_file")]
+        #[arg(
+            long,
+            value_enum,
+            conflicts_with = "scenario_file",
+            required_unless_present = "scenario_file"
+        )]
         scenario: Option<PresetArg>,
         /// A TOML scenario file (see `scenario --print`).
         #[arg(long)]
@@ -121,7 +129,11 @@ fn run_to_files<const N: usize>(
     csv: Option<&Path>,
     json: Option<&Path>,
 ) -> Result<RunResult, Failure> {
-    let open = |p: &Path| File::create(p).map(BufWriter::new).map_err(|e| format!("{}: {e}", p.display()));
+    let open = |p: &Path| {
+        File::create(p)
+            .map(BufWriter::new)
+            .map_err(|e| format!("{}: {e}", p.display()))
+    };
     let mut sink = match csv {
         Some(p) => Some(CsvSink::new(open(p)?, N).map_err(|e| e.to_string())?),
         None => None,
@@ -165,9 +177,15 @@ fn simulate(
     let (mut sc, name) = match (scenario, scenario_file) {
         (Some(p), _) => (preset(p).scenario(), preset(p).name().to_string()),
         (None, Some(path)) => {
-            let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let text =
+                std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
             let sc = Scenario::from_toml(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-            (sc, path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default())
+            (
+                sc,
+                path.file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_default(),
+            )
         }
         (None, None) => unreachable!("clap requires one of them"),
     };
@@ -203,7 +221,10 @@ fn simulate(
         s.rms_error,
         s.max_abs_error,
         s.passivity_margin_min,
-        r.message.as_deref().map(|m| format!("; diverged: {m}")).unwrap_or_default()
+        r.message
+            .as_deref()
+            .map(|m| format!("; diverged: {m}"))
+            .unwrap_or_default()
     );
     Ok(())
 }
@@ -241,16 +262,27 @@ fn paper(out: &Path) -> Result<(), Failure> {
             );
         }
     }
-    println!("\nPaper-mode tank update (the paper's ODE, forward Euler), `step` preset, dt = 1 ms.\n");
+    println!(
+        "\nPaper-mode tank update (the paper's ODE, forward Euler), `step` preset, dt = 1 ms.\n"
+    );
     println!("| tank | T_0 (J) | diverged at | rms error (m) | max error (m) | T min (J) | T max (J) | passivity margin min (J) | message |");
     println!("|---|---|---|---|---|---|---|---|---|");
     for k in [ControllerKind::Quadratic, ControllerKind::Exponential] {
         for t0 in [1.0, 1e-6, 0.0] {
             let mut sc = Preset::Step.scenario();
             sc.tank.t_0 = t0;
-            let spec = RunSpec { update: TankUpdate::Paper, ..RunSpec::new(k) };
+            let spec = RunSpec {
+                update: TankUpdate::Paper,
+                ..RunSpec::new(k)
+            };
             let base = out.join(format!("paper-step-{}-T0_{t0:e}", k.name()));
-            let r = run_to_files::<1>(&sc, "step", spec, Some(&base.with_extension("csv")), Some(&base.with_extension("json")))?;
+            let r = run_to_files::<1>(
+                &sc,
+                "step",
+                spec,
+                Some(&base.with_extension("csv")),
+                Some(&base.with_extension("json")),
+            )?;
             let s = &r.summary;
             println!(
                 "| {} | {t0:e} | {} | {:.4} | {:.4} | {} | {} | {:.3e} | {} |",
@@ -271,9 +303,31 @@ fn paper(out: &Path) -> Result<(), Failure> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Simulate { controller, scenario, scenario_file, dt, t_end, t0, tank_update, f_max, dof, csv, json } => {
-            simulate(controller, scenario, scenario_file, dt, t_end, t0, tank_update, f_max, dof, csv, json)
-        }
+        Command::Simulate {
+            controller,
+            scenario,
+            scenario_file,
+            dt,
+            t_end,
+            t0,
+            tank_update,
+            f_max,
+            dof,
+            csv,
+            json,
+        } => simulate(
+            controller,
+            scenario,
+            scenario_file,
+            dt,
+            t_end,
+            t0,
+            tank_update,
+            f_max,
+            dof,
+            csv,
+            json,
+        ),
         Command::Scenario { print } => {
             print!("{}", preset(print).scenario().to_toml());
             Ok(())

@@ -1,9 +1,9 @@
 //! Controller parameters and their validation. Parameter names in messages are
 //! the names users see (scenario keys and FMU variables).
 
+use super::impedance::min_eigenvalue;
 use super::impedance::ConstantImpedance;
 use super::{Matrix, Storage, TankUpdate};
-use super::impedance::min_eigenvalue;
 use nalgebra::Cholesky;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -16,7 +16,10 @@ pub struct ConfigError {
 
 impl ConfigError {
     pub fn new(name: impl Into<String>, reason: impl Into<String>) -> Self {
-        Self { name: name.into(), reason: reason.into() }
+        Self {
+            name: name.into(),
+            reason: reason.into(),
+        }
     }
 }
 
@@ -59,13 +62,23 @@ impl<const N: usize> ControllerConfig<N> {
 
     /// The paper's section 5 controller for constant parts `lambda_c, d_c, k_c`
     /// and a robot model `lambda, mu`, all scalar (times identity).
-    pub fn scalar(lambda_c: f64, d_c: f64, k_c: f64, lambda: f64, mu: f64, tank: TankParams) -> Self {
+    pub fn scalar(
+        lambda_c: f64,
+        d_c: f64,
+        k_c: f64,
+        lambda: f64,
+        mu: f64,
+        tank: TankParams,
+    ) -> Self {
         let i = Matrix::<N>::identity();
         Self {
             lambda_c: i * lambda_c,
             d_c: i * d_c,
             k_c: i * k_c,
-            robot: RobotModel { lambda: i * lambda, mu: i * mu },
+            robot: RobotModel {
+                lambda: i * lambda,
+                mu: i * mu,
+            },
             tank,
             storage: Storage::Exponential,
             update: TankUpdate::Exact,
@@ -88,28 +101,44 @@ impl<const N: usize> ControllerConfig<N> {
             }
         }
         if t_min <= 0.0 {
-            return Err(ConfigError::new("T_min", format!("must be > 0 J, got {t_min}")));
+            return Err(ConfigError::new(
+                "T_min",
+                format!("must be > 0 J, got {t_min}"),
+            ));
         }
         if t_max <= t_min {
-            return Err(ConfigError::new("T_max", format!("must be > T_min = {t_min} J, got {t_max}")));
+            return Err(ConfigError::new(
+                "T_max",
+                format!("must be > T_min = {t_min} J, got {t_max}"),
+            ));
         }
         if !(0.0..=t_max).contains(&t_0) {
-            return Err(ConfigError::new("T_0", format!("must be in [0, T_max = {t_max}] J, got {t_0}")));
+            return Err(ConfigError::new(
+                "T_0",
+                format!("must be in [0, T_max = {t_max}] J, got {t_0}"),
+            ));
         }
         if self.f_max.is_nan() || self.f_max <= 0.0 {
-            return Err(ConfigError::new("F_max", format!("must be > 0 N (inf for unlimited), got {}", self.f_max)));
+            return Err(ConfigError::new(
+                "F_max",
+                format!("must be > 0 N (inf for unlimited), got {}", self.f_max),
+            ));
         }
         if !(self.inertia_floor > 0.0 && self.inertia_floor <= 1.0) {
             return Err(ConfigError::new(
                 "inertia_floor",
-                format!("must be in (0, 1] (a fraction of Lambda_c), got {}", self.inertia_floor),
+                format!(
+                    "must be in (0, 1] (a fraction of Lambda_c), got {}",
+                    self.inertia_floor
+                ),
             ));
         }
         Ok(())
     }
 
     pub(crate) fn constant_impedance(&self) -> ConstantImpedance<N> {
-        ConstantImpedance::new(self.lambda_c, self.d_c, self.k_c).expect("validated: Lambda_c is SPD")
+        ConstantImpedance::new(self.lambda_c, self.d_c, self.k_c)
+            .expect("validated: Lambda_c is SPD")
     }
 }
 
@@ -124,7 +153,10 @@ fn symmetric<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigErro
     finite_matrix(name, m)?;
     let asym = (m - m.transpose()).amax();
     if asym > 1e-12 * m.amax().max(1.0) {
-        return Err(ConfigError::new(name, format!("must be symmetric (asymmetry {asym:e})")));
+        return Err(ConfigError::new(
+            name,
+            format!("must be symmetric (asymmetry {asym:e})"),
+        ));
     }
     Ok(())
 }
@@ -133,7 +165,10 @@ fn spd<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigError> {
     symmetric(name, m)?;
     if Cholesky::new(*m).is_none() {
         let min = min_eigenvalue(m);
-        return Err(ConfigError::new(name, format!("must be positive definite (smallest eigenvalue {min})")));
+        return Err(ConfigError::new(
+            name,
+            format!("must be positive definite (smallest eigenvalue {min})"),
+        ));
     }
     Ok(())
 }
@@ -142,7 +177,10 @@ fn psd<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigError> {
     symmetric(name, m)?;
     let min = min_eigenvalue(m);
     if min < -1e-12 * m.amax().max(1.0) {
-        return Err(ConfigError::new(name, format!("must be positive semidefinite (smallest eigenvalue {min})")));
+        return Err(ConfigError::new(
+            name,
+            format!("must be positive semidefinite (smallest eigenvalue {min})"),
+        ));
     }
     Ok(())
 }
@@ -152,7 +190,18 @@ mod tests {
     use super::*;
 
     fn ok() -> ControllerConfig<1> {
-        ControllerConfig::scalar(10.0, 1.0, 12.0, 10.0, 0.05, TankParams { t_max: 20.0, t_min: 0.1, t_0: 1.0 })
+        ControllerConfig::scalar(
+            10.0,
+            1.0,
+            12.0,
+            10.0,
+            0.05,
+            TankParams {
+                t_max: 20.0,
+                t_min: 0.1,
+                t_0: 1.0,
+            },
+        )
     }
 
     #[test]

@@ -27,8 +27,11 @@ pub enum ControllerKind {
 }
 
 impl ControllerKind {
-    pub const ALL: [ControllerKind; 3] =
-        [ControllerKind::Conventional, ControllerKind::Quadratic, ControllerKind::Exponential];
+    pub const ALL: [ControllerKind; 3] = [
+        ControllerKind::Conventional,
+        ControllerKind::Quadratic,
+        ControllerKind::Exponential,
+    ];
 
     pub fn name(self) -> &'static str {
         match self {
@@ -54,7 +57,9 @@ impl FromStr for ControllerKind {
         Self::ALL
             .into_iter()
             .find(|k| k.name() == s)
-            .ok_or_else(|| format!("unknown controller '{s}' (conventional, quadratic, exponential)"))
+            .ok_or_else(|| {
+                format!("unknown controller '{s}' (conventional, quadratic, exponential)")
+            })
     }
 }
 
@@ -92,7 +97,11 @@ impl<const N: usize> Sample<N> {
             ("a_d", &self.a_d),
             ("F_g", &self.f_g),
         ];
-        let matrices = [("Lambda_d", &self.lambda_d), ("D_d", &self.d_d), ("K_d", &self.k_d)];
+        let matrices = [
+            ("Lambda_d", &self.lambda_d),
+            ("D_d", &self.d_d),
+            ("K_d", &self.k_d),
+        ];
         if !self.t.is_finite() {
             return Some(("time", self.t));
         }
@@ -285,7 +294,11 @@ pub struct Conventional<const N: usize> {
 impl<const N: usize> Conventional<N> {
     pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
         cfg.validate()?;
-        Ok(Self { robot: cfg.robot, f_max: cfg.f_max, memory: None })
+        Ok(Self {
+            robot: cfg.robot,
+            f_max: cfg.f_max,
+            memory: None,
+        })
     }
 }
 
@@ -299,8 +312,15 @@ impl<const N: usize> Controller<N> for Conventional<N> {
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
         // (18) solved for e'', Lambda_d(t) used as given.
-        let e_dd = solve_unprotected(&s.lambda_d, &impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext));
-        let a_ff = feedforward(s, &reference_jerk(self.memory.as_ref(), s), horizon_or_zero(horizon));
+        let e_dd = solve_unprotected(
+            &s.lambda_d,
+            &impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext),
+        );
+        let a_ff = feedforward(
+            s,
+            &reference_jerk(self.memory.as_ref(), s),
+            horizon_or_zero(horizon),
+        );
         let f_tau = robot_force(&self.robot, self.f_max, s, &a_ff, &e_dd);
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
@@ -391,8 +411,12 @@ impl<const N: usize> TankController<N> {
     pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
         cfg.validate()?;
         let imp = cfg.constant_impedance();
-        let floor = InertiaFloor { floor: cfg.inertia_floor * imp.min_inertia() };
-        let robot_lambda_inv = nalgebra::Cholesky::new(cfg.robot.lambda).expect("validated: Lambda is SPD").inverse();
+        let floor = InertiaFloor {
+            floor: cfg.inertia_floor * imp.min_inertia(),
+        };
+        let robot_lambda_inv = nalgebra::Cholesky::new(cfg.robot.lambda)
+            .expect("validated: Lambda is SPD")
+            .inverse();
         Ok(Self {
             imp,
             floor,
@@ -484,7 +508,11 @@ impl<const N: usize> Controller<N> for TankController<N> {
                     None => t_0,
                     Some(m) => m.tank + m.f_ext.dot(&(e - m.e)) - (v_c - m.storage),
                 };
-                let (tank, sigma) = if booked > t_max { (t_max, 0.0) } else { (booked, 1.0) };
+                let (tank, sigma) = if booked > t_max {
+                    (t_max, 0.0)
+                } else {
+                    (booked, 1.0)
+                };
                 (tank, self.storage.state(tank), sigma)
             }
             TankUpdate::Paper => {
@@ -521,9 +549,18 @@ impl<const N: usize> Controller<N> for TankController<N> {
         let jerk = reference_jerk(prev, s);
         let a_ff = feedforward(s, &jerk, h);
         let valve = match self.update {
-            TankUpdate::Exact => {
-                self.choose_valve(&Plan { s, e, e_dot, v_c, tank, h, jerk, a_ff, e_dd_closed, e_dd_open })
-            }
+            TankUpdate::Exact => self.choose_valve(&Plan {
+                s,
+                e,
+                e_dot,
+                v_c,
+                tank,
+                h,
+                jerk,
+                a_ff,
+                e_dd_closed,
+                e_dd_open,
+            }),
             // the gate of (26)
             TankUpdate::Paper => {
                 if tank >= t_min {

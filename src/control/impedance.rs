@@ -18,7 +18,12 @@ impl<const N: usize> ConstantImpedance<N> {
     /// `None` when `lambda` is not symmetric positive definite.
     pub fn new(lambda: Matrix<N>, damping: Matrix<N>, stiffness: Matrix<N>) -> Option<Self> {
         let lambda_chol = Cholesky::new(lambda)?;
-        Some(Self { lambda, damping, stiffness, lambda_chol })
+        Some(Self {
+            lambda,
+            damping,
+            stiffness,
+            lambda_chol,
+        })
     }
 
     /// Storage of the constant impedance, eq. (23) with `p = Lambda_c e'`:
@@ -39,7 +44,13 @@ impl<const N: usize> ConstantImpedance<N> {
     /// is passive at every step size, where evaluating (28) at the sample
     /// (`h = 0`, the continuous-time law) generates `1/2 de^T K_c de` per step
     /// and lets the held damper push when the velocity reverses within a step.
-    pub fn acceleration(&self, e: &Vector<N>, e_dot: &Vector<N>, f_ext: &Vector<N>, h: f64) -> Vector<N> {
+    pub fn acceleration(
+        &self,
+        e: &Vector<N>,
+        e_dot: &Vector<N>,
+        f_ext: &Vector<N>,
+        h: f64,
+    ) -> Vector<N> {
         let rhs = f_ext - self.damping * e_dot - self.stiffness * (e + e_dot * (0.5 * h));
         if h == 0.0 {
             return self.lambda_chol.solve(&rhs);
@@ -158,7 +169,10 @@ pub fn solve_unprotected<const N: usize>(lambda_d: &Matrix<N>, rhs: &Vector<N>) 
     let dense = DMatrix::from_column_slice(N, N, lambda_d.as_slice());
     let b = DVector::from_column_slice(rhs.as_slice());
     let solve = |m: DMatrix<f64>| {
-        m.lu().solve(&b).filter(|x| x.iter().all(|v| v.is_finite())).map(|x| Vector::<N>::from_column_slice(x.as_slice()))
+        m.lu()
+            .solve(&b)
+            .filter(|x| x.iter().all(|v| v.is_finite()))
+            .map(|x| Vector::<N>::from_column_slice(x.as_slice()))
     };
     if let Some(x) = solve(dense.clone()) {
         return x;
@@ -205,7 +219,9 @@ mod tests {
     #[test]
     fn min_eigenvalue_by_bisection() {
         let m = Matrix::<3>::new(4.0, 1.0, 0.0, 1.0, 3.0, 0.5, 0.0, 0.5, -2.0);
-        let exact = nalgebra::SymmetricEigen::new(nalgebra::Matrix3::from(m)).eigenvalues.min();
+        let exact = nalgebra::SymmetricEigen::new(nalgebra::Matrix3::from(m))
+            .eigenvalues
+            .min();
         let lb = min_eigenvalue(&m);
         assert!((exact - lb).abs() < 1e-12, "{lb} {exact}");
     }

@@ -40,7 +40,12 @@ impl<const N: usize> Discretisation<N> {
         }
         let e = m.exp();
         let block = |c: usize| Matrix::<N>::from_fn(|i, j| e[(i, c * N + j)]);
-        Self { h, phi0: block(0), phi1: block(1), phi2: block(2) }
+        Self {
+            h,
+            phi0: block(0),
+            phi1: block(1),
+            phi2: block(2),
+        }
     }
 }
 
@@ -71,12 +76,20 @@ impl<const N: usize> Plant<N> {
         if !finite(v0.as_slice()) {
             return Err(ConfigError::new("v0", "must be finite"));
         }
-        let sym = (params.lambda - params.lambda.transpose()).amax() <= 1e-12 * params.lambda.amax().max(1.0);
+        let sym = (params.lambda - params.lambda.transpose()).amax()
+            <= 1e-12 * params.lambda.amax().max(1.0);
         let chol = Cholesky::new(params.lambda)
             .filter(|_| sym && finite(params.lambda.as_slice()))
             .ok_or_else(|| ConfigError::new("Lambda", "must be symmetric positive definite"))?;
         let lambda_inv = chol.inverse();
-        Ok(Self { params, lambda_inv, a: lambda_inv * params.mu, x: x0, v: v0, cache: None })
+        Ok(Self {
+            params,
+            lambda_inv,
+            a: lambda_inv * params.mu,
+            x: x0,
+            v: v0,
+            cache: None,
+        })
     }
 
     pub fn params(&self) -> &PlantParams<N> {
@@ -146,8 +159,16 @@ mod tests {
             p.step(&Vector::<1>::new(f), &Vector::<1>::zeros(), h);
             let v = v_inf + (-2.0 - v_inf) * (-c * h).exp();
             let x = 0.5 + v_inf * h + (-2.0 - v_inf) * (1.0 - (-c * h).exp()) / c;
-            assert!((p.v[0] - v).abs() <= 1e-12 * v.abs().max(1.0), "h={h}: {} vs {v}", p.v[0]);
-            assert!((p.x[0] - x).abs() <= 1e-11 * x.abs().max(1.0), "h={h}: {} vs {x}", p.x[0]);
+            assert!(
+                (p.v[0] - v).abs() <= 1e-12 * v.abs().max(1.0),
+                "h={h}: {} vs {v}",
+                p.v[0]
+            );
+            assert!(
+                (p.x[0] - x).abs() <= 1e-11 * x.abs().max(1.0),
+                "h={h}: {} vs {x}",
+                p.x[0]
+            );
         }
     }
 
@@ -165,7 +186,16 @@ mod tests {
 
     #[test]
     fn rejects_bad_inertia() {
-        let p = PlantParams { lambda: Matrix::<1>::new(-1.0), mu: Matrix::<1>::zeros(), f_g: Vector::<1>::zeros() };
-        assert_eq!(Plant::new(p, Vector::zeros(), Vector::zeros()).unwrap_err().name, "Lambda");
+        let p = PlantParams {
+            lambda: Matrix::<1>::new(-1.0),
+            mu: Matrix::<1>::zeros(),
+            f_g: Vector::<1>::zeros(),
+        };
+        assert_eq!(
+            Plant::new(p, Vector::zeros(), Vector::zeros())
+                .unwrap_err()
+                .name,
+            "Lambda"
+        );
     }
 }

@@ -115,11 +115,18 @@ mod tests {
 
     #[test]
     fn empty_tanks_are_singular_in_the_paper_update() {
-        assert!(!Storage::Quadratic.paper_rate(0.0, 1.0, 1.0, 0.0).is_finite());
+        assert!(!Storage::Quadratic
+            .paper_rate(0.0, 1.0, 1.0, 0.0)
+            .is_finite());
         // T_0 = 0 is x_t = -inf: not a state the exponential tank can be in
-        assert_eq!(Storage::Exponential.paper_initial_state(0.0), f64::NEG_INFINITY);
+        assert_eq!(
+            Storage::Exponential.paper_initial_state(0.0),
+            f64::NEG_INFINITY
+        );
         // and T_0 = 1e-300 is a state whose 1/y_t overflows
         let x0 = Storage::Exponential.paper_initial_state(1e-300);
-        assert!(!Storage::Exponential.paper_rate(x0, 1.0, 1e10, 0.0).is_finite());
+        assert!(!Storage::Exponential
+            .paper_rate(x0, 1.0, 1e10, 0.0)
+            .is_finite());
     }
 }

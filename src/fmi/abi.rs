@@ -62,14 +62,23 @@ pub(crate) fn send_log(
     category: &str,
     message: &str,
 ) {
-    let Some(logger) = callbacks.logger else { return };
+    let Some(logger) = callbacks.logger else {
+        return;
+    };
     let clean = |s: &str| CString::new(s.replace('\0', "\u{FFFD}")).expect("NULs replaced");
     let (category, message) = (clean(category), clean(message));
     // SAFETY: the importer guarantees the logger and environment it passed to
     // fmi2Instantiate stay valid for the instance's lifetime; every pointer
     // passed is a NUL-terminated string alive for the call.
     unsafe {
-        logger(callbacks.componentEnvironment, name.as_ptr(), status, category.as_ptr(), c"%s".as_ptr(), message.as_ptr());
+        logger(
+            callbacks.componentEnvironment,
+            name.as_ptr(),
+            status,
+            category.as_ptr(),
+            c"%s".as_ptr(),
+            message.as_ptr(),
+        );
     }
 }
 
@@ -102,14 +111,22 @@ pub unsafe fn instantiate(
         let name = unsafe { c_str(instance_name) }.unwrap_or("").to_string();
         let cname = CString::new(name.clone()).unwrap_or_default();
         let refuse = |msg: String| {
-            send_log(&callbacks, &cname, ERROR, "logStatusError", &format!("fmi2Instantiate: {msg}"));
+            send_log(
+                &callbacks,
+                &cname,
+                ERROR,
+                "logStatusError",
+                &format!("fmi2Instantiate: {msg}"),
+            );
             std::ptr::null_mut()
         };
         if name.is_empty() {
             return refuse("instanceName must be a non-empty string".into());
         }
         if fmu_type != fmi2Type_fmi2CoSimulation {
-            return refuse(format!("fmuType = {fmu_type}: only fmi2CoSimulation is supported"));
+            return refuse(format!(
+                "fmuType = {fmu_type}: only fmi2CoSimulation is supported"
+            ));
         }
         let Some(guid) = (unsafe { c_str(guid) }) else {
             return refuse("fmuGUID is null".into());
@@ -118,8 +135,19 @@ pub unsafe fn instantiate(
             let table = (f.table)();
             let model_guid = super::xml::guid(&table);
             if model_guid == guid {
-                let inst = Box::new(Instance::new(cname.clone(), callbacks, logging_on != 0, table, model_guid, f.create));
-                inst.log(OK, "logEvents", &format!("instantiated {} as '{name}'", inst.table.model_identifier));
+                let inst = Box::new(Instance::new(
+                    cname.clone(),
+                    callbacks,
+                    logging_on != 0,
+                    table,
+                    model_guid,
+                    f.create,
+                ));
+                inst.log(
+                    OK,
+                    "logEvents",
+                    &format!("instantiated {} as '{name}'", inst.table.model_identifier),
+                );
                 return Box::into_raw(inst) as fmi2Component;
             }
         }
@@ -149,7 +177,11 @@ fn with(c: fmi2Component, f: impl FnOnce(&mut Instance) -> fmi2Status) -> fmi2St
                 .or_else(|| panic.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
             inst.phase = Phase::Fatal;
-            inst.log(FATAL, "logStatusError", &format!("internal error (this is a bug): {what}"));
+            inst.log(
+                FATAL,
+                "logStatusError",
+                &format!("internal error (this is a bug): {what}"),
+            );
             FATAL
         }
     }
@@ -195,14 +227,22 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             return s;
         }
         if nCategories > 0 && categories.is_null() {
-            return i.error("fmi2SetDebugLogging", format!("categories is null with nCategories = {nCategories}"));
+            return i.error(
+                "fmi2SetDebugLogging",
+                format!("categories is null with nCategories = {nCategories}"),
+            );
         }
         let mut names = Vec::with_capacity(nCategories);
         for k in 0..nCategories {
             // SAFETY: nCategories strings behind categories
             match unsafe { c_str(*categories.add(k)) } {
                 Some(s) => names.push(s.to_string()),
-                None => return i.error("fmi2SetDebugLogging", format!("category {k} is null or not UTF-8")),
+                None => {
+                    return i.error(
+                        "fmi2SetDebugLogging",
+                        format!("category {k} is null or not UTF-8"),
+                    )
+                }
             }
         }
         i.set_debug_logging(loggingOn != 0, &names)
@@ -234,7 +274,9 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTimeDefined: fmi2Boolean,
     stopTime: fmi2Real,
 ) -> fmi2Status {
-    with(c, |i| i.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime)))
+    with(c, |i| {
+        i.setup_experiment(startTime, (stopTimeDefined != 0).then_some(stopTime))
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -269,7 +311,11 @@ pub unsafe extern "C" fn fmi2GetReal(
             Ok(x) => x,
             Err(s) => return s,
         };
-        let out = if nvr == 0 { &mut [][..] } else { unsafe { std::slice::from_raw_parts_mut(value as *mut f64, nvr) } };
+        let out = if nvr == 0 {
+            &mut [][..]
+        } else {
+            unsafe { std::slice::from_raw_parts_mut(value as *mut f64, nvr) }
+        };
         i.get_reals(vrs, out)
     })
 }
@@ -282,18 +328,30 @@ pub unsafe extern "C" fn fmi2GetInteger(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     with(c, |i| {
-        let (vrs, value) = match unsafe { arrays(i, "fmi2GetInteger", vr, nvr, value as *const i32) } {
-            Ok(x) => x,
-            Err(s) => return s,
+        let (vrs, value) =
+            match unsafe { arrays(i, "fmi2GetInteger", vr, nvr, value as *const i32) } {
+                Ok(x) => x,
+                Err(s) => return s,
+            };
+        let out = if nvr == 0 {
+            &mut [][..]
+        } else {
+            unsafe { std::slice::from_raw_parts_mut(value as *mut i32, nvr) }
         };
-        let out = if nvr == 0 { &mut [][..] } else { unsafe { std::slice::from_raw_parts_mut(value as *mut i32, nvr) } };
         i.get_ints("fmi2GetInteger", vrs, out)
     })
 }
 
 fn no_such_type(c: fmi2Component, function: &str, nvr: usize) -> fmi2Status {
     with(c, |i| {
-        if let Err(s) = i.check_phase(function, if function.contains("Get") { Call::Get } else { Call::Set }) {
+        if let Err(s) = i.check_phase(
+            function,
+            if function.contains("Get") {
+                Call::Get
+            } else {
+                Call::Set
+            },
+        ) {
             return s;
         }
         if nvr == 0 {
@@ -336,7 +394,11 @@ pub unsafe extern "C" fn fmi2SetReal(
             Ok(x) => x,
             Err(s) => return s,
         };
-        let vals = if nvr == 0 { &[][..] } else { unsafe { std::slice::from_raw_parts(value, nvr) } };
+        let vals = if nvr == 0 {
+            &[][..]
+        } else {
+            unsafe { std::slice::from_raw_parts(value, nvr) }
+        };
         i.set_reals(vrs, vals)
     })
 }
@@ -353,7 +415,11 @@ pub unsafe extern "C" fn fmi2SetInteger(
             Ok(x) => x,
             Err(s) => return s,
         };
-        let vals = if nvr == 0 { &[][..] } else { unsafe { std::slice::from_raw_parts(value, nvr) } };
+        let vals = if nvr == 0 {
+            &[][..]
+        } else {
+            unsafe { std::slice::from_raw_parts(value, nvr) }
+        };
         i.set_ints("fmi2SetInteger", vrs, vals)
     })
 }
@@ -389,7 +455,10 @@ unsafe fn state_box<'a>(s: fmi2FMUstate) -> Option<&'a mut StateBox> {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     with(c, |i| {
         const F: &str = "fmi2GetFMUstate";
         if let Err(s) = i.check_phase(F, Call::GetState) {
@@ -404,7 +473,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
         match unsafe { state_box(*slot) } {
             Some(existing) => existing.snapshot = snapshot, // overwrite, as the standard asks
             None if slot.is_null() => {
-                *slot = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate
+                *slot = Box::into_raw(Box::new(StateBox {
+                    magic: STATE_MAGIC,
+                    snapshot,
+                })) as fmi2FMUstate
             }
             None => return i.error(F, "*FMUstate is neither null nor a state of this library"),
         }
@@ -425,7 +497,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
         };
         match b.snapshot.apply(i) {
             Ok(()) => {
-                i.log(OK, "logEvents", &format!("state restored to t = {}", i.time));
+                i.log(
+                    OK,
+                    "logEvents",
+                    &format!("state restored to t = {}", i.time),
+                );
                 OK
             }
             Err(m) => i.error(F, m),
@@ -434,7 +510,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     with(c, |i| {
         if FMUstate.is_null() {
             return i.error("fmi2FreeFMUstate", "FMUstate is null");
@@ -451,16 +530,26 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
                 *slot = std::ptr::null_mut();
                 OK
             }
-            None => i.error("fmi2FreeFMUstate", "*FMUstate is not a state of this library"),
+            None => i.error(
+                "fmi2FreeFMUstate",
+                "*FMUstate is not a state of this library",
+            ),
         }
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     with(c, |i| {
         let Some(b) = (unsafe { state_box(FMUstate) }) else {
-            return i.error("fmi2SerializedFMUstateSize", "FMUstate is null or not a state of this library");
+            return i.error(
+                "fmi2SerializedFMUstateSize",
+                "FMUstate is null or not a state of this library",
+            );
         };
         if size.is_null() {
             return i.error("fmi2SerializedFMUstateSize", "size is null");
@@ -484,10 +573,19 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         };
         let bytes = b.snapshot.to_bytes();
         if serializedState.is_null() || size < bytes.len() {
-            return i.error(F, format!("buffer of {size} bytes (null: {}) cannot hold {} bytes", serializedState.is_null(), bytes.len()));
+            return i.error(
+                F,
+                format!(
+                    "buffer of {size} bytes (null: {}) cannot hold {} bytes",
+                    serializedState.is_null(),
+                    bytes.len()
+                ),
+            );
         }
         // SAFETY: size >= bytes.len() bytes behind serializedState
-        unsafe { std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len()) };
+        unsafe {
+            std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len())
+        };
         OK
     })
 }
@@ -513,7 +611,12 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let slot = unsafe { &mut *FMUstate };
         match unsafe { state_box(*slot) } {
             Some(existing) => existing.snapshot = snapshot,
-            None => *slot = Box::into_raw(Box::new(StateBox { magic: STATE_MAGIC, snapshot })) as fmi2FMUstate,
+            None => {
+                *slot = Box::into_raw(Box::new(StateBox {
+                    magic: STATE_MAGIC,
+                    snapshot,
+                })) as fmi2FMUstate
+            }
         }
         OK
     })
@@ -529,7 +632,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     _dvKnown: *const fmi2Real,
     _dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    with(c, |i| i.error("fmi2GetDirectionalDerivative", "not provided (providesDirectionalDerivative = false)"))
+    with(c, |i| {
+        i.error(
+            "fmi2GetDirectionalDerivative",
+            "not provided (providesDirectionalDerivative = false)",
+        )
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -540,7 +648,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     _order: *const fmi2Integer,
     _value: *const fmi2Real,
 ) -> fmi2Status {
-    with(c, |i| i.error("fmi2SetRealInputDerivatives", "inputs are not interpolated (canInterpolateInputs = false)"))
+    with(c, |i| {
+        i.error(
+            "fmi2SetRealInputDerivatives",
+            "inputs are not interpolated (canInterpolateInputs = false)",
+        )
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -551,7 +664,12 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _order: *const fmi2Integer,
     _value: *mut fmi2Real,
 ) -> fmi2Status {
-    with(c, |i| i.error("fmi2GetRealOutputDerivatives", "no output derivatives (maxOutputDerivativeOrder = 0)"))
+    with(c, |i| {
+        i.error(
+            "fmi2GetRealOutputDerivatives",
+            "no output derivatives (maxOutputDerivativeOrder = 0)",
+        )
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -561,15 +679,26 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    with(c, |i| i.do_step(currentCommunicationPoint, communicationStepSize))
+    with(c, |i| {
+        i.do_step(currentCommunicationPoint, communicationStepSize)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-    with(c, |i| i.error("fmi2CancelStep", "steps are synchronous; there is never a step to cancel"))
+    with(c, |i| {
+        i.error(
+            "fmi2CancelStep",
+            "steps are synchronous; there is never a step to cancel",
+        )
+    })
 }
 
-fn status_query(c: fmi2Component, function: &str, f: impl FnOnce(&Instance) -> Option<fmi2Status>) -> fmi2Status {
+fn status_query(
+    c: fmi2Component,
+    function: &str,
+    f: impl FnOnce(&Instance) -> Option<fmi2Status>,
+) -> fmi2Status {
     with(c, |i| {
         if let Err(s) = i.check_phase(function, Call::GetStatus) {
             return s;
@@ -579,7 +708,11 @@ fn status_query(c: fmi2Component, function: &str, f: impl FnOnce(&Instance) -> O
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     status_query(c, "fmi2GetStatus", |i| {
         if value.is_null() {
             return Some(i.error("fmi2GetStatus", "value is null"));
@@ -588,12 +721,19 @@ pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, valu
             unsafe { *value = if i.phase == Phase::Error { ERROR } else { OK } };
             return Some(OK);
         }
-        Some(i.error("fmi2GetStatus", format!("status kind {s} is not available (steps are synchronous)")))
+        Some(i.error(
+            "fmi2GetStatus",
+            format!("status kind {s} is not available (steps are synchronous)"),
+        ))
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     status_query(c, "fmi2GetRealStatus", |i| {
         if value.is_null() {
             return Some(i.error("fmi2GetRealStatus", "value is null"));
@@ -602,17 +742,33 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
             unsafe { *value = i.time };
             return Some(OK);
         }
-        Some(i.error("fmi2GetRealStatus", format!("status kind {s} has no Real value")))
+        Some(i.error(
+            "fmi2GetRealStatus",
+            format!("status kind {s} has no Real value"),
+        ))
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
-    status_query(c, "fmi2GetIntegerStatus", |i| Some(i.error("fmi2GetIntegerStatus", format!("status kind {s} has no Integer value"))))
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    status_query(c, "fmi2GetIntegerStatus", |i| {
+        Some(i.error(
+            "fmi2GetIntegerStatus",
+            format!("status kind {s} has no Integer value"),
+        ))
+    })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     status_query(c, "fmi2GetBooleanStatus", |i| {
         if value.is_null() {
             return Some(i.error("fmi2GetBooleanStatus", "value is null"));
@@ -621,13 +777,25 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
             unsafe { *value = (i.phase == Phase::Terminated) as fmi2Boolean };
             return Some(OK);
         }
-        Some(i.error("fmi2GetBooleanStatus", format!("status kind {s} has no Boolean value")))
+        Some(i.error(
+            "fmi2GetBooleanStatus",
+            format!("status kind {s} has no Boolean value"),
+        ))
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
-    status_query(c, "fmi2GetStringStatus", |i| Some(i.error("fmi2GetStringStatus", format!("status kind {s} has no String value"))))
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    status_query(c, "fmi2GetStringStatus", |i| {
+        Some(i.error(
+            "fmi2GetStringStatus",
+            format!("status kind {s} has no String value"),
+        ))
+    })
 }
 
 // Every export against the standard's typedef: a signature cannot drift.

@@ -1,9 +1,9 @@
 //! One FMU instance: the state machine, the values, logging through the
 //! importer's callback, and the rules of which variable may be set when.
 
+use super::abi::send_log;
 use super::model::{Model, ModelError, Values};
 use super::table::{Causality, Kind, Table, VarSpec, Variability};
-use super::abi::send_log;
 use super::xml::LOG_CATEGORIES;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
@@ -43,10 +43,22 @@ impl Call {
             Call::SetupExperiment | Call::EnterInitializationMode => &[Instantiated],
             Call::ExitInitializationMode => &[Initialization],
             Call::Terminate | Call::DoStep => &[StepComplete],
-            Call::Reset | Call::SetDebugLogging => &[Instantiated, Initialization, StepComplete, Terminated, Error],
+            Call::Reset | Call::SetDebugLogging => &[
+                Instantiated,
+                Initialization,
+                StepComplete,
+                Terminated,
+                Error,
+            ],
             Call::Get => &[Initialization, StepComplete, Terminated, Error],
             Call::Set => &[Instantiated, Initialization, StepComplete],
-            Call::GetState | Call::SetState => &[Instantiated, Initialization, StepComplete, Terminated, Error],
+            Call::GetState | Call::SetState => &[
+                Instantiated,
+                Initialization,
+                StepComplete,
+                Terminated,
+                Error,
+            ],
             Call::GetStatus => &[StepComplete, Terminated, Error],
         }
     }
@@ -109,7 +121,10 @@ impl Instance {
     pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
         let always = status != OK; // errors and warnings always reach the importer
         let enabled = self.logging_on
-            && LOG_CATEGORIES.iter().position(|(c, _)| *c == category).is_some_and(|i| self.enabled[i]);
+            && LOG_CATEGORIES
+                .iter()
+                .position(|(c, _)| *c == category)
+                .is_some_and(|i| self.enabled[i]);
         if always || enabled {
             send_log(&self.callbacks, &self.name, status, category, message);
         }
@@ -117,7 +132,11 @@ impl Instance {
 
     /// Logs an error and returns `fmi2Error` (the instance stays usable).
     pub fn error(&self, function: &str, message: impl AsRef<str>) -> fmi2Status {
-        self.log(ERROR, "logStatusError", &format!("{function}: {}", message.as_ref()));
+        self.log(
+            ERROR,
+            "logStatusError",
+            &format!("{function}: {}", message.as_ref()),
+        );
         ERROR
     }
 
@@ -130,21 +149,34 @@ impl Instance {
     /// `Err(status)` (already logged) when `call` is not allowed now.
     pub fn check_phase(&self, function: &str, call: Call) -> Result<(), fmi2Status> {
         if self.phase == Phase::Fatal {
-            return Err(self.error(function, "the instance is in the fatal state; only fmi2FreeInstance is allowed"));
+            return Err(self.error(
+                function,
+                "the instance is in the fatal state; only fmi2FreeInstance is allowed",
+            ));
         }
         if !call.allowed().contains(&self.phase) {
             return Err(self.error(
                 function,
-                format!("not allowed in state {:?} (allowed in {:?})", self.phase, call.allowed()),
+                format!(
+                    "not allowed in state {:?} (allowed in {:?})",
+                    self.phase,
+                    call.allowed()
+                ),
             ));
         }
         Ok(())
     }
 
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> fmi2Status {
-        if let Some(bad) = categories.iter().find(|c| !LOG_CATEGORIES.iter().any(|(k, _)| k == c)) {
+        if let Some(bad) = categories
+            .iter()
+            .find(|c| !LOG_CATEGORIES.iter().any(|(k, _)| k == c))
+        {
             let known: Vec<_> = LOG_CATEGORIES.iter().map(|(k, _)| *k).collect();
-            return self.error("fmi2SetDebugLogging", format!("unknown log category '{bad}' (known: {known:?})"));
+            return self.error(
+                "fmi2SetDebugLogging",
+                format!("unknown log category '{bad}' (known: {known:?})"),
+            );
         }
         self.logging_on = on;
         for (i, (k, _)) in LOG_CATEGORIES.iter().enumerate() {
@@ -157,7 +189,13 @@ impl Instance {
 
     fn spec(&self, function: &str, vr: fmi2ValueReference) -> Result<&VarSpec, fmi2Status> {
         self.table.get(vr).ok_or_else(|| {
-            self.error(function, format!("unknown value reference {vr} (this model has 0..{})", self.table.variables.len()))
+            self.error(
+                function,
+                format!(
+                    "unknown value reference {vr} (this model has 0..{})",
+                    self.table.variables.len()
+                ),
+            )
         })
     }
 
@@ -175,7 +213,9 @@ impl Instance {
         } else {
             let what = match spec.causality {
                 Causality::Output => "an output cannot be set".to_string(),
-                _ => format!("the fixed parameter cannot be set after initialization (state {now:?})"),
+                _ => format!(
+                    "the fixed parameter cannot be set after initialization (state {now:?})"
+                ),
             };
             Err(self.error(function, format!("{}: {what}", spec.name)))
         }
@@ -206,13 +246,21 @@ impl Instance {
     }
 
     /// May `vrs` be read now, all being Reals (`real`) or all not?
-    fn check_gettable(&self, function: &str, vrs: &[fmi2ValueReference], real: bool) -> Result<(), fmi2Status> {
+    fn check_gettable(
+        &self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        real: bool,
+    ) -> Result<(), fmi2Status> {
         self.check_phase(function, Call::Get)?;
         for &vr in vrs {
             let spec = self.spec(function, vr)?;
             if spec.is_real() != real {
                 let what = if real { "is not a Real" } else { "is a Real" };
-                return Err(self.error(function, format!("{} (value reference {vr}) {what}", spec.name)));
+                return Err(self.error(
+                    function,
+                    format!("{} (value reference {vr}) {what}", spec.name),
+                ));
             }
         }
         Ok(())
@@ -232,7 +280,12 @@ impl Instance {
         OK
     }
 
-    pub fn get_ints(&mut self, function: &str, vrs: &[fmi2ValueReference], out: &mut [i32]) -> fmi2Status {
+    pub fn get_ints(
+        &mut self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        out: &mut [i32],
+    ) -> fmi2Status {
         if let Err(s) = self.check_gettable(function, vrs, false) {
             return s;
         }
@@ -254,17 +307,26 @@ impl Instance {
                 Err(st) => return st,
             };
             let Kind::Real { allow_infinite, .. } = spec.kind else {
-                return self.error(F, format!("{} (value reference {vr}) is not a Real", spec.name));
+                return self.error(
+                    F,
+                    format!("{} (value reference {vr}) is not a Real", spec.name),
+                );
             };
             if let Err(st) = self.settable(F, spec) {
                 return st;
             }
             if !(x.is_finite() || (allow_infinite && !x.is_nan())) {
-                return self.error(F, format!("{} = {x} rejected: the value must be finite", spec.name));
+                return self.error(
+                    F,
+                    format!("{} = {x} rejected: the value must be finite", spec.name),
+                );
             }
             if let Some((lo, hi)) = spec.bounds() {
                 if !(lo..=hi).contains(&x) {
-                    return self.error(F, format!("{} = {x:e} rejected: outside [{lo:e}, {hi:e}]", spec.name));
+                    return self.error(
+                        F,
+                        format!("{} = {x:e} rejected: outside [{lo:e}, {hi:e}]", spec.name),
+                    );
                 }
             }
         }
@@ -275,7 +337,12 @@ impl Instance {
         OK
     }
 
-    pub fn set_ints(&mut self, function: &str, vrs: &[fmi2ValueReference], vals: &[i32]) -> fmi2Status {
+    pub fn set_ints(
+        &mut self,
+        function: &str,
+        vrs: &[fmi2ValueReference],
+        vals: &[i32],
+    ) -> fmi2Status {
         if let Err(s) = self.check_phase(function, Call::Set) {
             return s;
         }
@@ -285,9 +352,18 @@ impl Instance {
                 Err(st) => return st,
             };
             let range = match &spec.kind {
-                Kind::Real { .. } => return self.error(function, format!("{} (value reference {vr}) is a Real", spec.name)),
-                Kind::Integer { min, max, .. } => (min.unwrap_or(i32::MIN), max.unwrap_or(i32::MAX)),
-                Kind::Enumeration { type_index, .. } => (1, self.table.enums[*type_index].items.len() as i32),
+                Kind::Real { .. } => {
+                    return self.error(
+                        function,
+                        format!("{} (value reference {vr}) is a Real", spec.name),
+                    )
+                }
+                Kind::Integer { min, max, .. } => {
+                    (min.unwrap_or(i32::MIN), max.unwrap_or(i32::MAX))
+                }
+                Kind::Enumeration { type_index, .. } => {
+                    (1, self.table.enums[*type_index].items.len() as i32)
+                }
             };
             if let Err(st) = self.settable(function, spec) {
                 return st;
@@ -296,12 +372,23 @@ impl Instance {
                 let extra = match &spec.kind {
                     Kind::Enumeration { type_index, .. } => {
                         let e = &self.table.enums[*type_index];
-                        let items: Vec<String> = e.items.iter().enumerate().map(|(i, (n, _))| format!("{}={n}", i + 1)).collect();
+                        let items: Vec<String> = e
+                            .items
+                            .iter()
+                            .enumerate()
+                            .map(|(i, (n, _))| format!("{}={n}", i + 1))
+                            .collect();
                         format!(" ({}: {})", e.name, items.join(", "))
                     }
                     _ => String::new(),
                 };
-                return self.error(function, format!("{} = {x} rejected: outside [{}, {}]{extra}", spec.name, range.0, range.1));
+                return self.error(
+                    function,
+                    format!(
+                        "{} = {x} rejected: outside [{}, {}]{extra}",
+                        spec.name, range.0, range.1
+                    ),
+                );
             }
         }
         for (&vr, &x) in vrs.iter().zip(vals) {
@@ -321,7 +408,10 @@ impl Instance {
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
-                return self.error(F, format!("stopTime = {stop} must be finite and >= startTime = {start}"));
+                return self.error(
+                    F,
+                    format!("stopTime = {stop} must be finite and >= startTime = {start}"),
+                );
             }
         }
         self.start_time = start;
@@ -331,7 +421,9 @@ impl Instance {
     }
 
     pub fn enter_initialization(&mut self) -> fmi2Status {
-        if let Err(s) = self.check_phase("fmi2EnterInitializationMode", Call::EnterInitializationMode) {
+        if let Err(s) =
+            self.check_phase("fmi2EnterInitializationMode", Call::EnterInitializationMode)
+        {
             return s;
         }
         self.phase = Phase::Initialization;
@@ -353,7 +445,11 @@ impl Instance {
         if let Err(s) = self.refresh(F) {
             return s;
         }
-        self.log(OK, "logEvents", &format!("initialized at t = {}", self.time));
+        self.log(
+            OK,
+            "logEvents",
+            &format!("initialized at t = {}", self.time),
+        );
         OK
     }
 
@@ -363,11 +459,20 @@ impl Instance {
             return s;
         }
         if !(h.is_finite() && h > 0.0) {
-            return self.error(F, format!("communicationStepSize = {h} must be finite and > 0"));
+            return self.error(
+                F,
+                format!("communicationStepSize = {h} must be finite and > 0"),
+            );
         }
         let tolerance = 1e-9 * self.time.abs().max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tolerance {
-            return self.error(F, format!("currentCommunicationPoint = {t} differs from the FMU's time {}", self.time));
+            return self.error(
+                F,
+                format!(
+                    "currentCommunicationPoint = {t} differs from the FMU's time {}",
+                    self.time
+                ),
+            );
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {

@@ -10,5 +10,7 @@ mod table;
 mod xml;
 
 pub use model::{Model, ModelError, ModelFactory, Values};
-pub use table::{Causality, EnumType, Kind, MatVar, Table, Var, VarSpec, Variability, VecVar, MAGNITUDE_LIMIT};
+pub use table::{
+    Causality, EnumType, Kind, MatVar, Table, Var, VarSpec, Variability, VecVar, MAGNITUDE_LIMIT,
+};
 pub use xml::{guid, model_description};

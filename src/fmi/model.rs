@@ -15,7 +15,10 @@ impl Values {
     /// Every variable at its start value.
     pub fn start(table: &Table) -> Self {
         let n = table.variables.len();
-        let mut v = Self { reals: vec![0.0; n], ints: vec![0; n] };
+        let mut v = Self {
+            reals: vec![0.0; n],
+            ints: vec![0; n],
+        };
         for (i, var) in table.variables.iter().enumerate() {
             match var.kind {
                 Kind::Real { start, .. } => v.reals[i] = start,
@@ -78,7 +81,8 @@ pub trait Model: Send {
     fn save(&self) -> Vec<u8>;
     /// Restores what [`Model::save`] wrote; `values` are the snapshot's, so a
     /// model saved after initialization can rebuild itself from them first.
-    fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8]) -> Result<(), ModelError>;
+    fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8])
+        -> Result<(), ModelError>;
 }
 
 /// A model the shared library can instantiate.

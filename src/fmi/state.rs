@@ -48,15 +48,26 @@ impl Snapshot {
     /// Checks that this snapshot belongs to `i`'s model.
     pub fn check(&self, i: &Instance) -> Result<(), String> {
         if self.format != FORMAT {
-            return Err(format!("not an FMU state of this library (format '{}')", self.format));
+            return Err(format!(
+                "not an FMU state of this library (format '{}')",
+                self.format
+            ));
         }
         if self.version != VERSION {
-            return Err(format!("FMU state version {} is not supported (this build reads {VERSION})", self.version));
+            return Err(format!(
+                "FMU state version {} is not supported (this build reads {VERSION})",
+                self.version
+            ));
         }
         if self.guid != i.guid {
-            return Err(format!("the FMU state belongs to another model (GUID {}, this is {})", self.guid, i.guid));
+            return Err(format!(
+                "the FMU state belongs to another model (GUID {}, this is {})",
+                self.guid, i.guid
+            ));
         }
-        if self.values.reals.len() != i.table.variables.len() || self.values.ints.len() != i.table.variables.len() {
+        if self.values.reals.len() != i.table.variables.len()
+            || self.values.ints.len() != i.table.variables.len()
+        {
             return Err("the FMU state's variable count does not match this model".into());
         }
         if matches!(self.phase, Phase::Fatal) {
@@ -68,7 +79,9 @@ impl Snapshot {
     /// Restores `i` from this snapshot; on error `i` is unchanged.
     pub fn apply(&self, i: &mut Instance) -> Result<(), String> {
         self.check(i)?;
-        i.model.restore(&self.values, self.start_time, &self.model).map_err(|ModelError(m)| m)?;
+        i.model
+            .restore(&self.values, self.start_time, &self.model)
+            .map_err(|ModelError(m)| m)?;
         i.phase = self.phase;
         i.time = self.time;
         i.start_time = self.start_time;
@@ -93,7 +106,10 @@ impl Snapshot {
 
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
         if bytes.len() < HEADER || &bytes[..4] != MAGIC_BYTES {
-            return Err(format!("not a serialized FMU state of this library ({} bytes, no header)", bytes.len()));
+            return Err(format!(
+                "not a serialized FMU state of this library ({} bytes, no header)",
+                bytes.len()
+            ));
         }
         let word = |i: usize| u32::from_le_bytes(bytes[i..i + 4].try_into().expect("4 bytes"));
         let (version, crc, payload) = (word(4), word(8), &bytes[HEADER..]);
@@ -101,12 +117,17 @@ impl Snapshot {
             return Err(format!("serialized FMU state version {version} is not supported (this build reads {VERSION})"));
         }
         if crc32fast::hash(payload) != crc {
-            return Err("the serialized FMU state is corrupt or truncated (checksum mismatch)".into());
+            return Err(
+                "the serialized FMU state is corrupt or truncated (checksum mismatch)".into(),
+            );
         }
-        let (snap, rest): (Snapshot, &[u8]) =
-            postcard::take_from_bytes(payload).map_err(|e| format!("the serialized FMU state is corrupt ({e})"))?;
+        let (snap, rest): (Snapshot, &[u8]) = postcard::take_from_bytes(payload)
+            .map_err(|e| format!("the serialized FMU state is corrupt ({e})"))?;
         if !rest.is_empty() {
-            return Err(format!("the serialized FMU state has {} trailing bytes", rest.len()));
+            return Err(format!(
+                "the serialized FMU state has {} trailing bytes",
+                rest.len()
+            ));
         }
         Ok(snap)
     }

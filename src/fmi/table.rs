@@ -48,10 +48,7 @@ pub enum Kind {
         max: Option<i32>,
     },
     /// An enumeration variable of the type at this index of [`Table::enums`].
-    Enumeration {
-        type_index: usize,
-        start: i32,
-    },
+    Enumeration { type_index: usize, start: i32 },
 }
 
 /// One scalar variable. Its value reference is its position in the table.
@@ -123,7 +120,10 @@ impl Table {
 
     /// A scalar variable called `name`.
     pub fn scalar(&mut self, name: &str, spec: VarSpec) -> Var {
-        self.add(VarSpec { name: name.into(), ..spec })
+        self.add(VarSpec {
+            name: name.into(),
+            ..spec
+        })
     }
 
     pub fn enum_type(&mut self, t: EnumType) -> usize {
@@ -133,23 +133,39 @@ impl Table {
 
     /// `name` for N = 1, `name[1]..name[N]` otherwise; `spec(i)` gives the
     /// i-th element's spec (its name is replaced).
-    pub fn vector<const N: usize>(&mut self, name: &str, spec: impl Fn(usize) -> VarSpec) -> VecVar<N> {
+    pub fn vector<const N: usize>(
+        &mut self,
+        name: &str,
+        spec: impl Fn(usize) -> VarSpec,
+    ) -> VecVar<N> {
         let first = self.variables.len() as u32;
         for i in 0..N {
             let mut s = spec(i);
-            s.name = if N == 1 { name.to_string() } else { format!("{name}[{}]", i + 1) };
+            s.name = if N == 1 {
+                name.to_string()
+            } else {
+                format!("{name}[{}]", i + 1)
+            };
             self.add(s);
         }
         VecVar(first)
     }
 
     /// `name` for N = 1, `name[i,j]` row-major otherwise.
-    pub fn matrix<const N: usize>(&mut self, name: &str, spec: impl Fn(usize, usize) -> VarSpec) -> MatVar<N> {
+    pub fn matrix<const N: usize>(
+        &mut self,
+        name: &str,
+        spec: impl Fn(usize, usize) -> VarSpec,
+    ) -> MatVar<N> {
         let first = self.variables.len() as u32;
         for i in 0..N {
             for j in 0..N {
                 let mut s = spec(i, j);
-                s.name = if N == 1 { name.to_string() } else { format!("{name}[{},{}]", i + 1, j + 1) };
+                s.name = if N == 1 {
+                    name.to_string()
+                } else {
+                    format!("{name}[{},{}]", i + 1, j + 1)
+                };
                 self.add(s);
             }
         }
@@ -163,7 +179,12 @@ impl Table {
 
 impl VarSpec {
     /// A real variable; refine with the builder methods.
-    pub fn real(causality: Causality, unit: Option<&'static str>, start: f64, description: &str) -> Self {
+    pub fn real(
+        causality: Causality,
+        unit: Option<&'static str>,
+        start: f64,
+        description: &str,
+    ) -> Self {
         let variability = match causality {
             Causality::Parameter => Variability::Fixed,
             _ => Variability::Continuous,
@@ -172,7 +193,13 @@ impl VarSpec {
             name: String::new(),
             causality,
             variability,
-            kind: Kind::Real { unit, start, min: None, max: None, allow_infinite: false },
+            kind: Kind::Real {
+                unit,
+                start,
+                min: None,
+                max: None,
+                allow_infinite: false,
+            },
             description: description.into(),
             depends_on: Vec::new(),
         }
@@ -182,8 +209,16 @@ impl VarSpec {
         Self {
             name: String::new(),
             causality,
-            variability: if causality == Causality::Parameter { Variability::Fixed } else { Variability::Discrete },
-            kind: Kind::Integer { start, min, max: None },
+            variability: if causality == Causality::Parameter {
+                Variability::Fixed
+            } else {
+                Variability::Discrete
+            },
+            kind: Kind::Integer {
+                start,
+                min,
+                max: None,
+            },
             description: description.into(),
             depends_on: Vec::new(),
         }
@@ -232,8 +267,20 @@ impl VarSpec {
     pub fn bounds(&self) -> Option<(f64, f64)> {
         match (&self.kind, self.causality) {
             (_, Causality::Output) => None,
-            (Kind::Real { min, max, allow_infinite, .. }, _) => {
-                let limit = if *allow_infinite { f64::INFINITY } else { MAGNITUDE_LIMIT };
+            (
+                Kind::Real {
+                    min,
+                    max,
+                    allow_infinite,
+                    ..
+                },
+                _,
+            ) => {
+                let limit = if *allow_infinite {
+                    f64::INFINITY
+                } else {
+                    MAGNITUDE_LIMIT
+                };
                 Some((min.unwrap_or(-limit), max.unwrap_or(limit)))
             }
             _ => None,

@@ -257,9 +257,18 @@ struct Unknown {
 
 /// Log categories every model declares; `fmi2SetDebugLogging` accepts exactly these.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logStatusError", "Calls that return fmi2Error or fmi2Fatal, and why"),
-    ("logStatusWarning", "Calls that return fmi2Warning or fmi2Discard, and why"),
-    ("logEvents", "Lifecycle: instantiation, initialization, reset, state save and restore"),
+    (
+        "logStatusError",
+        "Calls that return fmi2Error or fmi2Fatal, and why",
+    ),
+    (
+        "logStatusWarning",
+        "Calls that return fmi2Warning or fmi2Discard, and why",
+    ),
+    (
+        "logEvents",
+        "Lifecycle: instantiation, initialization, reset, state save and restore",
+    ),
 ];
 
 fn document(t: &Table, guid: &str) -> ModelDescription {
@@ -274,7 +283,10 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
     let units: Vec<Unit> = UNITS
         .iter()
         .filter(|(n, ..)| used.contains(n))
-        .map(|&(name, kg, m, s)| Unit { name, base: BaseUnit { kg, m, s } })
+        .map(|&(name, kg, m, s)| Unit {
+            name,
+            base: BaseUnit { kg, m, s },
+        })
         .collect();
     // an empty UnitDefinitions element is not valid FMI 2.0
     let units = (!units.is_empty()).then_some(UnitDefinitions { units });
@@ -307,10 +319,17 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
                     })
                 }
                 Kind::Integer { start, min, max } => {
-                    integer = Some(IntegerElement { min: *min, max: *max, start: has_start.then_some(*start) })
+                    integer = Some(IntegerElement {
+                        min: *min,
+                        max: *max,
+                        start: has_start.then_some(*start),
+                    })
                 }
                 Kind::Enumeration { type_index, start } => {
-                    enumeration = Some(EnumerationElement { declared_type: t.enums[*type_index].name, start: *start })
+                    enumeration = Some(EnumerationElement {
+                        declared_type: t.enums[*type_index].name,
+                        start: *start,
+                    })
                 }
             }
             ScalarVariable {
@@ -334,11 +353,19 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(vr, v)| Unknown {
             index: index(vr as u32),
-            dependencies: Some(v.depends_on.iter().map(|d| index(*d).to_string()).collect::<Vec<_>>().join(" ")),
+            dependencies: Some(
+                v.depends_on
+                    .iter()
+                    .map(|d| index(*d).to_string())
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            ),
         })
         .collect();
     // in initialization an output depends on its direct inputs and on every parameter
-    let parameters: Vec<u32> = (0..t.variables.len() as u32).filter(|&vr| t.variables[vr as usize].causality == Causality::Parameter).collect();
+    let parameters: Vec<u32> = (0..t.variables.len() as u32)
+        .filter(|&vr| t.variables[vr as usize].causality == Causality::Parameter)
+        .collect();
     let initial_unknowns = t
         .variables
         .iter()
@@ -348,7 +375,15 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
             let mut deps: Vec<u32> = v.depends_on.iter().chain(&parameters).copied().collect();
             deps.sort_unstable();
             deps.dedup();
-            Unknown { index: index(vr as u32), dependencies: Some(deps.iter().map(|d| index(*d).to_string()).collect::<Vec<_>>().join(" ")) }
+            Unknown {
+                index: index(vr as u32),
+                dependencies: Some(
+                    deps.iter()
+                        .map(|d| index(*d).to_string())
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                ),
+            }
         })
         .collect();
     let types = (!t.enums.is_empty()).then(|| TypeDefinitions {
@@ -363,7 +398,11 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
                         .items
                         .iter()
                         .enumerate()
-                        .map(|(i, (name, description))| Item { name, value: i as i32 + 1, description })
+                        .map(|(i, (name, description))| Item {
+                            name,
+                            value: i as i32 + 1,
+                            description,
+                        })
                         .collect(),
                 },
             })
@@ -394,11 +433,23 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
         units,
         types,
         log_categories: LogCategories {
-            categories: LOG_CATEGORIES.iter().map(|&(name, description)| Category { name, description }).collect(),
+            categories: LOG_CATEGORIES
+                .iter()
+                .map(|&(name, description)| Category { name, description })
+                .collect(),
         },
-        default_experiment: DefaultExperiment { start: num(start), stop: num(stop), step: num(step) },
+        default_experiment: DefaultExperiment {
+            start: num(start),
+            stop: num(stop),
+            step: num(step),
+        },
         variables: ModelVariables { variables },
-        structure: ModelStructure { outputs: Unknowns { unknowns: outputs }, initial_unknowns: Unknowns { unknowns: initial_unknowns } },
+        structure: ModelStructure {
+            outputs: Unknowns { unknowns: outputs },
+            initial_unknowns: Unknowns {
+                unknowns: initial_unknowns,
+            },
+        },
     }
 }
 

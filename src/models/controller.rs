@@ -5,14 +5,19 @@ use crate::control::{
     build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, RobotModel,
     Sample, Step, Storage, TankParams, TankUpdate,
 };
-use crate::fmi::{EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar};
+use crate::fmi::{
+    EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar,
+};
 use serde::{Deserialize, Serialize};
 
 const KINDS: EnumType = EnumType {
     name: "ControllerKind",
     description: "Which controller computes F_tau",
     items: &[
-        ("conventional", "The desired impedance (18) applied directly, no tank (unprotected baseline)"),
+        (
+            "conventional",
+            "The desired impedance (18) applied directly, no tank (unprotected baseline)",
+        ),
         ("quadratic", "Energy tank with T = x_t^2/2 (eqs. 36-37)"),
         ("exponential", "Energy tank with T = exp(x_t) (eqs. 25-29)"),
     ],
@@ -22,8 +27,14 @@ const UPDATES: EnumType = EnumType {
     name: "TankUpdate",
     description: "How the tank is updated between communication points",
     items: &[
-        ("exact", "Discrete-time energy bookkeeping: passive at any step size"),
-        ("paper", "The paper's ODE (25)/(36), forward Euler: for testing the paper's claims"),
+        (
+            "exact",
+            "Discrete-time energy bookkeeping: passive at any step size",
+        ),
+        (
+            "paper",
+            "The paper's ODE (25)/(36), forward Euler: for testing the paper's claims",
+        ),
     ],
 };
 
@@ -76,20 +87,94 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     t.default_experiment = (0.0, 100.0, 1e-3);
     let kinds = t.enum_type(KINDS);
     let updates = t.enum_type(UPDATES);
-    let controller = t.scalar("controller", VarSpec::enumeration(kinds, 3, "Controller: conventional, quadratic or exponential tank"));
-    let tank_update = t.scalar("tank_update", VarSpec::enumeration(updates, 1, "Tank update: exact bookkeeping or the paper's ODE"));
+    let controller = t.scalar(
+        "controller",
+        VarSpec::enumeration(
+            kinds,
+            3,
+            "Controller: conventional, quadratic or exponential tank",
+        ),
+    );
+    let tank_update = t.scalar(
+        "tank_update",
+        VarSpec::enumeration(
+            updates,
+            1,
+            "Tank update: exact bookkeeping or the paper's ODE",
+        ),
+    );
     let mat = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
-        t.matrix::<N>(name, |i, j| param(unit, diagonal(i, j, d), &entry(desc, N, i, j)))
+        t.matrix::<N>(name, |i, j| {
+            param(unit, diagonal(i, j, d), &entry(desc, N, i, j))
+        })
     };
-    let lambda_c = mat(&mut t, "Lambda_c", Some("kg"), 10.0, "Constant part of the desired inertia (eq. 22), SPD");
-    let d_c = mat(&mut t, "D_c", Some("N.s/m"), 1.0, "Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank");
-    let k_c = mat(&mut t, "K_c", Some("N/m"), 12.0, "Constant part of the desired stiffness (eq. 22), PSD");
-    let t_max = t.scalar("T_max", param(Some("J"), 20.0, "Tank capacity: energy beyond it is dissipated (eq. 8)").min(0.0));
-    let t_min = t.scalar("T_min", param(Some("J"), 0.1, "Tank reserve: the valve keeps T >= T_min (eq. 26)").min(0.0));
-    let t_0 = t.scalar("T_0", param(Some("J"), 1.0, "Initial tank energy, in [0, T_max]").min(0.0));
-    let lambda = mat(&mut t, "Lambda", Some("kg"), 10.0, "Robot inertia used for compensation (eq. 29), SPD");
-    let mu = mat(&mut t, "mu", Some("N.s/m"), 0.05, "Robot damping/Coriolis matrix used for compensation (eq. 29)");
-    let f_max = t.scalar("F_max", param(Some("N"), f64::INFINITY, "Actuator limit per component of F_tau (INF: unlimited)").min(0.0).allow_infinite());
+    let lambda_c = mat(
+        &mut t,
+        "Lambda_c",
+        Some("kg"),
+        10.0,
+        "Constant part of the desired inertia (eq. 22), SPD",
+    );
+    let d_c = mat(
+        &mut t,
+        "D_c",
+        Some("N.s/m"),
+        1.0,
+        "Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank",
+    );
+    let k_c = mat(
+        &mut t,
+        "K_c",
+        Some("N/m"),
+        12.0,
+        "Constant part of the desired stiffness (eq. 22), PSD",
+    );
+    let t_max = t.scalar(
+        "T_max",
+        param(
+            Some("J"),
+            20.0,
+            "Tank capacity: energy beyond it is dissipated (eq. 8)",
+        )
+        .min(0.0),
+    );
+    let t_min = t.scalar(
+        "T_min",
+        param(
+            Some("J"),
+            0.1,
+            "Tank reserve: the valve keeps T >= T_min (eq. 26)",
+        )
+        .min(0.0),
+    );
+    let t_0 = t.scalar(
+        "T_0",
+        param(Some("J"), 1.0, "Initial tank energy, in [0, T_max]").min(0.0),
+    );
+    let lambda = mat(
+        &mut t,
+        "Lambda",
+        Some("kg"),
+        10.0,
+        "Robot inertia used for compensation (eq. 29), SPD",
+    );
+    let mu = mat(
+        &mut t,
+        "mu",
+        Some("N.s/m"),
+        0.05,
+        "Robot damping/Coriolis matrix used for compensation (eq. 29)",
+    );
+    let f_max = t.scalar(
+        "F_max",
+        param(
+            Some("N"),
+            f64::INFINITY,
+            "Actuator limit per component of F_tau (INF: unlimited)",
+        )
+        .min(0.0)
+        .allow_infinite(),
+    );
     let inertia_floor = t.scalar(
         "inertia_floor",
         param(None, 0.1, "Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)").min(0.0).max(1.0),
@@ -98,7 +183,9 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         "step_size_hint",
         param(Some("s"), 1e-3, "Communication step the tank plans its first step for; later steps plan for the previous step's size").min(0.0),
     );
-    let vec_in = |t: &mut Table, name: &str, unit, desc: &str| t.vector::<N>(name, |i| input(unit, 0.0, &axis(desc, N, i)));
+    let vec_in = |t: &mut Table, name: &str, unit, desc: &str| {
+        t.vector::<N>(name, |i| input(unit, 0.0, &axis(desc, N, i)))
+    };
     let x = vec_in(&mut t, "x", Some("m"), "Measured robot position");
     let v = vec_in(&mut t, "v", Some("m/s"), "Measured robot velocity");
     let f_ext = vec_in(&mut t, "F_ext", Some("N"), "Measured external force");
@@ -106,11 +193,31 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let v_d = vec_in(&mut t, "v_d", Some("m/s"), "Desired velocity");
     let a_d = vec_in(&mut t, "a_d", Some("m/s2"), "Desired acceleration");
     let mat_in = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
-        t.matrix::<N>(name, |i, j| input(unit, diagonal(i, j, d), &entry(desc, N, i, j)))
+        t.matrix::<N>(name, |i, j| {
+            input(unit, diagonal(i, j, d), &entry(desc, N, i, j))
+        })
     };
-    let lambda_d = mat_in(&mut t, "Lambda_d", Some("kg"), 10.0, "Desired inertia Lambda_d(t) (start: the start of Lambda_c)");
-    let d_d = mat_in(&mut t, "D_d", Some("N.s/m"), 1.0, "Desired damping D_d(t) (start: the start of D_c)");
-    let k_d = mat_in(&mut t, "K_d", Some("N/m"), 12.0, "Desired stiffness K_d(t) (start: the start of K_c)");
+    let lambda_d = mat_in(
+        &mut t,
+        "Lambda_d",
+        Some("kg"),
+        10.0,
+        "Desired inertia Lambda_d(t) (start: the start of Lambda_c)",
+    );
+    let d_d = mat_in(
+        &mut t,
+        "D_d",
+        Some("N.s/m"),
+        1.0,
+        "Desired damping D_d(t) (start: the start of D_c)",
+    );
+    let k_d = mat_in(
+        &mut t,
+        "K_d",
+        Some("N/m"),
+        12.0,
+        "Desired stiffness K_d(t) (start: the start of K_c)",
+    );
     let f_g = vec_in(&mut t, "F_g", Some("N"), "Gravity compensation force");
     let inputs: Vec<u32> = [x, v, f_ext, x_d, v_d, a_d, f_g]
         .iter()
@@ -118,20 +225,88 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         .chain([lambda_d, d_d, k_d].iter().flat_map(|m| m.vrs()))
         .collect();
     let kinematic: Vec<u32> = [x, v, x_d, v_d].iter().flat_map(|w| w.vrs()).collect();
-    let f_tau = t.vector::<N>("F_tau", |i| output(Some("N"), &axis("Control force, held over the next step", N, i)).depends_on(inputs.clone()));
-    let e = t.vector::<N>("e", |i| output(Some("m"), &axis("Tracking error x - x_d", N, i)).depends_on(x.vrs().chain(x_d.vrs())));
+    let f_tau = t.vector::<N>("F_tau", |i| {
+        output(
+            Some("N"),
+            &axis("Control force, held over the next step", N, i),
+        )
+        .depends_on(inputs.clone())
+    });
+    let e = t.vector::<N>("e", |i| {
+        output(Some("m"), &axis("Tracking error x - x_d", N, i))
+            .depends_on(x.vrs().chain(x_d.vrs()))
+    });
     let out = |t: &mut Table, name: &str, unit, desc: &str, deps: &[u32]| {
         t.scalar(name, output(unit, desc).depends_on(deps.to_vec()))
     };
-    let tank = out(&mut t, "T", Some("J"), "Tank energy at this communication point (0 without a tank)", &kinematic);
-    let x_t = out(&mut t, "x_t", None, "Tank state: ln T or sqrt(2 T) (0 without a tank)", &kinematic);
+    let tank = out(
+        &mut t,
+        "T",
+        Some("J"),
+        "Tank energy at this communication point (0 without a tank)",
+        &kinematic,
+    );
+    let x_t = out(
+        &mut t,
+        "x_t",
+        None,
+        "Tank state: ln T or sqrt(2 T) (0 without a tank)",
+        &kinematic,
+    );
     let sigma = out(&mut t, "sigma", None, "1 if the step that ended stored all its energy, 0 if the full tank refused some (paper update: eq. 8)", &kinematic);
-    let valve = out(&mut t, "valve", None, "Fraction of the time-varying impedance the tank lets through, in [0, 1]", &inputs);
-    let p_tank = out(&mut t, "P_tank", Some("W"), "Power drawn from the tank over the step that ended", &kinematic);
-    let margin = out(&mut t, "passivity_margin", Some("J"), "Integral of e'.F_ext minus the storage increase W(t) - W(0); >= 0 while passive", &kinematic);
+    let valve = out(
+        &mut t,
+        "valve",
+        None,
+        "Fraction of the time-varying impedance the tank lets through, in [0, 1]",
+        &inputs,
+    );
+    let p_tank = out(
+        &mut t,
+        "P_tank",
+        Some("W"),
+        "Power drawn from the tank over the step that ended",
+        &kinematic,
+    );
+    let margin = out(
+        &mut t,
+        "passivity_margin",
+        Some("J"),
+        "Integral of e'.F_ext minus the storage increase W(t) - W(0); >= 0 while passive",
+        &kinematic,
+    );
     let vars = Vars {
-        controller, tank_update, lambda_c, d_c, k_c, t_max, t_min, t_0, lambda, mu, f_max, inertia_floor, step_size_hint,
-        x, v, f_ext, x_d, v_d, a_d, lambda_d, d_d, k_d, f_g, f_tau, e, tank, x_t, sigma, valve, p_tank, margin,
+        controller,
+        tank_update,
+        lambda_c,
+        d_c,
+        k_c,
+        t_max,
+        t_min,
+        t_0,
+        lambda,
+        mu,
+        f_max,
+        inertia_floor,
+        step_size_hint,
+        x,
+        v,
+        f_ext,
+        x_d,
+        v_d,
+        a_d,
+        lambda_d,
+        d_d,
+        k_d,
+        f_g,
+        f_tau,
+        e,
+        tank,
+        x_t,
+        sigma,
+        valve,
+        p_tank,
+        margin,
     };
     (t, vars)
 }
@@ -153,10 +328,19 @@ struct Saved<const N: usize> {
 }
 
 impl<const N: usize> ControllerFmu<N> {
-    pub const FACTORY: ModelFactory = ModelFactory { table: || table::<N>().0, create: || Box::new(Self::new()) };
+    pub const FACTORY: ModelFactory = ModelFactory {
+        table: || table::<N>().0,
+        create: || Box::new(Self::new()),
+    };
 
     pub fn new() -> Self {
-        Self { vars: table::<N>().1, controller: None, hint: 1e-3, last_step: None, pending: None }
+        Self {
+            vars: table::<N>().1,
+            controller: None,
+            hint: 1e-3,
+            last_step: None,
+            pending: None,
+        }
     }
 
     fn config(&self, v: &Values) -> Result<(ControllerKind, ControllerConfig<N>), ModelError> {
@@ -170,10 +354,21 @@ impl<const N: usize> ControllerFmu<N> {
             lambda_c: v.matrix(w.lambda_c),
             d_c: v.matrix(w.d_c),
             k_c: v.matrix(w.k_c),
-            robot: RobotModel { lambda: v.matrix(w.lambda), mu: v.matrix(w.mu) },
-            tank: TankParams { t_max: v.real(w.t_max), t_min: v.real(w.t_min), t_0: v.real(w.t_0) },
+            robot: RobotModel {
+                lambda: v.matrix(w.lambda),
+                mu: v.matrix(w.mu),
+            },
+            tank: TankParams {
+                t_max: v.real(w.t_max),
+                t_min: v.real(w.t_min),
+                t_0: v.real(w.t_0),
+            },
             storage: kind.storage().unwrap_or(Storage::Exponential),
-            update: if v.int(w.tank_update) == 2 { TankUpdate::Paper } else { TankUpdate::Exact },
+            update: if v.int(w.tank_update) == 2 {
+                TankUpdate::Paper
+            } else {
+                TankUpdate::Exact
+            },
             f_max: v.real(w.f_max),
             inertia_floor: v.real(w.inertia_floor),
         };
@@ -210,7 +405,10 @@ impl<const N: usize> Model for ControllerFmu<N> {
         let TankParams { t_min, t_max, t_0 } = cfg.tank;
         // The exact tank must start inside its bounds; only the paper update
         // (an experiment on the paper's claims) may start below T_min.
-        if kind != ControllerKind::Conventional && cfg.update == TankUpdate::Exact && !(t_min..=t_max).contains(&t_0) {
+        if kind != ControllerKind::Conventional
+            && cfg.update == TankUpdate::Exact
+            && !(t_min..=t_max).contains(&t_0)
+        {
             return Err(ModelError(format!("T_0 = {t_0} J rejected: must be in [T_min, T_max] = [{t_min}, {t_max}] J (tank_update = paper allows [0, T_max])")));
         }
         self.controller = Some(build_controller(kind, &cfg)?);
@@ -221,7 +419,10 @@ impl<const N: usize> Model for ControllerFmu<N> {
     }
 
     fn update_outputs(&mut self, values: &mut Values, t: f64) -> Result<(), ModelError> {
-        let c = self.controller.as_ref().ok_or_else(|| ModelError("not initialized".into()))?;
+        let c = self
+            .controller
+            .as_ref()
+            .ok_or_else(|| ModelError("not initialized".into()))?;
         let horizon = self.last_step.unwrap_or(self.hint);
         let step = c.evaluate(&self.sample(values, t), horizon)?;
         let o = &step.output;
@@ -257,11 +458,20 @@ impl<const N: usize> Model for ControllerFmu<N> {
         postcard::to_stdvec(&saved).expect("serializes")
     }
 
-    fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8]) -> Result<(), ModelError> {
-        let saved: Saved<N> = postcard::from_bytes(bytes).map_err(|e| ModelError(format!("controller state is corrupt ({e})")))?;
+    fn restore(
+        &mut self,
+        values: &Values,
+        start_time: f64,
+        bytes: &[u8],
+    ) -> Result<(), ModelError> {
+        let saved: Saved<N> = postcard::from_bytes(bytes)
+            .map_err(|e| ModelError(format!("controller state is corrupt ({e})")))?;
         if saved.initialized {
             self.initialize(values, start_time)?;
-            self.controller.as_mut().expect("just built").set_state(saved.memory);
+            self.controller
+                .as_mut()
+                .expect("just built")
+                .set_state(saved.memory);
             self.last_step = saved.last_step;
         } else {
             self.controller = None;

@@ -15,7 +15,10 @@ fn table() -> Table {
 pub struct NullFmu;
 
 impl NullFmu {
-    pub const FACTORY: ModelFactory = ModelFactory { table, create: || Box::new(NullFmu) };
+    pub const FACTORY: ModelFactory = ModelFactory {
+        table,
+        create: || Box::new(NullFmu),
+    };
 }
 
 impl Model for NullFmu {

@@ -29,18 +29,60 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         ),
     );
     t.default_experiment = (0.0, 100.0, 1e-3);
-    let lambda = t.matrix::<N>("Lambda", |i, j| param(Some("kg"), diagonal(i, j, 10.0), &entry("Inertia, SPD", N, i, j)));
-    let mu = t.matrix::<N>("mu", |i, j| param(Some("N.s/m"), diagonal(i, j, 0.05), &entry("Damping / Coriolis matrix", N, i, j)));
-    let x0 = t.vector::<N>("x0", |i| param(Some("m"), 0.0, &axis("Initial position", N, i)));
-    let v0 = t.vector::<N>("v0", |i| param(Some("m/s"), 0.0, &axis("Initial velocity", N, i)));
-    let f_tau = t.vector::<N>("F_tau", |i| input(Some("N"), 0.0, &axis("Actuator force", N, i)));
-    let f_ext = t.vector::<N>("F_ext", |i| input(Some("N"), 0.0, &axis("External force", N, i)));
-    let f_g = t.vector::<N>("F_g", |i| input(Some("N"), 0.0, &axis("Gravity force", N, i)));
+    let lambda = t.matrix::<N>("Lambda", |i, j| {
+        param(
+            Some("kg"),
+            diagonal(i, j, 10.0),
+            &entry("Inertia, SPD", N, i, j),
+        )
+    });
+    let mu = t.matrix::<N>("mu", |i, j| {
+        param(
+            Some("N.s/m"),
+            diagonal(i, j, 0.05),
+            &entry("Damping / Coriolis matrix", N, i, j),
+        )
+    });
+    let x0 = t.vector::<N>("x0", |i| {
+        param(Some("m"), 0.0, &axis("Initial position", N, i))
+    });
+    let v0 = t.vector::<N>("v0", |i| {
+        param(Some("m/s"), 0.0, &axis("Initial velocity", N, i))
+    });
+    let f_tau = t.vector::<N>("F_tau", |i| {
+        input(Some("N"), 0.0, &axis("Actuator force", N, i))
+    });
+    let f_ext = t.vector::<N>("F_ext", |i| {
+        input(Some("N"), 0.0, &axis("External force", N, i))
+    });
+    let f_g = t.vector::<N>("F_g", |i| {
+        input(Some("N"), 0.0, &axis("Gravity force", N, i))
+    });
     let x = t.vector::<N>("x", |i| output(Some("m"), &axis("Position", N, i)));
     let v = t.vector::<N>("v", |i| output(Some("m/s"), &axis("Velocity", N, i)));
     let forces: Vec<u32> = f_tau.vrs().chain(f_ext.vrs()).chain(f_g.vrs()).collect();
-    let a = t.vector::<N>("a", |i| output(Some("m/s2"), &axis("Acceleration under the current inputs", N, i)).depends_on(forces.clone()));
-    (t, Vars { lambda, mu, x0, v0, f_tau, f_ext, f_g, x, v, a })
+    let a = t.vector::<N>("a", |i| {
+        output(
+            Some("m/s2"),
+            &axis("Acceleration under the current inputs", N, i),
+        )
+        .depends_on(forces.clone())
+    });
+    (
+        t,
+        Vars {
+            lambda,
+            mu,
+            x0,
+            v0,
+            f_tau,
+            f_ext,
+            f_g,
+            x,
+            v,
+            a,
+        },
+    )
 }
 
 pub struct PlantFmu<const N: usize> {
@@ -54,10 +96,16 @@ struct Saved<const N: usize> {
 }
 
 impl<const N: usize> PlantFmu<N> {
-    pub const FACTORY: ModelFactory = ModelFactory { table: || table::<N>().0, create: || Box::new(Self::new()) };
+    pub const FACTORY: ModelFactory = ModelFactory {
+        table: || table::<N>().0,
+        create: || Box::new(Self::new()),
+    };
 
     pub fn new() -> Self {
-        Self { vars: table::<N>().1, plant: None }
+        Self {
+            vars: table::<N>().1,
+            plant: None,
+        }
     }
 }
 
@@ -70,14 +118,21 @@ impl<const N: usize> Default for PlantFmu<N> {
 impl<const N: usize> Model for PlantFmu<N> {
     fn initialize(&mut self, v: &Values, _start_time: f64) -> Result<(), ModelError> {
         let w = &self.vars;
-        let params = PlantParams { lambda: v.matrix(w.lambda), mu: v.matrix(w.mu), f_g: v.vector(w.f_g) };
+        let params = PlantParams {
+            lambda: v.matrix(w.lambda),
+            mu: v.matrix(w.mu),
+            f_g: v.vector(w.f_g),
+        };
         self.plant = Some(Plant::new(params, v.vector(w.x0), v.vector(w.v0))?);
         Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, _t: f64) -> Result<(), ModelError> {
         let w = self.vars;
-        let p = self.plant.as_mut().ok_or_else(|| ModelError("not initialized".into()))?;
+        let p = self
+            .plant
+            .as_mut()
+            .ok_or_else(|| ModelError("not initialized".into()))?;
         p.set_gravity(v.vector(w.f_g));
         let a = p.acceleration(&v.vector(w.f_tau), &v.vector(w.f_ext));
         let (x, vel) = (p.x, p.v);
@@ -89,21 +144,35 @@ impl<const N: usize> Model for PlantFmu<N> {
 
     fn do_step(&mut self, v: &mut Values, _t: f64, h: f64) -> Result<(), ModelError> {
         let w = self.vars;
-        let p = self.plant.as_mut().ok_or_else(|| ModelError("not initialized".into()))?;
+        let p = self
+            .plant
+            .as_mut()
+            .ok_or_else(|| ModelError("not initialized".into()))?;
         p.set_gravity(v.vector(w.f_g));
         p.step(&v.vector(w.f_tau), &v.vector(w.f_ext), h);
         if p.x.iter().chain(p.v.iter()).any(|s| !s.is_finite()) {
-            return Err(ModelError(format!("the robot state became non-finite over a step of {h} s")));
+            return Err(ModelError(format!(
+                "the robot state became non-finite over a step of {h} s"
+            )));
         }
         Ok(())
     }
 
     fn save(&self) -> Vec<u8> {
-        postcard::to_stdvec(&Saved::<N> { state: self.plant.as_ref().map(|p| (p.x, p.v)) }).expect("serializes")
+        postcard::to_stdvec(&Saved::<N> {
+            state: self.plant.as_ref().map(|p| (p.x, p.v)),
+        })
+        .expect("serializes")
     }
 
-    fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8]) -> Result<(), ModelError> {
-        let saved: Saved<N> = postcard::from_bytes(bytes).map_err(|e| ModelError(format!("plant state is corrupt ({e})")))?;
+    fn restore(
+        &mut self,
+        values: &Values,
+        start_time: f64,
+        bytes: &[u8],
+    ) -> Result<(), ModelError> {
+        let saved: Saved<N> = postcard::from_bytes(bytes)
+            .map_err(|e| ModelError(format!("plant state is corrupt ({e})")))?;
         match saved.state {
             Some((x, v)) => {
                 self.initialize(values, start_time)?;

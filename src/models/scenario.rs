@@ -3,7 +3,10 @@
 
 use super::{axis, entry, identifier, output, param};
 use crate::control::Vector;
-use crate::fmi::{Causality, EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar};
+use crate::fmi::{
+    Causality, EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec,
+    VecVar,
+};
 use crate::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
 
 const FORCE_KINDS: EnumType = EnumType {
@@ -12,7 +15,10 @@ const FORCE_KINDS: EnumType = EnumType {
     items: &[
         ("none", "No external force (free motion)"),
         ("step", "force.magnitude from force.time on"),
-        ("random", "Band-limited random force, RMS force.magnitude, up to force.bandwidth"),
+        (
+            "random",
+            "Band-limited random force, RMS force.magnitude, up to force.bandwidth",
+        ),
     ],
 };
 
@@ -47,36 +53,133 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     );
     t.default_experiment = (0.0, 100.0, 1e-3);
     let preset = Preset::Step.scenario();
-    let amplitude = t.scalar("trajectory.amplitude", param(Some("m"), preset.trajectory.amplitude, "x_d = amplitude sin(omega t)"));
-    let omega = t.scalar("trajectory.omega", param(Some("rad/s"), preset.trajectory.omega, "x_d = amplitude sin(omega t)"));
+    let amplitude = t.scalar(
+        "trajectory.amplitude",
+        param(
+            Some("m"),
+            preset.trajectory.amplitude,
+            "x_d = amplitude sin(omega t)",
+        ),
+    );
+    let omega = t.scalar(
+        "trajectory.omega",
+        param(
+            Some("rad/s"),
+            preset.trajectory.omega,
+            "x_d = amplitude sin(omega t)",
+        ),
+    );
     let imp = &preset.impedance;
     let mut schedules = [[Var(0); 3]; 3];
-    for (k, (key, unit, s)) in [("Lambda", "kg", imp.lambda), ("D", "N.s/m", imp.damping), ("K", "N/m", imp.stiffness)].into_iter().enumerate() {
-        let desc = |what: &str| format!("{key}_d(t) = constant + amplitude sin(omega t), every diagonal entry: {what}");
+    for (k, (key, unit, s)) in [
+        ("Lambda", "kg", imp.lambda),
+        ("D", "N.s/m", imp.damping),
+        ("K", "N/m", imp.stiffness),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let desc = |what: &str| {
+            format!("{key}_d(t) = constant + amplitude sin(omega t), every diagonal entry: {what}")
+        };
         schedules[k] = [
-            t.scalar(&format!("impedance.{key}.constant"), param(Some(unit), s.constant, &desc("constant part (eq. 22)"))),
-            t.scalar(&format!("impedance.{key}.amplitude"), param(Some(unit), s.amplitude, &desc("amplitude"))),
-            t.scalar(&format!("impedance.{key}.omega"), param(Some("rad/s"), s.omega, &desc("angular frequency"))),
+            t.scalar(
+                &format!("impedance.{key}.constant"),
+                param(Some(unit), s.constant, &desc("constant part (eq. 22)")),
+            ),
+            t.scalar(
+                &format!("impedance.{key}.amplitude"),
+                param(Some(unit), s.amplitude, &desc("amplitude")),
+            ),
+            t.scalar(
+                &format!("impedance.{key}.omega"),
+                param(Some("rad/s"), s.omega, &desc("angular frequency")),
+            ),
         ];
     }
     let kinds = t.enum_type(FORCE_KINDS);
-    let kind = t.scalar("force.kind", VarSpec::enumeration(kinds, 2, "External force profile: none, step or random"));
+    let kind = t.scalar(
+        "force.kind",
+        VarSpec::enumeration(kinds, 2, "External force profile: none, step or random"),
+    );
     let f = &preset.force;
-    let magnitude = t.scalar("force.magnitude", param(Some("N"), f.magnitude, "Step height, or RMS of the random force").min(0.0));
+    let magnitude = t.scalar(
+        "force.magnitude",
+        param(
+            Some("N"),
+            f.magnitude,
+            "Step height, or RMS of the random force",
+        )
+        .min(0.0),
+    );
     let time = t.scalar("force.time", param(Some("s"), f.time, "Step time").min(0.0));
-    let bandwidth = t.scalar("force.bandwidth", param(Some("Hz"), f.bandwidth, "Upper band edge of the random force"));
-    let seed = t.scalar("force.seed", VarSpec::integer(Causality::Parameter, 0, Some(0), "Seed of the random force (reproducible bit for bit)"));
-    let components = t.scalar("force.components", VarSpec::integer(Causality::Parameter, f.components as i32, Some(1), "Number of sinusoids per axis in the random force"));
-    let x_d = t.vector::<N>("x_d", |i| output(Some("m"), &axis("Desired position", N, i)));
-    let v_d = t.vector::<N>("v_d", |i| output(Some("m/s"), &axis("Desired velocity", N, i)));
-    let a_d = t.vector::<N>("a_d", |i| output(Some("m/s2"), &axis("Desired acceleration", N, i)));
-    let lambda_d = t.matrix::<N>("Lambda_d", |i, j| output(Some("kg"), &entry("Desired inertia", N, i, j)));
-    let d_d = t.matrix::<N>("D_d", |i, j| output(Some("N.s/m"), &entry("Desired damping", N, i, j)));
-    let k_d = t.matrix::<N>("K_d", |i, j| output(Some("N/m"), &entry("Desired stiffness", N, i, j)));
-    let f_ext = t.vector::<N>("F_ext", |i| output(Some("N"), &axis("External force", N, i)));
+    let bandwidth = t.scalar(
+        "force.bandwidth",
+        param(
+            Some("Hz"),
+            f.bandwidth,
+            "Upper band edge of the random force",
+        ),
+    );
+    let seed = t.scalar(
+        "force.seed",
+        VarSpec::integer(
+            Causality::Parameter,
+            0,
+            Some(0),
+            "Seed of the random force (reproducible bit for bit)",
+        ),
+    );
+    let components = t.scalar(
+        "force.components",
+        VarSpec::integer(
+            Causality::Parameter,
+            f.components as i32,
+            Some(1),
+            "Number of sinusoids per axis in the random force",
+        ),
+    );
+    let x_d = t.vector::<N>("x_d", |i| {
+        output(Some("m"), &axis("Desired position", N, i))
+    });
+    let v_d = t.vector::<N>("v_d", |i| {
+        output(Some("m/s"), &axis("Desired velocity", N, i))
+    });
+    let a_d = t.vector::<N>("a_d", |i| {
+        output(Some("m/s2"), &axis("Desired acceleration", N, i))
+    });
+    let lambda_d = t.matrix::<N>("Lambda_d", |i, j| {
+        output(Some("kg"), &entry("Desired inertia", N, i, j))
+    });
+    let d_d = t.matrix::<N>("D_d", |i, j| {
+        output(Some("N.s/m"), &entry("Desired damping", N, i, j))
+    });
+    let k_d = t.matrix::<N>("K_d", |i, j| {
+        output(Some("N/m"), &entry("Desired stiffness", N, i, j))
+    });
+    let f_ext = t.vector::<N>("F_ext", |i| {
+        output(Some("N"), &axis("External force", N, i))
+    });
     (
         t,
-        Vars { amplitude, omega, schedules, kind, magnitude, time, bandwidth, seed, components, x_d, v_d, a_d, lambda_d, d_d, k_d, f_ext },
+        Vars {
+            amplitude,
+            omega,
+            schedules,
+            kind,
+            magnitude,
+            time,
+            bandwidth,
+            seed,
+            components,
+            x_d,
+            v_d,
+            a_d,
+            lambda_d,
+            d_d,
+            k_d,
+            f_ext,
+        },
     )
 }
 
@@ -86,10 +189,16 @@ pub struct ScenarioFmu<const N: usize> {
 }
 
 impl<const N: usize> ScenarioFmu<N> {
-    pub const FACTORY: ModelFactory = ModelFactory { table: || table::<N>().0, create: || Box::new(Self::new()) };
+    pub const FACTORY: ModelFactory = ModelFactory {
+        table: || table::<N>().0,
+        create: || Box::new(Self::new()),
+    };
 
     pub fn new() -> Self {
-        Self { vars: table::<N>().1, built: None }
+        Self {
+            vars: table::<N>().1,
+            built: None,
+        }
     }
 }
 
@@ -114,7 +223,8 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         sc.impedance.damping = sched(1);
         sc.impedance.stiffness = sched(2);
         sc.force = Force {
-            kind: [ForceKind::None, ForceKind::Step, ForceKind::Random][(v.int(w.kind) as usize).clamp(1, 3) - 1],
+            kind: [ForceKind::None, ForceKind::Step, ForceKind::Random]
+                [(v.int(w.kind) as usize).clamp(1, 3) - 1],
             magnitude: v.real(w.magnitude),
             time: v.real(w.time),
             bandwidth: v.real(w.bandwidth),
@@ -128,7 +238,10 @@ impl<const N: usize> Model for ScenarioFmu<N> {
     }
 
     fn update_outputs(&mut self, v: &mut Values, t: f64) -> Result<(), ModelError> {
-        let (sc, profile) = self.built.as_ref().ok_or_else(|| ModelError("not initialized".into()))?;
+        let (sc, profile) = self
+            .built
+            .as_ref()
+            .ok_or_else(|| ModelError("not initialized".into()))?;
         let s = sc.sample::<N>(t, Vector::zeros(), Vector::zeros(), profile);
         let w = &self.vars;
         v.set_vector(w.x_d, &s.x_d);
@@ -149,7 +262,12 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         vec![self.built.is_some() as u8]
     }
 
-    fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8]) -> Result<(), ModelError> {
+    fn restore(
+        &mut self,
+        values: &Values,
+        start_time: f64,
+        bytes: &[u8],
+    ) -> Result<(), ModelError> {
         match bytes {
             [1] => self.initialize(values, start_time),
             [0] => {

@@ -33,9 +33,13 @@ pub struct Trace<const N: usize> {
 
 /// A symmetric positive definite matrix from a seed-like set of numbers.
 pub fn spd<const N: usize>(scale: f64, coupling: f64, seed: u64) -> Matrix<N> {
-    let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut state = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     let mut next = move || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     };
     let a = Matrix::<N>::from_fn(|_, _| next());
@@ -69,11 +73,17 @@ impl<const N: usize> Loop<N> {
         let kv = spd::<N>(10.0, 2.0, seed + 6);
         Self {
             cfg,
-            plant: PlantParams { lambda: robot, mu, f_g: Vector::<N>::repeat(1.5) },
+            plant: PlantParams {
+                lambda: robot,
+                mu,
+                f_g: Vector::<N>::repeat(1.5),
+            },
             lambda_d: Box::new(move |t| lambda_c + lv * (0.3 * t).sin()),
             d_d: Box::new(move |t| d_c + dv * t.sin()),
             k_d: Box::new(move |t| k_c + kv * t.sin()),
-            f_ext: Box::new(|t| Vector::<N>::from_fn(|i, _| if t > 2.0 { 2.0 + i as f64 } else { 0.0 })),
+            f_ext: Box::new(|t| {
+                Vector::<N>::from_fn(|i, _| if t > 2.0 { 2.0 + i as f64 } else { 0.0 })
+            }),
             amp: 1.0,
             w: 0.5,
             dt: 1e-3,
@@ -92,7 +102,9 @@ impl<const N: usize> Loop<N> {
             f_ext: (self.f_ext)(t),
             x_d: Vector::<N>::from_fn(|i, _| self.amp * (self.w * t + ph(i)).sin()),
             v_d: Vector::<N>::from_fn(|i, _| self.amp * self.w * (self.w * t + ph(i)).cos()),
-            a_d: Vector::<N>::from_fn(|i, _| -self.amp * self.w * self.w * (self.w * t + ph(i)).sin()),
+            a_d: Vector::<N>::from_fn(|i, _| {
+                -self.amp * self.w * self.w * (self.w * t + ph(i)).sin()
+            }),
             lambda_d: (self.lambda_d)(t),
             d_d: (self.d_d)(t),
             k_d: (self.k_d)(t),
@@ -103,7 +115,11 @@ impl<const N: usize> Loop<N> {
     pub fn run(&self, kind: ControllerKind) -> Trace<N> {
         let mut c = build_controller(kind, &self.cfg).expect("valid config");
         let mut plant = Plant::new(self.plant, self.x0, self.v0).expect("valid plant");
-        let mut trace = Trace { outputs: Vec::new(), x: Vec::new(), error: None };
+        let mut trace = Trace {
+            outputs: Vec::new(),
+            x: Vec::new(),
+            error: None,
+        };
         for k in 0..=self.steps {
             let t = k as f64 * self.dt;
             let s = self.sample(t, plant.x, plant.v);
