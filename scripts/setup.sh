@@ -1,5 +1,14 @@
 # Sourced by run-tests.sh and run-paper.sh: installs what a fresh machine lacks.
-if ! ls /usr/lib/llvm-*/lib/libclang*.so* >/dev/null 2>&1 && ! ls /usr/lib/x86_64-linux-gnu/libclang*.so* >/dev/null 2>&1; then
+# bindgen loads libclang.so or libclang-<version>.so; libclang-cpp.so (which
+# some images carry without libclang) does not count.
+have_libclang() {
+    for f in /usr/lib/llvm-*/lib/libclang.so* /usr/lib/llvm-*/lib/libclang-[0-9]*.so* \
+        /usr/lib/x86_64-linux-gnu/libclang.so* /usr/lib/x86_64-linux-gnu/libclang-[0-9]*.so*; do
+        [ -e "$f" ] && return 0
+    done
+    return 1
+}
+if ! have_libclang; then
     echo "setup: installing libclang-dev (fmi-sys generates the FMI bindings with bindgen)"
     if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
     $SUDO apt-get update -qq
