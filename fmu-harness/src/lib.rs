@@ -1,35 +1,25 @@
-//! An importer of our own, for hostile testing: loads the built shared library
-//! with libloading (as fmpy or libcosim do), logs through a real variadic C
-//! logger (fmi-sys's `callback_logger_handler`, which formats with vsnprintf),
-//! and keeps a reference model of what the FMI 2.0 standard says each call
-//! must return, so that a random call sequence can be checked call by call.
-#![allow(clippy::missing_safety_doc, clippy::manual_is_multiple_of, clippy::large_enum_variant)]
+//! An importer of our own, for hostile testing. It knows the FMUs only as an
+//! importer does: it builds the `.fmu` archives from the current sources,
+//! unpacks them, reads each `modelDescription.xml` with its own reader
+//! ([`description`]), loads `binaries/linux64/<id>.so` with libloading (as
+//! fmpy or libcosim do), logs through a real variadic C logger (fmi-sys's
+//! `callback_logger_handler`, which formats with vsnprintf), and checks every
+//! call against a reference model written from the FMI 2.0 standard
+//! ([`standard`], [`oracle`]). It imports nothing from the library.
+#![allow(clippy::missing_safety_doc, clippy::large_enum_variant)]
 
+pub mod description;
+pub mod fmu;
 pub mod oracle;
+pub mod standard;
+
+pub use description::ModelDescription;
+pub use fmu::{fmu, Fmu};
 
 use fmi_sys::fmi2::*;
-use std::ffi::CString;
-use std::path::PathBuf;
 use std::collections::BTreeMap;
+use std::ffi::CString;
 use std::sync::{Mutex, Once};
-
-/// The library under test: `$FMU_LIBRARY`, else `target/release/libtank_impedance.so`.
-pub fn library_path() -> PathBuf {
-    if let Some(p) = std::env::var_os("FMU_LIBRARY") {
-        return PathBuf::from(p);
-    }
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| root.join("target"));
-    let lib = target.join("release").join("libtank_impedance.so");
-    assert!(lib.is_file(), "{} not found: build it with `cargo build --release -p tank-impedance`", lib.display());
-    lib
-}
-
-/// The loaded library. Kept loaded for the life of the test process.
-pub fn load() -> &'static Fmi2Binding {
-    static LIB: std::sync::OnceLock<Fmi2Binding> = std::sync::OnceLock::new();
-    LIB.get_or_init(|| unsafe { Fmi2Binding::new(library_path()) }.expect("the FMU library loads"))
-}
 
 /// One message that reached the logger.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -43,6 +33,13 @@ static MESSAGES: Mutex<Vec<Message>> = Mutex::new(Vec::new());
 static ERRORS: Mutex<BTreeMap<String, usize>> = Mutex::new(BTreeMap::new());
 /// Keep at most this many messages (the hostile run logs hundreds of thousands).
 const KEEP: usize = 10_000;
+static RETAIN: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(true);
+
+/// Whether the logger keeps message texts (it always counts errors). The heap
+/// test turns it off, so that only the FMU's own memory is measured.
+pub fn retain_messages(on: bool) {
+    RETAIN.store(on, std::sync::atomic::Ordering::Relaxed);
+}
 
 struct Collector;
 
@@ -52,13 +49,24 @@ impl log::Log for Collector {
     }
     fn log(&self, record: &log::Record) {
         if record.level() == log::Level::Error {
-            *ERRORS.lock().unwrap().entry(record.target().to_string()).or_default() += 1;
+            *ERRORS
+                .lock()
+                .unwrap()
+                .entry(record.target().to_string())
+                .or_default() += 1;
+        }
+        if !RETAIN.load(std::sync::atomic::Ordering::Relaxed) {
+            return;
         }
         let mut all = MESSAGES.lock().unwrap();
         if all.len() >= KEEP {
             all.drain(..KEEP / 2);
         }
-        all.push(Message { instance: record.target().to_string(), level: record.level(), text: record.args().to_string() });
+        all.push(Message {
+            instance: record.target().to_string(),
+            level: record.level(),
+            text: record.args().to_string(),
+        });
     }
     fn flush(&self) {}
 }
@@ -81,7 +89,21 @@ pub fn callbacks() -> fmi2CallbackFunctions {
 
 /// Messages logged so far for `instance`.
 pub fn messages_for(instance: &str) -> Vec<Message> {
-    MESSAGES.lock().unwrap().iter().filter(|m| m.instance == instance).cloned().collect()
+    MESSAGES
+        .lock()
+        .unwrap()
+        .iter()
+        .filter(|m| m.instance == instance)
+        .cloned()
+        .collect()
+}
+
+/// The last message logged for `instance` ("" if none).
+pub fn last_message(instance: &str) -> String {
+    messages_for(instance)
+        .last()
+        .map(|m| m.text.clone())
+        .unwrap_or_default()
 }
 
 /// Error messages logged so far for `instance`.
@@ -89,101 +111,199 @@ pub fn error_count(instance: &str) -> usize {
     ERRORS.lock().unwrap().get(instance).copied().unwrap_or(0)
 }
 
-/// A model of the library by identifier: its GUID and variable table.
-pub fn model(id: &str) -> (String, tank_impedance::fmi::Table) {
-    let f = tank_impedance::models::FACTORIES
-        .iter()
-        .find(|f| (f.table)().model_identifier == id)
-        .unwrap_or_else(|| panic!("no model {id}"));
-    let t = (f.table)();
-    (tank_impedance::fmi::guid(&t), t)
+/// An instance of one FMU. It may cross threads: the FMU's instances are
+/// independent, and each is used by one thread at a time.
+#[derive(Clone, Copy)]
+pub struct Handle {
+    pub c: fmi2Component,
+    pub fmu: &'static Fmu,
 }
-
-/// An instance handle that may cross threads (the library's instances are
-/// independent; each is used by one thread at a time).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Handle(pub fmi2Component);
 unsafe impl Send for Handle {}
 
+impl Handle {
+    pub fn lib(&self) -> &'static Fmi2Binding {
+        &self.fmu.lib
+    }
+    pub fn md(&self) -> &'static ModelDescription {
+        &self.fmu.md
+    }
+    pub fn vr(&self, name: &str) -> u32 {
+        self.fmu.md.vr(name)
+    }
+    pub fn free(self) {
+        unsafe { self.lib().fmi2FreeInstance(self.c) }
+    }
+}
+
+/// `fmi2Instantiate` of model `id` with the GUID its XML declares.
 pub fn instantiate(id: &str, name: &str, logging: bool) -> Handle {
-    let lib = load();
-    let (guid, _) = model(id);
-    let (name, guid) = (CString::new(name).unwrap(), CString::new(guid).unwrap());
-    // the library copies the callbacks, so a value on the stack is enough
+    let fmu = fmu(id);
+    let (name, guid) = (
+        CString::new(name).unwrap(),
+        CString::new(fmu.md.guid.clone()).unwrap(),
+    );
+    let location = format!("file://{}/resources", fmu.dir.display());
+    let location = CString::new(location).unwrap();
+    // the FMU copies the callbacks, so a value on the stack is enough
     let cb = callbacks();
     let c = unsafe {
-        lib.fmi2Instantiate(name.as_ptr(), fmi2Type_fmi2CoSimulation, guid.as_ptr(), c"file:///tmp".as_ptr(), &cb, 0, logging as i32)
+        fmu.lib.fmi2Instantiate(
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            location.as_ptr(),
+            &cb,
+            0,
+            logging as i32,
+        )
     };
     assert!(!c.is_null(), "instantiation of {id} failed");
-    Handle(c)
+    Handle { c, fmu }
 }
 
 /// Instantiate, set up at t = 0, initialize.
 pub fn ready(id: &str, name: &str) -> Handle {
-    let lib = load();
     let h = instantiate(id, name, false);
     unsafe {
-        assert_eq!(lib.fmi2SetupExperiment(h.0, 0, 0.0, 0.0, 0, 0.0), fmi2Status_fmi2OK);
-        assert_eq!(lib.fmi2EnterInitializationMode(h.0), fmi2Status_fmi2OK);
-        assert_eq!(lib.fmi2ExitInitializationMode(h.0), fmi2Status_fmi2OK);
+        assert_eq!(
+            h.lib().fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2Status_fmi2OK
+        );
+        assert_eq!(h.lib().fmi2EnterInitializationMode(h.c), fmi2Status_fmi2OK);
+        assert_eq!(h.lib().fmi2ExitInitializationMode(h.c), fmi2Status_fmi2OK);
     }
     h
 }
 
-pub fn vr(table: &tank_impedance::fmi::Table, name: &str) -> u32 {
-    table.variables.iter().position(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")) as u32
+/// How a paper run through the C ABI is set up.
+#[derive(Clone, Copy, Debug)]
+pub struct PaperRun {
+    /// `controller`: 1 conventional, 2 quadratic, 3 exponential.
+    pub controller: i32,
+    /// `tank_update`: 1 exact, 2 paper.
+    pub tank_update: i32,
+    pub t_0: f64,
+    pub force_magnitude: f64,
+    pub steps: usize,
 }
 
-/// Runs the three FMUs of the paper's step scenario (N = 1) for `steps`
-/// communication steps of 1 ms and returns F_tau at every point.
-pub fn paper_run(tag: &str, controller: i32, steps: usize, force_magnitude: f64) -> Vec<f64> {
-    let lib = load();
-    let (_, ts) = model("ImpedanceScenario");
-    let (_, tc) = model("TankImpedanceController");
-    let (_, tp) = model("ImpedancePlant");
+impl PaperRun {
+    pub fn new(controller: i32, steps: usize) -> Self {
+        Self {
+            controller,
+            tank_update: 1,
+            t_0: 1.0,
+            force_magnitude: 5.0,
+            steps,
+        }
+    }
+}
+
+/// What a paper run through the C ABI saw at every communication point.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PaperTrace {
+    pub f_tau: Vec<f64>,
+    pub e: Vec<f64>,
+    pub tank: Vec<f64>,
+    pub margin: Vec<f64>,
+    /// The time of the first call that did not return fmi2OK, and its status.
+    pub failed: Option<(f64, fmi2Status)>,
+}
+
+/// Couples the three FMUs of the paper's step scenario (N = 1) for
+/// `run.steps` communication steps of 1 ms, as a master does.
+pub fn paper_run(tag: &str, run: PaperRun) -> PaperTrace {
     let s = instantiate("ImpedanceScenario", &format!("{tag}-s"), false);
     let c = instantiate("TankImpedanceController", &format!("{tag}-c"), false);
     let p = instantiate("ImpedancePlant", &format!("{tag}-p"), false);
     unsafe {
         for h in [s, c, p] {
-            assert_eq!(lib.fmi2SetupExperiment(h.0, 0, 0.0, 0.0, 0, 0.0), 0);
-            assert_eq!(lib.fmi2EnterInitializationMode(h.0), 0);
+            assert_eq!(h.lib().fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), 0);
+            assert_eq!(h.lib().fmi2EnterInitializationMode(h.c), 0);
         }
-        assert_eq!(lib.fmi2SetInteger(c.0, &vr(&tc, "controller"), 1, &controller), 0);
-        assert_eq!(lib.fmi2SetReal(s.0, &vr(&ts, "force.magnitude"), 1, &force_magnitude), 0);
-        for h in [s, c, p] {
-            assert_eq!(lib.fmi2ExitInitializationMode(h.0), 0);
+        let l = c.lib();
+        assert_eq!(
+            l.fmi2SetInteger(c.c, &c.vr("controller"), 1, &run.controller),
+            0
+        );
+        assert_eq!(
+            l.fmi2SetInteger(c.c, &c.vr("tank_update"), 1, &run.tank_update),
+            0
+        );
+        assert_eq!(l.fmi2SetReal(c.c, &c.vr("T_0"), 1, &run.t_0), 0);
+        assert_eq!(
+            s.lib()
+                .fmi2SetReal(s.c, &s.vr("force.magnitude"), 1, &run.force_magnitude),
+            0
+        );
+    }
+    let mut trace = PaperTrace::default();
+    for h in [s, c, p] {
+        let st = unsafe { h.lib().fmi2ExitInitializationMode(h.c) };
+        if st != 0 {
+            trace.failed = Some((0.0, st));
         }
     }
     let names = ["x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext"];
-    let s_out: Vec<u32> = names.iter().map(|n| vr(&ts, n)).collect();
-    let c_in: Vec<u32> = names.iter().map(|n| vr(&tc, n)).chain([vr(&tc, "x"), vr(&tc, "v")]).collect();
-    let p_out = [vr(&tp, "x"), vr(&tp, "v")];
-    let p_in = [vr(&tp, "F_tau"), vr(&tp, "F_ext")];
-    let f_tau = vr(&tc, "F_tau");
-    let mut trace = Vec::with_capacity(steps);
+    let s_out: Vec<u32> = names.iter().map(|n| s.vr(n)).collect();
+    let c_in: Vec<u32> = names
+        .iter()
+        .map(|n| c.vr(n))
+        .chain([c.vr("x"), c.vr("v")])
+        .collect();
+    let c_out: Vec<u32> = ["F_tau", "e", "T", "passivity_margin"]
+        .iter()
+        .map(|n| c.vr(n))
+        .collect();
+    let p_out = [p.vr("x"), p.vr("v")];
+    let p_in = [p.vr("F_tau"), p.vr("F_ext")];
     let mut t = 0.0;
     let mut buf = [0.0; 9];
-    for _ in 0..steps {
+    let mut out = [0.0; 4];
+    'run: for _ in 0..run.steps {
+        if trace.failed.is_some() {
+            break;
+        }
         unsafe {
-            assert_eq!(lib.fmi2GetReal(s.0, s_out.as_ptr(), 7, buf.as_mut_ptr()), 0);
-            assert_eq!(lib.fmi2GetReal(p.0, p_out.as_ptr(), 2, buf[7..].as_mut_ptr()), 0);
-            assert_eq!(lib.fmi2SetReal(c.0, c_in.as_ptr(), 9, buf.as_ptr()), 0);
-            let mut f = [0.0; 2];
-            assert_eq!(lib.fmi2GetReal(c.0, &f_tau, 1, f.as_mut_ptr()), 0);
-            f[1] = buf[6];
-            assert_eq!(lib.fmi2SetReal(p.0, p_in.as_ptr(), 2, f.as_ptr()), 0);
-            trace.push(f[0]);
+            let statuses = [
+                s.lib()
+                    .fmi2GetReal(s.c, s_out.as_ptr(), 7, buf.as_mut_ptr()),
+                p.lib()
+                    .fmi2GetReal(p.c, p_out.as_ptr(), 2, buf[7..].as_mut_ptr()),
+                c.lib().fmi2SetReal(c.c, c_in.as_ptr(), 9, buf.as_ptr()),
+                c.lib()
+                    .fmi2GetReal(c.c, c_out.as_ptr(), 4, out.as_mut_ptr()),
+            ];
+            if let Some(&st) = statuses.iter().find(|&&st| st != 0) {
+                trace.failed = Some((t, st));
+                break 'run;
+            }
+            assert!(
+                buf.iter().chain(&out).all(|v| !v.is_nan()),
+                "NaN read at t = {t}"
+            );
+            trace.f_tau.push(out[0]);
+            trace.e.push(out[1]);
+            trace.tank.push(out[2]);
+            trace.margin.push(out[3]);
+            let f = [out[0], buf[6]];
+            let st = p.lib().fmi2SetReal(p.c, p_in.as_ptr(), 2, f.as_ptr());
+            if st != 0 {
+                trace.failed = Some((t, st));
+                break 'run;
+            }
             for h in [s, c, p] {
-                assert_eq!(lib.fmi2DoStep(h.0, t, 1e-3, 0), 0);
+                let st = h.lib().fmi2DoStep(h.c, t, 1e-3, 0);
+                if st != 0 {
+                    trace.failed = Some((t, st));
+                    break 'run;
+                }
             }
         }
         t += 1e-3;
     }
-    unsafe {
-        for h in [s, c, p] {
-            lib.fmi2FreeInstance(h.0);
-        }
+    for h in [s, c, p] {
+        h.free();
     }
     trace
 }

@@ -3,11 +3,11 @@
 //! paper's scenario and must produce exactly the forces of an undisturbed run.
 
 use fmu_harness::oracle::Driver;
-use fmu_harness::{load, model, ready, vr};
+use fmu_harness::{ready, Handle};
 
 /// Steps a controller with deterministic inputs; returns F_tau.
 struct Witness {
-    c: fmu_harness::Handle,
+    c: Handle,
     inputs: Vec<u32>,
     f_tau: u32,
     k: usize,
@@ -15,21 +15,21 @@ struct Witness {
 
 impl Witness {
     fn new(name: &str) -> Self {
-        let (_, t) = model("TankImpedanceController");
+        let c = ready("TankImpedanceController", name);
         let inputs = ["x", "v", "x_d", "v_d", "a_d", "F_ext", "K_d"]
             .iter()
-            .map(|n| vr(&t, n))
+            .map(|n| c.vr(n))
             .collect();
         Witness {
-            c: ready("TankImpedanceController", name),
+            c,
             inputs,
-            f_tau: vr(&t, "F_tau"),
+            f_tau: c.vr("F_tau"),
             k: 0,
         }
     }
 
     fn step(&mut self) -> f64 {
-        let lib = load();
+        let lib = self.c.lib();
         let t = self.k as f64 * 1e-3;
         let vals = [
             0.3 * t.sin(),
@@ -44,20 +44,25 @@ impl Witness {
         unsafe {
             assert_eq!(
                 lib.fmi2SetReal(
-                    self.c.0,
+                    self.c.c,
                     self.inputs.as_ptr(),
                     self.inputs.len(),
                     vals.as_ptr()
                 ),
                 0
             );
-            assert_eq!(lib.fmi2GetReal(self.c.0, &self.f_tau, 1, &mut f), 0);
-            assert_eq!(lib.fmi2DoStep(self.c.0, t, 1e-3, 0), 0);
+            assert_eq!(lib.fmi2GetReal(self.c.c, &self.f_tau, 1, &mut f), 0);
+            assert_eq!(lib.fmi2DoStep(self.c.c, t, 1e-3, 0), 0);
         }
         self.k += 1;
         f
     }
 }
+
+/// Call/state pairs the default seeded run covers (printed by the test; the
+/// count is in docs/robustness.md). A change that makes the driver reach fewer
+/// pairs fails here.
+const PAIRS_COVERED: usize = 139;
 
 #[test]
 fn hundred_thousand_random_calls_do_what_the_standard_says() {
@@ -84,21 +89,30 @@ fn hundred_thousand_random_calls_do_what_the_standard_says() {
     }
     let cov = &driver.coverage;
     println!(
-        "calls: {} (ok {}, errors {}), call/phase pairs covered: {}",
+        "calls: {} (ok {}, errors {}, of which model failures {}), call/state pairs covered: {}",
         cov.calls,
         cov.ok,
         cov.errors,
+        cov.model_failures,
         cov.by_call.len()
     );
-    for ((call, phase), (ok, err)) in &cov.by_call {
-        println!("  {call:32} {phase:?}: {ok} ok, {err} errors");
+    for ((call, state), (ok, err)) in &cov.by_call {
+        println!("  {call:32} {state:?}: {ok} ok, {err} errors");
     }
     assert_eq!(cov.calls, calls);
+    let states: std::collections::BTreeSet<_> = cov.by_call.keys().map(|(_, s)| *s).collect();
+    assert_eq!(states.len(), 5, "instantiated, initialization, stepComplete, terminated and error are all reached: {states:?}");
     assert!(
-        cov.by_call.len() >= 60,
-        "the sequence covers most call/state pairs ({})",
-        cov.by_call.len()
+        cov.model_failures > 0,
+        "the risky configurations made the model fail at least once"
     );
+    if calls == 100_000 && seed == 20261213 {
+        assert_eq!(
+            cov.by_call.len(),
+            PAIRS_COVERED,
+            "the default run covers the documented call/state pairs"
+        );
+    }
     assert!(
         cov.ok > calls / 5 && cov.errors > calls / 5,
         "both outcomes are exercised"

@@ -1,23 +1,31 @@
 //! Threads, the logger, and instantiation's refusals.
 
 use fmi_sys::fmi2::*;
-use fmu_harness::{instantiate, load, messages_for, paper_run};
+use fmu_harness::{
+    callbacks, fmu, instantiate, last_message, messages_for, paper_run, ready, PaperRun,
+};
 
 #[test]
 fn eight_threads_give_the_same_outputs_as_one_after_another() {
-    let configs: Vec<(i32, f64)> = (0..8).map(|k| ([1, 2, 3][k % 3], 2.0 + k as f64)).collect();
-    let sequential: Vec<Vec<f64>> = configs
-        .iter()
-        .enumerate()
-        .map(|(k, &(c, f))| paper_run(&format!("seq{k}"), c, 20_000, f))
+    let runs: Vec<PaperRun> = (0..8)
+        .map(|k| PaperRun {
+            force_magnitude: 2.0 + k as f64,
+            ..PaperRun::new([1, 2, 3][k % 3], 20_000)
+        })
         .collect();
-    let threads: Vec<_> = configs
+    let sequential: Vec<Vec<f64>> = runs
         .iter()
         .enumerate()
-        .map(|(k, &(c, f))| std::thread::spawn(move || paper_run(&format!("par{k}"), c, 20_000, f)))
+        .map(|(k, &r)| paper_run(&format!("seq{k}"), r).f_tau)
+        .collect();
+    let threads: Vec<_> = runs
+        .iter()
+        .enumerate()
+        .map(|(k, &r)| std::thread::spawn(move || paper_run(&format!("par{k}"), r).f_tau))
         .collect();
     for (k, t) in threads.into_iter().enumerate() {
         let parallel = t.join().expect("no panic");
+        assert_eq!(parallel.len(), 20_000);
         assert!(
             parallel
                 .iter()
@@ -30,9 +38,9 @@ fn eight_threads_give_the_same_outputs_as_one_after_another() {
 
 #[test]
 fn percent_signs_reach_the_logger_intact_and_categories_are_checked() {
-    let lib = load();
     let name = "100% %s %d %n %%";
     let c = instantiate("TankImpedanceController", name, true);
+    let lib = c.lib();
     let got = messages_for(name);
     assert!(
         got.iter()
@@ -40,33 +48,39 @@ fn percent_signs_reach_the_logger_intact_and_categories_are_checked() {
         "{got:?}"
     );
     unsafe {
+        // every category the XML declares is accepted
+        let declared: Vec<std::ffi::CString> = c
+            .md()
+            .log_categories
+            .categories
+            .iter()
+            .map(|k| std::ffi::CString::new(k.name.clone()).unwrap())
+            .collect();
+        let ptrs: Vec<fmi2String> = declared.iter().map(|s| s.as_ptr()).collect();
+        assert_eq!(
+            lib.fmi2SetDebugLogging(c.c, 1, ptrs.len(), ptrs.as_ptr()),
+            fmi2Status_fmi2OK
+        );
+        assert_eq!(
+            lib.fmi2SetDebugLogging(c.c, 0, 0, std::ptr::null()),
+            fmi2Status_fmi2OK
+        );
+        // one it does not declare is an error, named
         let bad = [c"logStatusError".as_ptr(), c"logNonsense".as_ptr()];
         assert_eq!(
-            lib.fmi2SetDebugLogging(c.0, 1, 2, bad.as_ptr()),
+            lib.fmi2SetDebugLogging(c.c, 1, 2, bad.as_ptr()),
             fmi2Status_fmi2Error
         );
-        assert!(messages_for(name)
-            .last()
-            .unwrap()
-            .text
-            .contains("logNonsense"));
-        let good = [c"logEvents".as_ptr()];
-        assert_eq!(
-            lib.fmi2SetDebugLogging(c.0, 1, 1, good.as_ptr()),
-            fmi2Status_fmi2OK
-        );
-        assert_eq!(
-            lib.fmi2SetDebugLogging(c.0, 0, 0, std::ptr::null()),
-            fmi2Status_fmi2OK
-        );
-        lib.fmi2FreeInstance(c.0);
+        assert!(last_message(name).contains("logNonsense"));
     }
+    c.free();
 }
 
 #[test]
 fn instantiate_refuses_a_wrong_guid_type_or_callbacks() {
-    let lib = load();
-    let cb = fmu_harness::callbacks();
+    let plant = fmu("ImpedancePlant");
+    let lib = &plant.lib;
+    let cb = callbacks();
     unsafe {
         let name = c"refuse";
         let wrong = lib.fmi2Instantiate(
@@ -79,9 +93,8 @@ fn instantiate_refuses_a_wrong_guid_type_or_callbacks() {
             0,
         );
         assert!(wrong.is_null());
-        assert!(messages_for("refuse").last().unwrap().text.contains("GUID"));
-        let (guid, _) = fmu_harness::model("ImpedancePlant");
-        let guid = std::ffi::CString::new(guid).unwrap();
+        assert!(last_message("refuse").contains("GUID"));
+        let guid = std::ffi::CString::new(plant.md.guid.clone()).unwrap();
         assert!(lib
             .fmi2Instantiate(
                 name.as_ptr(),
@@ -126,6 +139,18 @@ fn instantiate_refuses_a_wrong_guid_type_or_callbacks() {
                 0
             )
             .is_null());
+        // and the GUID it declares works
+        let ok = lib.fmi2Instantiate(
+            name.as_ptr(),
+            fmi2Type_fmi2CoSimulation,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
+        assert!(!ok.is_null());
+        lib.fmi2FreeInstance(ok);
     }
 }
 
@@ -133,7 +158,8 @@ fn instantiate_refuses_a_wrong_guid_type_or_callbacks() {
 fn foreign_memory_passed_as_an_instance_or_state_is_refused() {
     // readable memory that is not ours: a zeroed buffer and a real instance of
     // this library misused as a state
-    let lib = load();
+    let c = ready("TankImpedanceController", "foreign-state");
+    let lib = c.lib();
     let fake = vec![0u64; 512];
     let p = fake.as_ptr() as fmi2Component;
     unsafe {
@@ -141,27 +167,36 @@ fn foreign_memory_passed_as_an_instance_or_state_is_refused() {
         assert_eq!(lib.fmi2Reset(p), fmi2Status_fmi2Error);
         assert_eq!(lib.fmi2SetReal(p, &0, 1, &1.0), fmi2Status_fmi2Error);
         lib.fmi2FreeInstance(p); // ignored, not freed
-        let c = fmu_harness::ready("TankImpedanceController", "foreign-state");
         assert_eq!(
-            lib.fmi2SetFMUstate(c.0, p as fmi2FMUstate),
+            lib.fmi2SetFMUstate(c.c, p as fmi2FMUstate),
             fmi2Status_fmi2Error
         );
         assert_eq!(
-            lib.fmi2SetFMUstate(c.0, c.0 as fmi2FMUstate),
+            lib.fmi2SetFMUstate(c.c, c.c as fmi2FMUstate),
             fmi2Status_fmi2Error
         );
         let mut not_a_state = p as fmi2FMUstate;
         assert_eq!(
-            lib.fmi2FreeFMUstate(c.0, &mut not_a_state),
+            lib.fmi2FreeFMUstate(c.c, &mut not_a_state),
             fmi2Status_fmi2Error
         );
+        // the refusals left the instance in the error state (FMI 2.0, 2.1.3) ...
+        assert_eq!(lib.fmi2DoStep(c.c, 0.0, 1e-3, 0), fmi2Status_fmi2Error);
+        // ... and a reset makes it usable again
+        assert_eq!(lib.fmi2Reset(c.c), fmi2Status_fmi2OK);
         assert_eq!(
-            lib.fmi2DoStep(c.0, 0.0, 1e-3, 0),
-            fmi2Status_fmi2OK,
-            "still usable"
+            lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0),
+            fmi2Status_fmi2OK
         );
-        lib.fmi2FreeInstance(c.0);
+        assert_eq!(lib.fmi2EnterInitializationMode(c.c), fmi2Status_fmi2OK);
+        assert_eq!(lib.fmi2ExitInitializationMode(c.c), fmi2Status_fmi2OK);
+        assert_eq!(
+            lib.fmi2DoStep(c.c, 0.0, 1e-3, 0),
+            fmi2Status_fmi2OK,
+            "usable after the reset"
+        );
     }
+    c.free();
     assert!(
         fake.iter().all(|&w| w == 0),
         "the foreign memory was not written"

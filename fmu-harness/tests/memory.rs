@@ -1,26 +1,37 @@
 //! Memory across many lifecycles (alone in its binary, so that no other test
-//! allocates while the heap is measured).
+//! allocates while the heap is measured). run-tests.sh also runs this binary
+//! under valgrind's memcheck with fewer cycles.
 
 use fmi_sys::fmi2::*;
-use fmu_harness::{heap_in_use, load, ready};
+use fmu_harness::{heap_in_use, ready, retain_messages};
 
 #[test]
 fn ten_thousand_lifecycles_do_not_grow_the_heap() {
-    let lib = load();
+    retain_messages(false);
     let cycle = |k: usize| unsafe {
         let c = ready("TankImpedanceController", "cycle");
+        let lib = c.lib();
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         for i in 0..10 {
-            assert_eq!(lib.fmi2DoStep(c.0, i as f64 * 1e-3, 1e-3, 0), 0);
+            assert_eq!(lib.fmi2DoStep(c.c, i as f64 * 1e-3, 1e-3, 0), 0);
         }
         if k.is_multiple_of(2) {
-            assert_eq!(lib.fmi2GetFMUstate(c.0, &mut s), 0);
-            assert_eq!(lib.fmi2FreeFMUstate(c.0, &mut s), 0);
+            assert_eq!(lib.fmi2GetFMUstate(c.c, &mut s), 0);
+            assert_eq!(lib.fmi2FreeFMUstate(c.c, &mut s), 0);
         }
-        lib.fmi2FreeInstance(c.0);
+        if k.is_multiple_of(3) {
+            // an error and a reset in the middle of a life
+            assert_eq!(lib.fmi2SetReal(c.c, &c.vr("x"), 1, &f64::NAN), 3);
+            assert_eq!(lib.fmi2Reset(c.c), 0);
+        }
+        c.free();
     };
-    for k in 0..200 {
-        cycle(k); // warm-up: allocator caches, logger buffers
+    let warm_up: usize = std::env::var("WARM_UP")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(200);
+    for k in 0..warm_up {
+        cycle(k); // allocator caches, logger buffers
     }
     let n: usize = std::env::var("LIFECYCLES")
         .ok()

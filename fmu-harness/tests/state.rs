@@ -1,22 +1,18 @@
 //! FMU state: bit-exact round trips; truncated, corrupted, wrong-version and
-//! foreign blobs refused, leaving the instance usable.
+//! foreign blobs refused. A refusal puts the instance in the error state, and
+//! restoring a good state takes it out again, exactly where it was.
 
 use fmi_sys::fmi2::*;
-use fmu_harness::{load, messages_for, model, ready, vr};
+use fmu_harness::{last_message, ready, Handle};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-fn steps(c: fmi_sys::fmi2::fmi2Component, from: usize, n: usize) -> Vec<u64> {
-    let lib = load();
-    let (_, t) = model("TankImpedanceController");
-    let ins: Vec<u32> = ["x", "v", "x_d", "F_ext"]
-        .iter()
-        .map(|n| vr(&t, n))
-        .collect();
+fn steps(c: Handle, from: usize, n: usize) -> Vec<u64> {
+    let ins: Vec<u32> = ["x", "v", "x_d", "F_ext"].iter().map(|n| c.vr(n)).collect();
     let outs: Vec<u32> = ["F_tau", "T", "passivity_margin"]
         .iter()
-        .map(|n| vr(&t, n))
+        .map(|n| c.vr(n))
         .collect();
     let mut trace = Vec::new();
     for k in from..from + n {
@@ -29,62 +25,66 @@ fn steps(c: fmi_sys::fmi2::fmi2Component, from: usize, n: usize) -> Vec<u64> {
         ];
         let mut out = [0.0; 3];
         unsafe {
-            assert_eq!(lib.fmi2SetReal(c, ins.as_ptr(), 4, vals.as_ptr()), OK);
-            assert_eq!(lib.fmi2GetReal(c, outs.as_ptr(), 3, out.as_mut_ptr()), OK);
-            assert_eq!(lib.fmi2DoStep(c, tk, 1e-3, 0), OK);
+            assert_eq!(c.lib().fmi2SetReal(c.c, ins.as_ptr(), 4, vals.as_ptr()), OK);
+            assert_eq!(
+                c.lib().fmi2GetReal(c.c, outs.as_ptr(), 3, out.as_mut_ptr()),
+                OK
+            );
+            assert_eq!(c.lib().fmi2DoStep(c.c, tk, 1e-3, 0), OK);
         }
         trace.extend(out.iter().map(|v| v.to_bits()));
     }
     trace
 }
 
-fn serialize(c: fmi2Component) -> Vec<u8> {
-    let lib = load();
+fn serialize(c: Handle) -> Vec<u8> {
+    let lib = c.lib();
     unsafe {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(lib.fmi2GetFMUstate(c, &mut s), OK);
+        assert_eq!(lib.fmi2GetFMUstate(c.c, &mut s), OK);
         let mut size = 0;
-        assert_eq!(lib.fmi2SerializedFMUstateSize(c, s, &mut size), OK);
+        assert_eq!(lib.fmi2SerializedFMUstateSize(c.c, s, &mut size), OK);
         let mut buf = vec![0u8; size];
         assert_eq!(
-            lib.fmi2SerializeFMUstate(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size),
+            lib.fmi2SerializeFMUstate(c.c, s, buf.as_mut_ptr() as *mut fmi2Byte, size),
             OK
         );
-        assert_eq!(lib.fmi2FreeFMUstate(c, &mut s), OK);
+        assert_eq!(lib.fmi2FreeFMUstate(c.c, &mut s), OK);
         assert!(s.is_null());
         buf
     }
 }
 
-fn deserialize(c: fmi2Component, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
-    let lib = load();
+fn deserialize(c: Handle, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
     let mut s: fmi2FMUstate = std::ptr::null_mut();
     let st = unsafe {
-        lib.fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
+        c.lib()
+            .fmi2DeSerializeFMUstate(c.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
     };
     (st, s)
 }
 
 #[test]
 fn round_trip_continues_bit_identically_and_bad_blobs_are_refused() {
-    let lib = load();
     let c = ready("TankImpedanceController", "state");
-    steps(c.0, 0, 2000);
-    let blob = serialize(c.0);
-    let after = steps(c.0, 2000, 2000);
+    let lib = c.lib();
+    steps(c, 0, 2000);
+    let blob = serialize(c);
+    let after = steps(c, 2000, 2000);
 
     // a fresh instance restored from the blob continues exactly the same
     let fresh = ready("TankImpedanceController", "state-fresh");
-    let (st, s) = deserialize(fresh.0, &blob);
+    let (st, s) = deserialize(fresh, &blob);
     assert_eq!(st, OK);
-    assert_eq!(unsafe { lib.fmi2SetFMUstate(fresh.0, s) }, OK);
-    assert_eq!(steps(fresh.0, 2000, 2000), after);
+    assert_eq!(unsafe { lib.fmi2SetFMUstate(fresh.c, s) }, OK);
+    assert_eq!(steps(fresh, 2000, 2000), after);
 
-    // every truncation, and every single-bit flip, is refused
+    // every truncation, and every single-bit flip, is refused (deserializing is
+    // allowed in the error state the first refusal leaves the instance in)
     let mut refused = 0;
     for len in 0..blob.len() {
         assert_eq!(
-            deserialize(fresh.0, &blob[..len]).0,
+            deserialize(fresh, &blob[..len]).0,
             ERROR,
             "truncated to {len}"
         );
@@ -94,48 +94,47 @@ fn round_trip_continues_bit_identically_and_bad_blobs_are_refused() {
         for bit in [0, 3, 7] {
             let mut bad = blob.clone();
             bad[k] ^= 1 << bit;
-            assert_eq!(deserialize(fresh.0, &bad).0, ERROR, "byte {k} bit {bit}");
+            assert_eq!(deserialize(fresh, &bad).0, ERROR, "byte {k} bit {bit}");
             refused += 1;
         }
     }
+    // in the error state a step is refused until a good state is restored
+    assert_eq!(unsafe { lib.fmi2DoStep(fresh.c, 4.0, 1e-3, 0) }, ERROR);
+    assert!(
+        last_message("state-fresh").contains("fmi2Reset or fmi2SetFMUstate"),
+        "{}",
+        last_message("state-fresh")
+    );
     // a well-formed blob of another version (valid checksum) is refused by version
     let mut other_version = blob.clone();
     other_version[4..8].copy_from_slice(&7u32.to_le_bytes());
-    assert_eq!(deserialize(fresh.0, &other_version).0, ERROR);
-    assert!(messages_for("state-fresh")
-        .last()
-        .unwrap()
-        .text
-        .contains("version 7"));
+    assert_eq!(deserialize(fresh, &other_version).0, ERROR);
+    assert!(last_message("state-fresh").contains("version 7"));
     // a blob of another model is refused by GUID
     let plant = ready("ImpedancePlant", "state-plant");
-    let plant_blob = serialize(plant.0);
-    assert_eq!(deserialize(fresh.0, &plant_blob).0, ERROR);
-    assert!(messages_for("state-fresh")
-        .last()
-        .unwrap()
-        .text
-        .contains("another model"));
+    let plant_blob = serialize(plant);
+    assert_eq!(deserialize(fresh, &plant_blob).0, ERROR);
+    assert!(last_message("state-fresh").contains("another model"));
     let mut ps: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { lib.fmi2GetFMUstate(plant.0, &mut ps) }, OK);
-    assert_eq!(unsafe { lib.fmi2SetFMUstate(fresh.0, ps) }, ERROR);
+    assert_eq!(unsafe { plant.lib().fmi2GetFMUstate(plant.c, &mut ps) }, OK);
+    assert_eq!(unsafe { lib.fmi2SetFMUstate(fresh.c, ps) }, ERROR);
     println!(
         "refused {refused} damaged blobs of a {}-byte state",
         blob.len()
     );
 
-    // after all that, the instance is still usable and still exact
-    let (st, s2) = deserialize(fresh.0, &blob);
+    // restoring the good state leaves the error state, exactly where it was
+    let (st, s2) = deserialize(fresh, &blob);
     assert_eq!(st, OK);
-    assert_eq!(unsafe { lib.fmi2SetFMUstate(fresh.0, s2) }, OK);
-    assert_eq!(steps(fresh.0, 2000, 2000), after);
+    assert_eq!(unsafe { lib.fmi2SetFMUstate(fresh.c, s2) }, OK);
+    assert_eq!(steps(fresh, 2000, 2000), after);
     unsafe {
         let (mut s, mut s2, mut ps) = (s, s2, ps);
-        assert_eq!(lib.fmi2FreeFMUstate(fresh.0, &mut s), OK);
-        assert_eq!(lib.fmi2FreeFMUstate(fresh.0, &mut s2), OK);
-        assert_eq!(lib.fmi2FreeFMUstate(plant.0, &mut ps), OK);
-        for h in [c, fresh, plant] {
-            lib.fmi2FreeInstance(h.0);
-        }
+        assert_eq!(lib.fmi2FreeFMUstate(fresh.c, &mut s), OK);
+        assert_eq!(lib.fmi2FreeFMUstate(fresh.c, &mut s2), OK);
+        assert_eq!(plant.lib().fmi2FreeFMUstate(plant.c, &mut ps), OK);
+    }
+    for h in [c, fresh, plant] {
+        h.free();
     }
 }

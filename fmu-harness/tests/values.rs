@@ -2,54 +2,60 @@
 //! variable and the value; a diverging loop ends in a clean error.
 
 use fmi_sys::fmi2::*;
-use fmu_harness::{instantiate, load, messages_for, model, vr};
+use fmu_harness::{
+    fmu::all_ids, instantiate, last_message, messages_for, paper_run, ready, Handle, PaperRun,
+};
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
-fn last_message(name: &str) -> String {
-    messages_for(name)
-        .last()
-        .map(|m| m.text.clone())
-        .unwrap_or_default()
+/// Takes the instance out of the error state a refusal left it in.
+fn restore(c: Handle, state: fmi2FMUstate) {
+    assert_eq!(unsafe { c.lib().fmi2SetFMUstate(c.c, state) }, OK);
 }
 
 #[test]
 fn non_finite_and_absurd_inputs_are_refused_by_name() {
-    let lib = load();
     for id in [
         "TankImpedanceController",
         "ImpedancePlant",
         "TankImpedanceController3",
+        "ImpedancePlant3",
     ] {
-        let (_, t) = model(id);
         let name = format!("values-{id}");
-        let c = fmu_harness::ready(id, &name);
-        for (vr_, v) in t
-            .variables
+        let c = ready(id, &name);
+        let mut good: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { c.lib().fmi2GetFMUstate(c.c, &mut good) }, OK);
+        let inputs: Vec<_> = c
+            .md()
+            .variables()
             .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == tank_impedance::fmi::Causality::Input)
-        {
+            .filter(|v| v.causality == "input")
+            .collect();
+        assert!(!inputs.is_empty());
+        for v in inputs {
             for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e308, -1e308] {
-                let r = vr_ as u32;
+                let r = v.value_reference;
                 assert_eq!(
-                    unsafe { lib.fmi2SetReal(c.0, &r, 1, &bad) },
+                    unsafe { c.lib().fmi2SetReal(c.c, &r, 1, &bad) },
                     ERROR,
                     "{id}.{} = {bad}",
                     v.name
                 );
                 let msg = last_message(&name);
                 assert!(msg.contains(&v.name), "{msg}");
+                // as a person writes it: "1e308", "-1e308", "NaN", "inf"
                 let shown = if bad.is_finite() {
                     format!("{bad:e}")
                 } else {
                     format!("{bad}")
                 };
                 assert!(msg.contains(&shown), "{msg} should show {shown}");
+                restore(c, good);
             }
         }
-        unsafe { lib.fmi2FreeInstance(c.0) };
+        unsafe { c.lib().fmi2FreeFMUstate(c.c, &mut good) };
+        c.free();
     }
 }
 
@@ -62,36 +68,35 @@ fn refused_at_init(
     culprit: &str,
     shown: &str,
 ) {
-    let lib = load();
-    let (_, t) = model(id);
     let name = format!("init-{id}-{culprit}");
     let c = instantiate(id, &name, false);
+    let lib = c.lib();
     unsafe {
-        assert_eq!(lib.fmi2SetupExperiment(c.0, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(lib.fmi2EnterInitializationMode(c.0), OK);
+        assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
         for (n, v) in reals {
             assert_eq!(
-                lib.fmi2SetReal(c.0, &vr(&t, n), 1, v),
+                lib.fmi2SetReal(c.c, &c.vr(n), 1, v),
                 OK,
                 "{n} = {v} is accepted alone"
             );
         }
         for (n, v) in ints {
-            assert_eq!(lib.fmi2SetInteger(c.0, &vr(&t, n), 1, v), OK);
+            assert_eq!(lib.fmi2SetInteger(c.c, &c.vr(n), 1, v), OK);
         }
-        assert_eq!(lib.fmi2ExitInitializationMode(c.0), ERROR, "{culprit}");
+        assert_eq!(lib.fmi2ExitInitializationMode(c.c), ERROR, "{culprit}");
         let msg = last_message(&name);
         assert!(
             msg.contains(culprit) && msg.contains(shown),
             "{msg} should name {culprit} and show {shown}"
         );
         // and the instance can be reset and used
-        assert_eq!(lib.fmi2Reset(c.0), OK);
-        assert_eq!(lib.fmi2SetupExperiment(c.0, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(lib.fmi2EnterInitializationMode(c.0), OK);
-        assert_eq!(lib.fmi2ExitInitializationMode(c.0), OK);
-        lib.fmi2FreeInstance(c.0);
+        assert_eq!(lib.fmi2Reset(c.c), OK);
+        assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
+        assert_eq!(lib.fmi2ExitInitializationMode(c.c), OK);
     }
+    c.free();
 }
 
 #[test]
@@ -156,13 +161,20 @@ fn bad_parameters_are_refused_at_initialization_by_name() {
 }
 
 #[test]
-fn unknown_enumeration_values_are_refused_by_name() {
-    let lib = load();
-    let (_, t) = model("TankImpedanceController");
+fn enumeration_values_outside_the_declared_items_are_refused_by_name() {
     let c = instantiate("TankImpedanceController", "enum", false);
+    let var = c.md().by_name("controller").unwrap();
+    let items = c.md().items(var);
+    assert_eq!(
+        items
+            .iter()
+            .map(|i| (i.value, i.name.as_str()))
+            .collect::<Vec<_>>(),
+        [(1, "conventional"), (2, "quadratic"), (3, "exponential")]
+    );
     for bad in [0, 4, -1, i32::MAX] {
         assert_eq!(
-            unsafe { lib.fmi2SetInteger(c.0, &vr(&t, "controller"), 1, &bad) },
+            unsafe { c.lib().fmi2SetInteger(c.c, &var.value_reference, 1, &bad) },
             ERROR
         );
         let msg = last_message("enum");
@@ -172,89 +184,36 @@ fn unknown_enumeration_values_are_refused_by_name() {
                 && msg.contains("exponential"),
             "{msg}"
         );
+        assert_eq!(
+            unsafe { c.lib().fmi2Reset(c.c) },
+            OK,
+            "out of the error state"
+        );
     }
-    unsafe { lib.fmi2FreeInstance(c.0) };
+    for item in items {
+        assert_eq!(
+            unsafe {
+                c.lib()
+                    .fmi2SetInteger(c.c, &var.value_reference, 1, &item.value)
+            },
+            OK,
+            "{}",
+            item.name
+        );
+    }
+    c.free();
 }
 
 #[test]
 fn a_diverging_loop_ends_in_a_clean_error_never_nan() {
     // the conventional controller on the paper's schedule: run past the zero
-    // of Lambda_d at 47.12 s until some FMU refuses; every value read is a number
-    let lib = load();
-    let (_, ts) = model("ImpedanceScenario");
-    let (_, tc) = model("TankImpedanceController");
-    let (_, tp) = model("ImpedancePlant");
-    let s = fmu_harness::ready("ImpedanceScenario", "div-s");
-    let c = instantiate("TankImpedanceController", "div-c", false);
-    let p = fmu_harness::ready("ImpedancePlant", "div-p");
-    unsafe {
-        assert_eq!(lib.fmi2SetupExperiment(c.0, 0, 0.0, 0.0, 0, 0.0), OK);
-        assert_eq!(lib.fmi2EnterInitializationMode(c.0), OK);
-        assert_eq!(lib.fmi2SetInteger(c.0, &vr(&tc, "controller"), 1, &1), OK);
-        assert_eq!(lib.fmi2ExitInitializationMode(c.0), OK);
-    }
-    let names = ["x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext"];
-    let s_out: Vec<u32> = names.iter().map(|n| vr(&ts, n)).collect();
-    let c_in: Vec<u32> = names
-        .iter()
-        .map(|n| vr(&tc, n))
-        .chain([vr(&tc, "x"), vr(&tc, "v")])
-        .collect();
-    let c_out: Vec<u32> = ["F_tau", "e", "passivity_margin"]
-        .iter()
-        .map(|n| vr(&tc, n))
-        .collect();
-    let (p_out, p_in) = (
-        [vr(&tp, "x"), vr(&tp, "v")],
-        [vr(&tp, "F_tau"), vr(&tp, "F_ext")],
-    );
-    let mut t = 0.0;
-    let mut failed_at = None;
-    'run: for _ in 0..60_000 {
-        let mut buf = [0.0; 9];
-        let mut out = [0.0; 3];
-        unsafe {
-            let statuses = [
-                lib.fmi2GetReal(s.0, s_out.as_ptr(), 7, buf.as_mut_ptr()),
-                lib.fmi2GetReal(p.0, p_out.as_ptr(), 2, buf[7..].as_mut_ptr()),
-                lib.fmi2SetReal(c.0, c_in.as_ptr(), 9, buf.as_ptr()),
-                lib.fmi2GetReal(c.0, c_out.as_ptr(), 3, out.as_mut_ptr()),
-            ];
-            assert!(
-                buf.iter().chain(&out).all(|v| !v.is_nan()),
-                "NaN at t = {t}"
-            );
-            if statuses.iter().any(|&st| st != OK) {
-                assert!(statuses
-                    .iter()
-                    .all(|&st| st == OK || st == ERROR || st == fmi2Status_fmi2Discard));
-                failed_at = Some(t);
-                break 'run;
-            }
-            let f = [out[0], buf[6]];
-            for (h, st) in [
-                (p, lib.fmi2SetReal(p.0, p_in.as_ptr(), 2, f.as_ptr())),
-                (s, OK),
-                (c, OK),
-            ] {
-                let _ = h;
-                if st != OK {
-                    failed_at = Some(t);
-                    break 'run;
-                }
-            }
-            for h in [s, c, p] {
-                let st = lib.fmi2DoStep(h.0, t, 1e-3, 0);
-                if st != OK {
-                    assert!(st == ERROR || st == fmi2Status_fmi2Discard);
-                    failed_at = Some(t);
-                    break 'run;
-                }
-            }
-        }
-        t += 1e-3;
-    }
-    let t = failed_at.expect("the conventional controller diverges on the paper's schedule");
+    // of Lambda_d at 47.12 s until some FMU refuses; every value read is a
+    // number (paper_run asserts it)
+    let trace = paper_run("div", PaperRun::new(1, 60_000));
+    let (t, status) = trace
+        .failed
+        .expect("the conventional controller diverges on the paper's schedule");
+    assert_eq!(status, ERROR);
     assert!((46.5..50.0).contains(&t), "failed cleanly at t = {t}");
     let why: Vec<String> = ["div-s", "div-c", "div-p"]
         .iter()
@@ -263,28 +222,24 @@ fn a_diverging_loop_ends_in_a_clean_error_never_nan() {
         .collect();
     assert!(!why.is_empty(), "the refusal was logged");
     println!("refused at t = {t}: {why:?}");
-    unsafe {
-        for h in [s, c, p] {
-            lib.fmi2FreeInstance(h.0);
-        }
-    }
 }
 
 #[test]
 fn absurd_steps_end_cleanly_on_every_model() {
-    let lib = load();
-    for f in tank_impedance::models::FACTORIES {
-        let t = (f.table)();
-        let id = t.model_identifier.clone();
+    let ids = all_ids();
+    assert_eq!(ids.len(), 7, "{ids:?}");
+    for id in ids {
         for h in [1e300, 0.0, -1.0, f64::NAN, f64::INFINITY] {
             let name = format!("steps-{id}-{h}");
-            let c = fmu_harness::ready(&id, &name);
-            let outputs: Vec<u32> = (0..t.variables.len() as u32)
-                .filter(|&v| {
-                    t.variables[v as usize].causality == tank_impedance::fmi::Causality::Output
-                })
+            let c = ready(&id, &name);
+            let outputs: Vec<u32> = c
+                .md()
+                .variables()
+                .iter()
+                .filter(|v| v.causality == "output" && v.real.is_some())
+                .map(|v| v.value_reference)
                 .collect();
-            let st = unsafe { lib.fmi2DoStep(c.0, 0.0, h, 0) };
+            let st = unsafe { c.lib().fmi2DoStep(c.c, 0.0, h, 0) };
             assert!(st == OK || st == ERROR, "{id} h={h}: {st}");
             if !(h.is_finite() && h > 0.0) {
                 assert_eq!(st, ERROR, "{id} h={h}");
@@ -297,16 +252,18 @@ fn absurd_steps_end_cleanly_on_every_model() {
                     "{id} h={h}: not logged"
                 );
             }
+            // reading is allowed in the error state too (values for debugging)
             let mut out = vec![0.0; outputs.len()];
-            let got =
-                unsafe { lib.fmi2GetReal(c.0, outputs.as_ptr(), outputs.len(), out.as_mut_ptr()) };
-            if got == OK {
-                assert!(
-                    out.iter().all(|v| !v.is_nan()),
-                    "{id} h={h}: NaN output {out:?}"
-                );
-            }
-            unsafe { lib.fmi2FreeInstance(c.0) };
+            let got = unsafe {
+                c.lib()
+                    .fmi2GetReal(c.c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr())
+            };
+            assert_eq!(got, OK, "{id} h={h}");
+            assert!(
+                out.iter().all(|v| !v.is_nan()),
+                "{id} h={h}: NaN output {out:?}"
+            );
+            c.free();
         }
     }
 }

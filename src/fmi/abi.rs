@@ -157,7 +157,9 @@ pub unsafe fn instantiate(
 }
 
 /// Runs `f` on the instance behind `c`: null or foreign pointers are errors,
-/// panics become `fmi2Fatal`.
+/// panics become `fmi2Fatal`. Every `fmi2Error` leaves the instance in the
+/// error state (FMI 2.0, 2.1.3: "the simulation cannot be continued with this
+/// FMU instance"), from which `fmi2Reset` or `fmi2SetFMUstate` lead out.
 fn with(c: fmi2Component, f: impl FnOnce(&mut Instance) -> fmi2Status) -> fmi2Status {
     if c.is_null() {
         return ERROR;
@@ -169,7 +171,12 @@ fn with(c: fmi2Component, f: impl FnOnce(&mut Instance) -> fmi2Status) -> fmi2St
         return ERROR;
     }
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
-        Ok(s) => s,
+        Ok(s) => {
+            if s == ERROR && inst.phase != Phase::Fatal {
+                inst.phase = Phase::Error;
+            }
+            s
+        }
         Err(panic) => {
             let what = panic
                 .downcast_ref::<&str>()
@@ -718,7 +725,8 @@ pub unsafe extern "C" fn fmi2GetStatus(
             return Some(i.error("fmi2GetStatus", "value is null"));
         }
         if s == fmi2StatusKind_fmi2DoStepStatus {
-            unsafe { *value = if i.phase == Phase::Error { ERROR } else { OK } };
+            // only reachable after a completed step (not in the error state)
+            unsafe { *value = OK };
             return Some(OK);
         }
         Some(i.error(

@@ -59,7 +59,9 @@ impl Call {
                 Terminated,
                 Error,
             ],
-            Call::GetStatus => &[StepComplete, Terminated, Error],
+            // FMI 2.0 4.2.4: not in error (stepInProgress, stepFailed and
+            // stepCanceled never occur: steps are synchronous and never discarded)
+            Call::GetStatus => &[StepComplete, Terminated],
         }
     }
 }
@@ -155,10 +157,15 @@ impl Instance {
             ));
         }
         if !call.allowed().contains(&self.phase) {
+            let hint = if self.phase == Phase::Error {
+                "; an earlier call returned fmi2Error: fmi2Reset or fmi2SetFMUstate leaves the error state"
+            } else {
+                ""
+            };
             return Err(self.error(
                 function,
                 format!(
-                    "not allowed in state {:?} (allowed in {:?})",
+                    "not allowed in state {:?} (allowed in {:?}){hint}",
                     self.phase,
                     call.allowed()
                 ),
