@@ -1,0 +1,300 @@
+//! Every output of every model, read through the FMI functions by the name the
+//! committed modelDescription.xml gives it, equals what the model computes
+//! natively. The three FMUs run in process (their `extern "C"` functions are
+//! ordinary Rust functions here), coupled as a master couples them, beside
+//! the native runner on the same scenario: a value reference that points at
+//! the wrong quantity (say `T` and `x_t` swapped) fails `cargo test`, with no
+//! built `.so` needed.
+
+use fmi_sys::fmi2::*;
+use fmu_harness::ModelDescription;
+use std::ffi::CString;
+use tank_impedance::control::{ControllerKind, Output, Plant, Sample};
+use tank_impedance::fmi::abi;
+use tank_impedance::scenario::Preset;
+use tank_impedance::sim::{self, RunSpec};
+
+/// One model, instantiated in process from its committed XML.
+struct Fmu {
+    md: ModelDescription,
+    c: fmi2Component,
+}
+
+impl Fmu {
+    fn new(id: &str) -> Self {
+        let path = format!("{}/modelDescription/{id}.xml", env!("CARGO_MANIFEST_DIR"));
+        let md =
+            ModelDescription::parse(&std::fs::read_to_string(&path).expect("the committed XML"))
+                .unwrap();
+        let cb = fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        let (name, guid) = (
+            CString::new(id).unwrap(),
+            CString::new(md.guid.clone()).unwrap(),
+        );
+        let c = unsafe {
+            tank_impedance::fmi2Instantiate(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                std::ptr::null(),
+                &cb,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null(), "{id}");
+        unsafe {
+            assert_eq!(abi::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+            assert_eq!(abi::fmi2EnterInitializationMode(c), 0);
+        }
+        Fmu { md, c }
+    }
+
+    fn init(&self) {
+        assert_eq!(unsafe { abi::fmi2ExitInitializationMode(self.c) }, 0);
+    }
+
+    /// The value references of a vector (`x` or `x[1]..x[N]`) or a matrix
+    /// (`K` or `K[1,1]..K[N,N]`, row-major), found by name.
+    fn vrs(&self, name: &str, n: usize, matrix: bool) -> Vec<u32> {
+        if n == 1 {
+            return vec![self.md.vr(name)];
+        }
+        if matrix {
+            (1..=n)
+                .flat_map(|i| (1..=n).map(move |j| (i, j)))
+                .map(|(i, j)| self.md.vr(&format!("{name}[{i},{j}]")))
+                .collect()
+        } else {
+            (1..=n)
+                .map(|i| self.md.vr(&format!("{name}[{i}]")))
+                .collect()
+        }
+    }
+
+    fn set(&self, name: &str, n: usize, matrix: bool, values: &[f64]) {
+        let vrs = self.vrs(name, n, matrix);
+        assert_eq!(vrs.len(), values.len(), "{name}");
+        assert_eq!(
+            unsafe { abi::fmi2SetReal(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) },
+            0,
+            "{name}"
+        );
+    }
+
+    fn get(&self, name: &str, n: usize, matrix: bool) -> Vec<f64> {
+        let vrs = self.vrs(name, n, matrix);
+        let mut out = vec![0.0; vrs.len()];
+        assert_eq!(
+            unsafe { abi::fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+            0,
+            "{name}"
+        );
+        out
+    }
+
+    fn step(&self, t: f64, h: f64) {
+        assert_eq!(unsafe { abi::fmi2DoStep(self.c, t, h, 0) }, 0);
+    }
+
+    /// Every output the XML declares, so that none is left unchecked.
+    fn output_names(&self) -> Vec<String> {
+        self.md
+            .variables()
+            .iter()
+            .filter(|v| v.causality == "output")
+            .map(|v| v.name.clone())
+            .collect()
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { abi::fmi2FreeInstance(self.c) }
+    }
+}
+
+fn row_major<const N: usize>(m: &tank_impedance::Matrix<N>) -> Vec<f64> {
+    (0..N)
+        .flat_map(|i| (0..N).map(move |j| m[(i, j)]))
+        .collect()
+}
+
+#[track_caller]
+fn same(what: &str, k: usize, fmu: &[f64], native: &[f64]) {
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(
+        bits(fmu),
+        bits(native),
+        "{what} at step {k}: the FMU reads {fmu:?}, the model computes {native:?}"
+    );
+}
+
+fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
+    let mut sc = Preset::Step.scenario();
+    sc.t_end = t_end;
+    let mut native: Vec<(Sample<N>, Output<N>)> = Vec::new();
+    let r = sim::run::<N>(&sc, "step", RunSpec::new(kind), |s, o| {
+        native.push((*s, *o))
+    })
+    .unwrap();
+    assert!(!r.summary.diverged);
+
+    let scen = Fmu::new(&format!("ImpedanceScenario{suffix}"));
+    let ctrl = Fmu::new(&format!("TankImpedanceController{suffix}"));
+    let plant = Fmu::new(&format!("ImpedancePlant{suffix}"));
+    let code = ControllerKind::ALL.iter().position(|&k| k == kind).unwrap() as i32 + 1;
+    assert_eq!(
+        unsafe { abi::fmi2SetInteger(ctrl.c, &ctrl.md.vr("controller"), 1, &code) },
+        0
+    );
+    for f in [&scen, &ctrl, &plant] {
+        f.init();
+    }
+    let mut t = 0.0;
+    let mut closed = 0;
+    for (k, (s, o)) in native.iter().enumerate() {
+        // the scenario: every output against the native sample
+        for (name, matrix, want) in [
+            ("x_d", false, s.x_d.as_slice().to_vec()),
+            ("v_d", false, s.v_d.as_slice().to_vec()),
+            ("a_d", false, s.a_d.as_slice().to_vec()),
+            ("Lambda_d", true, row_major(&s.lambda_d)),
+            ("D_d", true, row_major(&s.d_d)),
+            ("K_d", true, row_major(&s.k_d)),
+            ("F_ext", false, s.f_ext.as_slice().to_vec()),
+        ] {
+            same(
+                &format!("ImpedanceScenario.{name}"),
+                k,
+                &scen.get(name, N, matrix),
+                &want,
+            );
+        }
+        // the plant's state
+        same(
+            "ImpedancePlant.x",
+            k,
+            &plant.get("x", N, false),
+            s.x.as_slice(),
+        );
+        same(
+            "ImpedancePlant.v",
+            k,
+            &plant.get("v", N, false),
+            s.v.as_slice(),
+        );
+        // the controller, fed what the master reads
+        for (name, matrix) in [
+            ("x_d", false),
+            ("v_d", false),
+            ("a_d", false),
+            ("Lambda_d", true),
+            ("D_d", true),
+            ("K_d", true),
+            ("F_ext", false),
+        ] {
+            ctrl.set(name, N, matrix, &scen.get(name, N, matrix));
+        }
+        ctrl.set("x", N, false, &plant.get("x", N, false));
+        ctrl.set("v", N, false, &plant.get("v", N, false));
+        same("F_tau", k, &ctrl.get("F_tau", N, false), o.f_tau.as_slice());
+        same("e", k, &ctrl.get("e", N, false), o.e.as_slice());
+        for (name, want) in [
+            ("T", o.tank_energy.unwrap_or(0.0)),
+            ("x_t", o.x_t.unwrap_or(0.0)),
+            ("sigma", o.sigma.unwrap_or(0.0)),
+            ("valve", o.valve),
+            ("P_tank", o.p_tank),
+            ("passivity_margin", o.passivity_margin),
+        ] {
+            same(name, k, &ctrl.get(name, 1, false), &[want]);
+        }
+        closed += (o.valve < 1.0) as usize;
+        // the plant's acceleration under the force it is given
+        let (f_tau, f_ext) = (ctrl.get("F_tau", N, false), scen.get("F_ext", N, false));
+        plant.set("F_tau", N, false, &f_tau);
+        plant.set("F_ext", N, false, &f_ext);
+        let native_plant = Plant::new(sc.plant_params::<N>(), s.x, s.v).unwrap();
+        let a = native_plant.acceleration(&s_vec(&f_tau), &s_vec(&f_ext));
+        same(
+            "ImpedancePlant.a",
+            k,
+            &plant.get("a", N, false),
+            a.as_slice(),
+        );
+        if k + 1 == native.len() {
+            break;
+        }
+        for f in [&scen, &ctrl, &plant] {
+            f.step(t, sc.dt);
+        }
+        t += sc.dt;
+    }
+    if kind != ControllerKind::Conventional {
+        assert!(
+            closed > 0,
+            "the valve closed at some point, so valve = 1 everywhere cannot pass"
+        );
+    }
+    // every output of each XML was compared above
+    for (f, names) in [
+        (
+            &scen,
+            vec!["x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext"],
+        ),
+        (&plant, vec!["x", "v", "a"]),
+    ] {
+        assert_eq!(
+            strip(f.output_names()),
+            names.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+        );
+    }
+    assert_eq!(
+        strip(ctrl.output_names()),
+        [
+            "F_tau",
+            "e",
+            "T",
+            "x_t",
+            "sigma",
+            "valve",
+            "P_tank",
+            "passivity_margin"
+        ]
+    );
+}
+
+fn s_vec<const N: usize>(v: &[f64]) -> tank_impedance::Vector<N> {
+    tank_impedance::Vector::<N>::from_column_slice(v)
+}
+
+/// Output names with their `[i]` / `[i,j]` suffixes removed, in order, once each.
+fn strip(names: Vec<String>) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for n in names {
+        let base = n.split('[').next().unwrap().to_string();
+        if out.last() != Some(&base) {
+            out.push(base);
+        }
+    }
+    out
+}
+
+#[test]
+fn every_output_of_the_three_fmus_is_what_the_model_computes_n1() {
+    closed_loop::<1>("", ControllerKind::Exponential, 100.0);
+    closed_loop::<1>("", ControllerKind::Quadratic, 100.0);
+    closed_loop::<1>("", ControllerKind::Conventional, 30.0);
+}
+
+#[test]
+fn every_output_of_the_three_fmus_is_what_the_model_computes_n3() {
+    closed_loop::<3>("3", ControllerKind::Exponential, 100.0);
+}
