@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Runs every test of the repository on a fresh machine. `.ci/run` calls exactly this.
-# Installs what it needs: libclang (Debian) for fmi-sys's bindgen, and a Python
-# venv with fmpy, numpy, pytest, libcosimpy and fmu-manipulation-toolbox.
+# Installs what it needs: libclang (Debian) for fmi-sys's bindgen, valgrind, and a
+# Python venv with fmpy, numpy, pytest, libcosimpy and fmu-manipulation-toolbox.
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
 
-# the FMU binary, which fmu-harness loads like an importer would
-cargo build --release --locked -p tank-impedance
+# the Rust tests; fmu-harness builds the FMUs it loads from these sources
 cargo test --workspace --locked
-# the FMUs and the native runner the Python tests compare against
+# the FMUs and the native runner the Python tests and memcheck use
 cargo run -q -p fmu-build --release --locked -- --out dist
+# the FMUs under valgrind: lifecycles, co-simulations, states, threads, hostile calls
+./scripts/memcheck.sh
 .venv/bin/python -m pytest tests/python -q

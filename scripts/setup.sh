@@ -14,6 +14,12 @@ if ! have_libclang; then
     $SUDO apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libclang-dev >/dev/null
 fi
+if ! command -v valgrind >/dev/null 2>&1; then
+    echo "setup: installing valgrind (run-tests.sh runs the FMUs under memcheck)"
+    if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq valgrind >/dev/null
+fi
 if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox" 2>/dev/null; then
     echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib"
     python3 -m venv .venv

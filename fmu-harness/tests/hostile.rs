@@ -59,6 +59,12 @@ impl Witness {
     }
 }
 
+impl Drop for Witness {
+    fn drop(&mut self) {
+        self.c.free();
+    }
+}
+
 /// Call/state pairs the default seeded run covers (printed by the test; the
 /// count is in docs/robustness.md). A change that makes the driver reach fewer
 /// pairs fails here.
