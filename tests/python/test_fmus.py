@@ -9,7 +9,9 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from cosim import COLUMNS, Fmu, Loop, dist_dir
+from fmpy.fmi1 import FMICallException
+
+from cosim import COLUMNS, UPDATES, Fmu, Loop, dist_dir
 
 FMUS = sorted(glob.glob(os.path.join(dist_dir(), "*.fmu")))
 
@@ -51,6 +53,31 @@ def test_cosimulation_matches_native_runner(native, preset, controller):
     else:
         assert rows[-1, 0] == pytest.approx(100.0)
         assert rows[:, -1].min() >= -1e-9  # passivity margin
+
+
+def test_paper_update_through_fmpy_matches_the_native_runner_and_the_readme(native):
+    """tank_update = 2, the paper's own ODE: from T_0 = 1 J the quadratic tank
+    reproduces the native runner and the README's passivity margin (-0.720 J);
+    from T_0 = 1e-6 J the exponential tank's update overflows at t = 1 ms, and
+    the FMU says so with fmi2Error instead of returning a number."""
+    params = {"tank_update": UPDATES["paper"], "T_0": 1.0}
+    loop = Loop(controller="quadratic", preset="step", controller_params=params, name="paper-quadratic")
+    rows = loop.run(100.0)
+    loop.free()
+    reference = native("quadratic", "step", "--tank-update", "paper", "--t0", "1")
+    assert_agrees(rows[:, : reference.shape[1]], reference, 1)
+    assert f"{rows[:, -1].min():.3f}" == "-0.720"
+
+    params = {"tank_update": UPDATES["paper"], "T_0": 1e-6}
+    loop = Loop(controller="exponential", preset="step", controller_params=params, name="paper-exponential")
+    loop.sample()
+    loop.step(1e-3)
+    with pytest.raises(FMICallException) as refused:
+        loop.sample()
+    assert refused.value.status == 3  # fmi2Error
+    assert loop.time == pytest.approx(1e-3)
+    for f in (loop.sc, loop.ctrl, loop.plant):
+        f.slave.freeInstance()
 
 
 def test_three_dof_cosimulation_matches_native_runner(native):
