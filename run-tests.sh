@@ -6,6 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
 
+# the house rules: formatted, and clippy-clean with warnings as errors
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --locked -- -D warnings
 # the Rust tests; fmu-harness builds the FMUs it loads from these sources
 cargo test --workspace --locked
 # the FMUs and the native runner the Python tests and memcheck use
