@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario" guid="{81a0b24c-fe94-5eaf-affa-98875aeac7c3}" description="The paper's section 5 as a source (1 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario" guid="{32b62ec3-d1c4-54e4-8568-081c7fcf0839}" description="The paper's section 5 as a source (1 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -109,17 +109,26 @@
     <ScalarVariable name="a_d" valueReference="19" description="Desired acceleration" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d" valueReference="20" description="Desired inertia" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d" valueReference="20" description="Desired inertia Lambda_c + Lambda_v, for plots" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d" valueReference="21" description="Desired damping" causality="output" variability="continuous">
+    <ScalarVariable name="D_d" valueReference="21" description="Desired damping D_c + D_v, for plots" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d" valueReference="22" description="Desired stiffness" causality="output" variability="continuous">
+    <ScalarVariable name="K_d" valueReference="22" description="Desired stiffness K_c + K_v, for plots" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext" valueReference="23" description="External force" causality="output" variability="continuous">
       <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v" valueReference="24" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v" valueReference="25" description="Time-varying part of the desired damping (connect to the controller's D_v)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v" valueReference="26" description="Time-varying part of the desired stiffness (connect to the controller's K_v)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -131,6 +140,9 @@
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
@@ -140,6 +152,9 @@
       <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario3" guid="{6422f620-32da-5d0a-ad71-9e0aa98d0d12}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario3" guid="{714be2c1-3d9f-5068-b3f2-78d95ca3ee3f}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -127,85 +127,85 @@
     <ScalarVariable name="a_d[3]" valueReference="25" description="Desired acceleration (axis 3)" causality="output" variability="continuous">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[1,1]" valueReference="26" description="Desired inertia (row 1, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[1,1]" valueReference="26" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 1)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[1,2]" valueReference="27" description="Desired inertia (row 1, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[1,2]" valueReference="27" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 2)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[1,3]" valueReference="28" description="Desired inertia (row 1, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[1,3]" valueReference="28" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 3)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[2,1]" valueReference="29" description="Desired inertia (row 2, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[2,1]" valueReference="29" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 1)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[2,2]" valueReference="30" description="Desired inertia (row 2, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[2,2]" valueReference="30" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 2)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[2,3]" valueReference="31" description="Desired inertia (row 2, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[2,3]" valueReference="31" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 3)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[3,1]" valueReference="32" description="Desired inertia (row 3, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[3,1]" valueReference="32" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 1)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[3,2]" valueReference="33" description="Desired inertia (row 3, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[3,2]" valueReference="33" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 2)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[3,3]" valueReference="34" description="Desired inertia (row 3, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="Lambda_d[3,3]" valueReference="34" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 3)" causality="output" variability="continuous">
       <Real unit="kg"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[1,1]" valueReference="35" description="Desired damping (row 1, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[1,1]" valueReference="35" description="Desired damping D_c + D_v, for plots (row 1, column 1)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[1,2]" valueReference="36" description="Desired damping (row 1, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[1,2]" valueReference="36" description="Desired damping D_c + D_v, for plots (row 1, column 2)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[1,3]" valueReference="37" description="Desired damping (row 1, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[1,3]" valueReference="37" description="Desired damping D_c + D_v, for plots (row 1, column 3)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[2,1]" valueReference="38" description="Desired damping (row 2, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[2,1]" valueReference="38" description="Desired damping D_c + D_v, for plots (row 2, column 1)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[2,2]" valueReference="39" description="Desired damping (row 2, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[2,2]" valueReference="39" description="Desired damping D_c + D_v, for plots (row 2, column 2)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[2,3]" valueReference="40" description="Desired damping (row 2, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[2,3]" valueReference="40" description="Desired damping D_c + D_v, for plots (row 2, column 3)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[3,1]" valueReference="41" description="Desired damping (row 3, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[3,1]" valueReference="41" description="Desired damping D_c + D_v, for plots (row 3, column 1)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[3,2]" valueReference="42" description="Desired damping (row 3, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[3,2]" valueReference="42" description="Desired damping D_c + D_v, for plots (row 3, column 2)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[3,3]" valueReference="43" description="Desired damping (row 3, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="D_d[3,3]" valueReference="43" description="Desired damping D_c + D_v, for plots (row 3, column 3)" causality="output" variability="continuous">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[1,1]" valueReference="44" description="Desired stiffness (row 1, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[1,1]" valueReference="44" description="Desired stiffness K_c + K_v, for plots (row 1, column 1)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[1,2]" valueReference="45" description="Desired stiffness (row 1, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[1,2]" valueReference="45" description="Desired stiffness K_c + K_v, for plots (row 1, column 2)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[1,3]" valueReference="46" description="Desired stiffness (row 1, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[1,3]" valueReference="46" description="Desired stiffness K_c + K_v, for plots (row 1, column 3)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[2,1]" valueReference="47" description="Desired stiffness (row 2, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[2,1]" valueReference="47" description="Desired stiffness K_c + K_v, for plots (row 2, column 1)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[2,2]" valueReference="48" description="Desired stiffness (row 2, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[2,2]" valueReference="48" description="Desired stiffness K_c + K_v, for plots (row 2, column 2)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[2,3]" valueReference="49" description="Desired stiffness (row 2, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[2,3]" valueReference="49" description="Desired stiffness K_c + K_v, for plots (row 2, column 3)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[3,1]" valueReference="50" description="Desired stiffness (row 3, column 1)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[3,1]" valueReference="50" description="Desired stiffness K_c + K_v, for plots (row 3, column 1)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[3,2]" valueReference="51" description="Desired stiffness (row 3, column 2)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[3,2]" valueReference="51" description="Desired stiffness K_c + K_v, for plots (row 3, column 2)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[3,3]" valueReference="52" description="Desired stiffness (row 3, column 3)" causality="output" variability="continuous">
+    <ScalarVariable name="K_d[3,3]" valueReference="52" description="Desired stiffness K_c + K_v, for plots (row 3, column 3)" causality="output" variability="continuous">
       <Real unit="N/m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[1]" valueReference="53" description="External force (axis 1)" causality="output" variability="continuous">
@@ -216,6 +216,87 @@
     </ScalarVariable>
     <ScalarVariable name="F_ext[3]" valueReference="55" description="External force (axis 3)" causality="output" variability="continuous">
       <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[1,1]" valueReference="56" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 1)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[1,2]" valueReference="57" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 2)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[1,3]" valueReference="58" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 3)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[2,1]" valueReference="59" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 1)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[2,2]" valueReference="60" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 2)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[2,3]" valueReference="61" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 3)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[3,1]" valueReference="62" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 1)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[3,2]" valueReference="63" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 2)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_v[3,3]" valueReference="64" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 3)" causality="output" variability="continuous">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[1,1]" valueReference="65" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 1)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[1,2]" valueReference="66" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 2)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[1,3]" valueReference="67" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 3)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[2,1]" valueReference="68" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 1)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[2,2]" valueReference="69" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 2)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[2,3]" valueReference="70" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 3)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[3,1]" valueReference="71" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 1)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[3,2]" valueReference="72" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 2)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[3,3]" valueReference="73" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 3)" causality="output" variability="continuous">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[1,1]" valueReference="74" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 1)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[1,2]" valueReference="75" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 2)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[1,3]" valueReference="76" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 3)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[2,1]" valueReference="77" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 1)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[2,2]" valueReference="78" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 2)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[2,3]" valueReference="79" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 3)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[3,1]" valueReference="80" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 1)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[3,2]" valueReference="81" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 2)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[3,3]" valueReference="82" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 3)" causality="output" variability="continuous">
+      <Real unit="N/m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -259,6 +340,33 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
@@ -300,6 +408,33 @@
       <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
       <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{c5a03f0b-3ae8-5ec2-a460-77e63097a93b}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{efd1bae3-82b5-5d70-ba37-e972a0fde994}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -112,14 +112,14 @@
     <ScalarVariable name="a_d" valueReference="18" description="Desired acceleration" causality="input" variability="continuous">
       <Real unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d" valueReference="19" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c)" causality="input" variability="continuous">
-      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <ScalarVariable name="Lambda_v" valueReference="19" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d" valueReference="20" description="Desired damping D_d(t) (start: the start of D_c)" causality="input" variability="continuous">
-      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <ScalarVariable name="D_v" valueReference="20" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d" valueReference="21" description="Desired stiffness K_d(t) (start: the start of K_c)" causality="input" variability="continuous">
-      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
+    <ScalarVariable name="K_v" valueReference="21" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t)" causality="input" variability="continuous">
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g" valueReference="22" description="Gravity compensation force" causality="input" variability="continuous">
       <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{fe4cb75e-5964-5733-85a8-24a5e7b7e81c}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{8c4f7c4e-61f9-52d3-9e4c-54d6d7758423}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -268,86 +268,86 @@
     <ScalarVariable name="a_d[3]" valueReference="70" description="Desired acceleration (axis 3)" causality="input" variability="continuous">
       <Real unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[1,1]" valueReference="71" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 1, column 1)" causality="input" variability="continuous">
-      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="Lambda_d[1,2]" valueReference="72" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 1, column 2)" causality="input" variability="continuous">
+    <ScalarVariable name="Lambda_v[1,1]" valueReference="71" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 1, column 1)" causality="input" variability="continuous">
       <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[1,3]" valueReference="73" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 1, column 3)" causality="input" variability="continuous">
+    <ScalarVariable name="Lambda_v[1,2]" valueReference="72" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 1, column 2)" causality="input" variability="continuous">
       <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[2,1]" valueReference="74" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 2, column 1)" causality="input" variability="continuous">
+    <ScalarVariable name="Lambda_v[1,3]" valueReference="73" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 1, column 3)" causality="input" variability="continuous">
       <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[2,2]" valueReference="75" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 2, column 2)" causality="input" variability="continuous">
-      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="Lambda_d[2,3]" valueReference="76" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 2, column 3)" causality="input" variability="continuous">
+    <ScalarVariable name="Lambda_v[2,1]" valueReference="74" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 2, column 1)" causality="input" variability="continuous">
       <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[3,1]" valueReference="77" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 3, column 1)" causality="input" variability="continuous">
+    <ScalarVariable name="Lambda_v[2,2]" valueReference="75" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 2, column 2)" causality="input" variability="continuous">
       <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[3,2]" valueReference="78" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 3, column 2)" causality="input" variability="continuous">
+    <ScalarVariable name="Lambda_v[2,3]" valueReference="76" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 2, column 3)" causality="input" variability="continuous">
       <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="Lambda_d[3,3]" valueReference="79" description="Desired inertia Lambda_d(t) (start: the start of Lambda_c) (row 3, column 3)" causality="input" variability="continuous">
-      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <ScalarVariable name="Lambda_v[3,1]" valueReference="77" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 3, column 1)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[1,1]" valueReference="80" description="Desired damping D_d(t) (start: the start of D_c) (row 1, column 1)" causality="input" variability="continuous">
-      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <ScalarVariable name="Lambda_v[3,2]" valueReference="78" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 3, column 2)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[1,2]" valueReference="81" description="Desired damping D_d(t) (start: the start of D_c) (row 1, column 2)" causality="input" variability="continuous">
+    <ScalarVariable name="Lambda_v[3,3]" valueReference="79" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t) (row 3, column 3)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_v[1,1]" valueReference="80" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 1, column 1)" causality="input" variability="continuous">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[1,3]" valueReference="82" description="Desired damping D_d(t) (start: the start of D_c) (row 1, column 3)" causality="input" variability="continuous">
+    <ScalarVariable name="D_v[1,2]" valueReference="81" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 1, column 2)" causality="input" variability="continuous">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[2,1]" valueReference="83" description="Desired damping D_d(t) (start: the start of D_c) (row 2, column 1)" causality="input" variability="continuous">
+    <ScalarVariable name="D_v[1,3]" valueReference="82" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 1, column 3)" causality="input" variability="continuous">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[2,2]" valueReference="84" description="Desired damping D_d(t) (start: the start of D_c) (row 2, column 2)" causality="input" variability="continuous">
-      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="D_d[2,3]" valueReference="85" description="Desired damping D_d(t) (start: the start of D_c) (row 2, column 3)" causality="input" variability="continuous">
+    <ScalarVariable name="D_v[2,1]" valueReference="83" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 2, column 1)" causality="input" variability="continuous">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[3,1]" valueReference="86" description="Desired damping D_d(t) (start: the start of D_c) (row 3, column 1)" causality="input" variability="continuous">
+    <ScalarVariable name="D_v[2,2]" valueReference="84" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 2, column 2)" causality="input" variability="continuous">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[3,2]" valueReference="87" description="Desired damping D_d(t) (start: the start of D_c) (row 3, column 2)" causality="input" variability="continuous">
+    <ScalarVariable name="D_v[2,3]" valueReference="85" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 2, column 3)" causality="input" variability="continuous">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="D_d[3,3]" valueReference="88" description="Desired damping D_d(t) (start: the start of D_c) (row 3, column 3)" causality="input" variability="continuous">
-      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <ScalarVariable name="D_v[3,1]" valueReference="86" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 3, column 1)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[1,1]" valueReference="89" description="Desired stiffness K_d(t) (start: the start of K_c) (row 1, column 1)" causality="input" variability="continuous">
-      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
+    <ScalarVariable name="D_v[3,2]" valueReference="87" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 3, column 2)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[1,2]" valueReference="90" description="Desired stiffness K_d(t) (start: the start of K_c) (row 1, column 2)" causality="input" variability="continuous">
+    <ScalarVariable name="D_v[3,3]" valueReference="88" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t) (row 3, column 3)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[1,1]" valueReference="89" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 1, column 1)" causality="input" variability="continuous">
       <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[1,3]" valueReference="91" description="Desired stiffness K_d(t) (start: the start of K_c) (row 1, column 3)" causality="input" variability="continuous">
+    <ScalarVariable name="K_v[1,2]" valueReference="90" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 1, column 2)" causality="input" variability="continuous">
       <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[2,1]" valueReference="92" description="Desired stiffness K_d(t) (start: the start of K_c) (row 2, column 1)" causality="input" variability="continuous">
+    <ScalarVariable name="K_v[1,3]" valueReference="91" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 1, column 3)" causality="input" variability="continuous">
       <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[2,2]" valueReference="93" description="Desired stiffness K_d(t) (start: the start of K_c) (row 2, column 2)" causality="input" variability="continuous">
-      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="K_d[2,3]" valueReference="94" description="Desired stiffness K_d(t) (start: the start of K_c) (row 2, column 3)" causality="input" variability="continuous">
+    <ScalarVariable name="K_v[2,1]" valueReference="92" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 2, column 1)" causality="input" variability="continuous">
       <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[3,1]" valueReference="95" description="Desired stiffness K_d(t) (start: the start of K_c) (row 3, column 1)" causality="input" variability="continuous">
+    <ScalarVariable name="K_v[2,2]" valueReference="93" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 2, column 2)" causality="input" variability="continuous">
       <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[3,2]" valueReference="96" description="Desired stiffness K_d(t) (start: the start of K_c) (row 3, column 2)" causality="input" variability="continuous">
+    <ScalarVariable name="K_v[2,3]" valueReference="94" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 2, column 3)" causality="input" variability="continuous">
       <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="K_d[3,3]" valueReference="97" description="Desired stiffness K_d(t) (start: the start of K_c) (row 3, column 3)" causality="input" variability="continuous">
-      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
+    <ScalarVariable name="K_v[3,1]" valueReference="95" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 3, column 1)" causality="input" variability="continuous">
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[3,2]" valueReference="96" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 3, column 2)" causality="input" variability="continuous">
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="K_v[3,3]" valueReference="97" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t) (row 3, column 3)" causality="input" variability="continuous">
+      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="F_g[1]" valueReference="98" description="Gravity compensation force (axis 1)" causality="input" variability="continuous">
       <Real unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>

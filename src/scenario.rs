@@ -193,8 +193,14 @@ impl Preset {
 }
 
 impl Schedule {
+    /// The value at t, eq. (22): the constant part plus [`Schedule::variable`].
     pub fn at(&self, t: f64) -> f64 {
-        self.constant + self.amplitude * (self.omega * t).sin()
+        self.constant + self.variable(t)
+    }
+
+    /// The time-varying part at t (the primed matrices of eq. 22).
+    pub fn variable(&self, t: f64) -> f64 {
+        self.amplitude * (self.omega * t).sin()
     }
 }
 
@@ -355,6 +361,17 @@ impl Scenario {
     }
 
     /// Everything the controller is told at t, for a robot at `(x, v)`.
+    /// The time-varying parts of `Lambda_d`, `D_d`, `K_d` at t (eq. 22).
+    pub fn variable_parts<const N: usize>(&self, t: f64) -> (Matrix<N>, Matrix<N>, Matrix<N>) {
+        let i = Matrix::<N>::identity();
+        let imp = &self.impedance;
+        (
+            i * imp.lambda.variable(t),
+            i * imp.damping.variable(t),
+            i * imp.stiffness.variable(t),
+        )
+    }
+
     pub fn sample<const N: usize>(
         &self,
         t: f64,

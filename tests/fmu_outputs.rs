@@ -169,6 +169,9 @@ fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
             ("D_d", true, row_major(&s.d_d)),
             ("K_d", true, row_major(&s.k_d)),
             ("F_ext", false, s.f_ext.as_slice().to_vec()),
+            ("Lambda_v", true, row_major(&sc.variable_parts::<N>(s.t).0)),
+            ("D_v", true, row_major(&sc.variable_parts::<N>(s.t).1)),
+            ("K_v", true, row_major(&sc.variable_parts::<N>(s.t).2)),
         ] {
             same(
                 &format!("ImpedanceScenario.{name}"),
@@ -195,9 +198,9 @@ fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
             ("x_d", false),
             ("v_d", false),
             ("a_d", false),
-            ("Lambda_d", true),
-            ("D_d", true),
-            ("K_d", true),
+            ("Lambda_v", true),
+            ("D_v", true),
+            ("K_v", true),
             ("F_ext", false),
         ] {
             ctrl.set(name, N, matrix, &scen.get(name, N, matrix));
@@ -247,7 +250,9 @@ fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
     for (f, names) in [
         (
             &scen,
-            vec!["x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext"],
+            vec![
+                "x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext", "Lambda_v", "D_v", "K_v",
+            ],
         ),
         (&plant, vec!["x", "v", "a"]),
     ] {

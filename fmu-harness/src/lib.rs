@@ -244,7 +244,7 @@ pub fn paper_run(tag: &str, run: PaperRun) -> PaperTrace {
             trace.failed = Some((0.0, st));
         }
     }
-    let names = ["x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext"];
+    let names = ["x_d", "v_d", "a_d", "Lambda_v", "D_v", "K_v", "F_ext"];
     let s_out: Vec<u32> = names.iter().map(|n| s.vr(n)).collect();
     let c_in: Vec<u32> = names
         .iter()

@@ -127,7 +127,8 @@ fn parameter_choices(name: &str) -> &'static [f64] {
         "F_max" => &[50.0, f64::INFINITY],
         "inertia_floor" => &[0.1, 0.5],
         "step_size_hint" => &[1e-3, 2e-3],
-        "Lambda_d" => &[0.0, 3.0, 10.0, -1.0],
+        // Lambda_d = Lambda_c + Lambda_v: 10, 3, 0 and -1 with the start Lambda_c
+        "Lambda_v" => &[0.0, -7.0, -10.0, -11.0],
         _ => &[],
     }
 }

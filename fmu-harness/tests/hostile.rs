@@ -16,7 +16,7 @@ struct Witness {
 impl Witness {
     fn new(name: &str) -> Self {
         let c = ready("TankImpedanceController", name);
-        let inputs = ["x", "v", "x_d", "v_d", "a_d", "F_ext", "K_d"]
+        let inputs = ["x", "v", "x_d", "v_d", "a_d", "F_ext", "K_v"]
             .iter()
             .map(|n| c.vr(n))
             .collect();
@@ -38,7 +38,7 @@ impl Witness {
             0.1 * (0.1 * t).cos(),
             -0.01 * (0.1 * t).sin(),
             if t > 20.0 { 5.0 } else { 0.0 },
-            12.0 + 10.0 * t.sin(),
+            10.0 * t.sin(),
         ];
         let mut f = 0.0;
         unsafe {

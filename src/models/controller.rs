@@ -60,9 +60,9 @@ pub struct Vars<const N: usize> {
     x_d: VecVar<N>,
     v_d: VecVar<N>,
     a_d: VecVar<N>,
-    lambda_d: MatVar<N>,
-    d_d: MatVar<N>,
-    k_d: MatVar<N>,
+    lambda_v: MatVar<N>,
+    d_v: MatVar<N>,
+    k_v: MatVar<N>,
     f_g: VecVar<N>,
     f_tau: VecVar<N>,
     e: VecVar<N>,
@@ -192,37 +192,35 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let x_d = vec_in(&mut t, "x_d", Some("m"), "Desired position");
     let v_d = vec_in(&mut t, "v_d", Some("m/s"), "Desired velocity");
     let a_d = vec_in(&mut t, "a_d", Some("m/s2"), "Desired acceleration");
-    let mat_in = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
-        t.matrix::<N>(name, |i, j| {
-            input(unit, diagonal(i, j, d), &entry(desc, N, i, j))
-        })
+    // The time-varying parts of (22): zero when unconnected, so an importer
+    // that leaves them at their start values or grounds them to 0 gets the
+    // constant impedance Lambda_c, D_c, K_c the parameters say.
+    let mat_in = |t: &mut Table, name: &str, unit, desc: &str| {
+        t.matrix::<N>(name, |i, j| input(unit, 0.0, &entry(desc, N, i, j)))
     };
-    let lambda_d = mat_in(
+    let lambda_v = mat_in(
         &mut t,
-        "Lambda_d",
+        "Lambda_v",
         Some("kg"),
-        10.0,
-        "Desired inertia Lambda_d(t) (start: the start of Lambda_c)",
+        "Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t)",
     );
-    let d_d = mat_in(
+    let d_v = mat_in(
         &mut t,
-        "D_d",
+        "D_v",
         Some("N.s/m"),
-        1.0,
-        "Desired damping D_d(t) (start: the start of D_c)",
+        "Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t)",
     );
-    let k_d = mat_in(
+    let k_v = mat_in(
         &mut t,
-        "K_d",
+        "K_v",
         Some("N/m"),
-        12.0,
-        "Desired stiffness K_d(t) (start: the start of K_c)",
+        "Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t)",
     );
     let f_g = vec_in(&mut t, "F_g", Some("N"), "Gravity compensation force");
     let inputs: Vec<u32> = [x, v, f_ext, x_d, v_d, a_d, f_g]
         .iter()
         .flat_map(|w| w.vrs())
-        .chain([lambda_d, d_d, k_d].iter().flat_map(|m| m.vrs()))
+        .chain([lambda_v, d_v, k_v].iter().flat_map(|m| m.vrs()))
         .collect();
     let kinematic: Vec<u32> = [x, v, x_d, v_d].iter().flat_map(|w| w.vrs()).collect();
     let f_tau = t.vector::<N>("F_tau", |i| {
@@ -295,9 +293,9 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         x_d,
         v_d,
         a_d,
-        lambda_d,
-        d_d,
-        k_d,
+        lambda_v,
+        d_v,
+        k_v,
         f_g,
         f_tau,
         e,
@@ -385,9 +383,10 @@ impl<const N: usize> ControllerFmu<N> {
             x_d: v.vector(w.x_d),
             v_d: v.vector(w.v_d),
             a_d: v.vector(w.a_d),
-            lambda_d: v.matrix(w.lambda_d),
-            d_d: v.matrix(w.d_d),
-            k_d: v.matrix(w.k_d),
+            // (22): the constant parts plus the variable parts
+            lambda_d: v.matrix(w.lambda_c) + v.matrix(w.lambda_v),
+            d_d: v.matrix(w.d_c) + v.matrix(w.d_v),
+            k_d: v.matrix(w.k_c) + v.matrix(w.k_v),
             f_g: v.vector(w.f_g),
         }
     }

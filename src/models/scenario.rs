@@ -39,6 +39,9 @@ struct Vars<const N: usize> {
     lambda_d: MatVar<N>,
     d_d: MatVar<N>,
     k_d: MatVar<N>,
+    lambda_v: MatVar<N>,
+    d_v: MatVar<N>,
+    k_v: MatVar<N>,
     f_ext: VecVar<N>,
 }
 
@@ -149,16 +152,59 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         output(Some("m/s2"), &axis("Desired acceleration", N, i))
     });
     let lambda_d = t.matrix::<N>("Lambda_d", |i, j| {
-        output(Some("kg"), &entry("Desired inertia", N, i, j))
+        output(
+            Some("kg"),
+            &entry("Desired inertia Lambda_c + Lambda_v, for plots", N, i, j),
+        )
     });
     let d_d = t.matrix::<N>("D_d", |i, j| {
-        output(Some("N.s/m"), &entry("Desired damping", N, i, j))
+        output(
+            Some("N.s/m"),
+            &entry("Desired damping D_c + D_v, for plots", N, i, j),
+        )
     });
     let k_d = t.matrix::<N>("K_d", |i, j| {
-        output(Some("N/m"), &entry("Desired stiffness", N, i, j))
+        output(
+            Some("N/m"),
+            &entry("Desired stiffness K_c + K_v, for plots", N, i, j),
+        )
     });
     let f_ext = t.vector::<N>("F_ext", |i| {
         output(Some("N"), &axis("External force", N, i))
+    });
+    // what the controller's inputs take (its parameters hold the constant parts)
+    let lambda_v = t.matrix::<N>("Lambda_v", |i, j| {
+        output(
+            Some("kg"),
+            &entry(
+                "Time-varying part of the desired inertia (connect to the controller's Lambda_v)",
+                N,
+                i,
+                j,
+            ),
+        )
+    });
+    let d_v = t.matrix::<N>("D_v", |i, j| {
+        output(
+            Some("N.s/m"),
+            &entry(
+                "Time-varying part of the desired damping (connect to the controller's D_v)",
+                N,
+                i,
+                j,
+            ),
+        )
+    });
+    let k_v = t.matrix::<N>("K_v", |i, j| {
+        output(
+            Some("N/m"),
+            &entry(
+                "Time-varying part of the desired stiffness (connect to the controller's K_v)",
+                N,
+                i,
+                j,
+            ),
+        )
     });
     (
         t,
@@ -179,6 +225,9 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             d_d,
             k_d,
             f_ext,
+            lambda_v,
+            d_v,
+            k_v,
         },
     )
 }
@@ -251,6 +300,10 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         v.set_matrix(w.d_d, &s.d_d);
         v.set_matrix(w.k_d, &s.k_d);
         v.set_vector(w.f_ext, &s.f_ext);
+        let (lambda_v, d_v, k_v) = sc.variable_parts::<N>(t);
+        v.set_matrix(w.lambda_v, &lambda_v);
+        v.set_matrix(w.d_v, &d_v);
+        v.set_matrix(w.k_v, &k_v);
         Ok(())
     }
 

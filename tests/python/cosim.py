@@ -115,8 +115,8 @@ class Loop:
         )
         self.plant.initialize()
         sc, c, p = self.sc, self.ctrl, self.plant
-        self.sc_out = sc.vrs("x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext")
-        self.c_in = c.vrs("x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext")
+        self.sc_out = sc.vrs("x_d", "v_d", "a_d", "Lambda_v", "D_v", "K_v", "F_ext")
+        self.c_in = c.vrs("x_d", "v_d", "a_d", "Lambda_v", "D_v", "K_v", "F_ext")
         self.p_out = p.vrs("x", "v")
         self.c_state_in = c.vrs("x", "v")
         self.c_out = c.vrs("F_tau", "e", "T", "x_t", "sigma", "valve", "passivity_margin")

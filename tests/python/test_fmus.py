@@ -99,8 +99,9 @@ def test_simulate_fmu_on_the_controller_alone():
     # time-varying inputs; a full tank, so the force is the desired impedance's
     t = np.linspace(0.0, 5.0, 501)
     signals = np.array(
-        list(zip(t, np.sin(t), np.cos(t), 0.8 + 0 * t, 0.3 + 0 * t, 3 * np.cos(2 * t), 5 + np.sin(t), 2.0 + 0 * t)),
-        dtype=[("time", float), ("x", float), ("v", float), ("x_d", float), ("v_d", float), ("F_ext", float), ("Lambda_d", float), ("D_d", float)],
+        # Lambda_d = 5 + sin t and D_d = 2 as the variable parts on Lambda_c = 10, D_c = 1
+        list(zip(t, np.sin(t), np.cos(t), 0.8 + 0 * t, 0.3 + 0 * t, 3 * np.cos(2 * t), -5 + np.sin(t), 1.0 + 0 * t)),
+        dtype=[("time", float), ("x", float), ("v", float), ("x_d", float), ("v_d", float), ("F_ext", float), ("Lambda_v", float), ("D_v", float)],
     )
     for controller in (1, 3):
         res = simulate_fmu(
@@ -108,7 +109,7 @@ def test_simulate_fmu_on_the_controller_alone():
             stop_time=5.0,
             output_interval=0.01,
             input=signals,
-            start_values={"controller": controller, "T_max": 1e9, "T_0": 1e9, "K_d": 4.0, "F_g": 2.0},
+            start_values={"controller": controller, "T_max": 1e9, "T_0": 1e9, "K_c": 4.0, "F_g": 2.0},
         )
         # simulate_fmu records the outputs at t_k+1 before it sets the inputs of
         # t_k+1, so a direct-feedthrough output shows the inputs of the row before
@@ -124,12 +125,52 @@ def test_simulate_fmu_on_the_controller_alone():
             assert np.all(res["T"] > 0)
 
 
+@pytest.mark.parametrize("controller", [1, 2, 3])
+def test_setting_only_the_constant_gains_gives_that_impedance_in_fmpy(controller):
+    """An fmpy user sets K_c = 20 and a position, nothing else: the variable
+    parts stay at their start values (0) and the force is the constant
+    impedance's, e'' = -K_c e / Lambda_c, F_tau = Lambda e'' = -2 N."""
+    res = simulate_fmu(
+        os.path.join(dist_dir(), "TankImpedanceController.fmu"),
+        stop_time=1.0,
+        output_interval=1e-3,
+        start_values={"controller": controller, "K_c": 20.0, "x": 0.1},
+    )
+    np.testing.assert_allclose(res["F_tau"], -2.0, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(res["e"], 0.1, rtol=0, atol=0)
+    if controller != 1:
+        assert np.all(res["valve"] == 1.0)
+
+
+@pytest.mark.parametrize("controller", [1, 2, 3])
+def test_grounded_inputs_give_the_constant_impedance(controller):
+    """A Simulink-style tool grounds every unconnected input to 0: with only
+    the robot's state connected (x = 0.1 m, v = 0.2 m/s) the force is the
+    constant impedance's, by hand: e'' = (-D_c v - K_c x) / Lambda_c =
+    (-0.2 - 2.0) / 10, F_tau = Lambda e'' + mu v = -2.2 + 0.01 = -2.19 N."""
+    c = Fmu("TankImpedanceController", f"grounded-{controller}")
+    c.slave.setupExperiment(startTime=0.0)
+    c.slave.enterInitializationMode()
+    c.slave.setInteger([c.vr["controller"]], [controller])
+    c.slave.setReal([c.vr["K_c"]], [20.0])
+    inputs = [v for v in c.md.modelVariables if v.causality == "input"]
+    c.slave.setReal([v.valueReference for v in inputs], [0.0] * len(inputs))
+    c.slave.exitInitializationMode()
+    for k in range(100):
+        c.slave.setReal([v.valueReference for v in inputs], [0.0] * len(inputs))
+        c.slave.setReal([c.vr["x"], c.vr["v"]], [0.1, 0.2])
+        assert c.slave.getReal([c.vr["F_tau"]])[0] == pytest.approx(-2.19, rel=1e-12)
+        c.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    c.free()
+
+
 def test_force_depends_directly_on_the_inputs():
     c = Fmu("TankImpedanceController", "direct")
     c.initialize({"controller": 1})
     vr = c.vr
-    c.slave.setReal([vr["x"], vr["v"], vr["x_d"], vr["v_d"], vr["a_d"], vr["F_ext"], vr["Lambda_d"], vr["D_d"], vr["K_d"], vr["F_g"]],
-                    [1.0, 0.5, 0.8, 0.3, 0.1, 3.0, 5.0, 2.0, 4.0, 2.0])
+    # Lambda_d = 5, D_d = 2, K_d = 4 as variable parts on Lambda_c = 10, D_c = 1, K_c = 12
+    c.slave.setReal([vr["x"], vr["v"], vr["x_d"], vr["v_d"], vr["a_d"], vr["F_ext"], vr["Lambda_v"], vr["D_v"], vr["K_v"], vr["F_g"]],
+                    [1.0, 0.5, 0.8, 0.3, 0.1, 3.0, -5.0, 1.0, -8.0, 2.0])
     assert c.slave.getReal([vr["F_tau"]])[0] == pytest.approx(3.625, rel=1e-14)  # no doStep needed
     c.slave.setReal([vr["F_ext"]], [0.0])
     assert c.slave.getReal([vr["F_tau"]])[0] == pytest.approx(hand_force(1.0, 0.5, 0.8, 0.3, 0.1, 0.0, 5.0, 2.0, 4.0, 2.0), rel=1e-14)

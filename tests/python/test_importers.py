@@ -15,7 +15,7 @@ FMUS = sorted(glob.glob(os.path.join(dist_dir(), "*.fmu")))
 STEPS, DT = 30_000, 1e-3
 SCENARIO, CONTROLLER, PLANT = "ImpedanceScenario", "TankImpedanceController", "ImpedancePlant"
 # connections: (from model, variable, to model, variable)
-WIRES = [(SCENARIO, n, CONTROLLER, n) for n in ["x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext"]] + [
+WIRES = [(SCENARIO, n, CONTROLLER, n) for n in ["x_d", "v_d", "a_d", "Lambda_v", "D_v", "K_v", "F_ext"]] + [
     (SCENARIO, "F_ext", PLANT, "F_ext"),
     (PLANT, "x", CONTROLLER, "x"),
     (PLANT, "v", CONTROLLER, "v"),
