@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{8c4f7c4e-61f9-52d3-9e4c-54d6d7758423}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{ee478e8e-fcfa-5e61-b086-133f9cb22147}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -145,10 +145,10 @@
     <ScalarVariable name="T_max" valueReference="29" description="Tank capacity: energy beyond it is dissipated (eq. 8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J" min="0.0" max="1000000000000000.0" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="T_min" valueReference="30" description="Tank reserve: the valve keeps T &gt;= T_min (eq. 26)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_min" valueReference="30" description="Tank reserve (eq. 26): the valve plans each step to keep T &gt;= T_min; with an exact robot model T undershoots it by at most 25 % of T_min (docs/controller.md 6), and under model error or actuator saturation T can go lower, even negative" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J" min="0.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="T_0" valueReference="31" description="Initial tank energy, in [0, T_max]" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="T_0" valueReference="31" description="Initial tank energy, in [0, T_max]; below T_min the valve stays closed until the damper has refilled the tank" causality="parameter" variability="fixed" initial="exact">
       <Real unit="J" min="0.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda[1,1]" valueReference="32" description="Robot inertia used for compensation (eq. 29), SPD (row 1, column 1)" causality="parameter" variability="fixed" initial="exact">

@@ -16,6 +16,7 @@
 pub mod control;
 pub mod fmi;
 pub mod models;
+pub mod numbers;
 pub mod scenario;
 pub mod sim;
 

@@ -5,6 +5,7 @@
 use crate::control::{
     ConfigError, ControllerConfig, Matrix, PlantParams, Sample, TankParams, Vector,
 };
+use crate::numbers::Human;
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -217,7 +218,10 @@ fn check(name: &str, ok: bool, v: f64, what: &str) -> Result<(), ConfigError> {
     if ok && v.is_finite() {
         Ok(())
     } else {
-        Err(ConfigError::new(name, format!("must be {what}, got {v}")))
+        Err(ConfigError::new(
+            name,
+            format!("must be {what}, got {}", Human(v)),
+        ))
     }
 }
 
@@ -226,19 +230,29 @@ impl Scenario {
     pub fn from_toml(text: &str) -> Result<Self, ConfigError> {
         let s: Scenario = toml::from_str(text).map_err(|e| {
             let msg = e.message().to_string();
-            // serde names the unknown or missing key; say where it is too
-            let key = e
-                .span()
-                .map(|r| text[r].trim().to_string())
-                .unwrap_or_default();
-            ConfigError::new(
-                if key.is_empty() {
-                    "scenario".into()
-                } else {
-                    key
-                },
-                msg,
-            )
+            // serde names the unknown or missing key; say which table it is in
+            // (four tables have an `amplitude`) and on which line
+            let Some(span) = e.span() else {
+                return ConfigError::new("scenario", msg);
+            };
+            let before = &text[..span.start];
+            let line = before.matches('\n').count() + 1;
+            let table = before
+                .lines()
+                .rev()
+                .map(str::trim)
+                .find(|l| l.starts_with('[') && !l.starts_with("[["))
+                .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+            let key = text[span].trim().trim_matches('"').to_string();
+            let key = if key.starts_with('[') || key.is_empty() {
+                table.unwrap_or_else(|| "scenario".into())
+            } else {
+                match table {
+                    Some(t) => format!("{t}.{key}"),
+                    None => key,
+                }
+            };
+            ConfigError::new(key, format!("{msg} (line {line})"))
         })?;
         s.validate()?;
         Ok(s)

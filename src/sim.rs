@@ -28,6 +28,8 @@ pub struct Summary {
     pub tank_energy_max: Option<f64>,
     pub tank_energy_final: Option<f64>,
     pub passivity_margin_min: f64,
+    /// Why the run diverged (null when it did not).
+    pub reason: Option<String>,
 }
 
 /// A run's summary, why it stopped early (if it did), and diagnostics that
@@ -126,6 +128,7 @@ pub fn run<const N: usize>(
             tank_energy_max: None,
             tank_energy_final: None,
             passivity_margin_min: f64::INFINITY,
+            reason: None,
         },
         message: None,
         samples: 0,
@@ -189,6 +192,7 @@ pub fn run<const N: usize>(
         t += h;
     }
     summary.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
+    summary.reason = result.message.clone();
     if !summary.passivity_margin_min.is_finite() {
         summary.passivity_margin_min = 0.0;
     }

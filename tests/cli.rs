@@ -73,12 +73,14 @@ fn simulate_writes_csv_and_json_with_the_documented_schema() {
         "tank_energy_max",
         "tank_energy_final",
         "passivity_margin_min",
+        "reason",
     ];
     expected.sort();
     assert_eq!(keys, expected);
     assert_eq!(summary["controller"], "exponential");
     assert_eq!(summary["diverged"], false);
     assert!(summary["t_diverged"].is_null());
+    assert!(summary["reason"].is_null());
 
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
@@ -112,6 +114,86 @@ fn conventional_divergence_is_reported() {
     assert!((46.0..48.5).contains(&t), "{t}");
     assert!(s["tank_energy_min"].is_null());
     assert!(String::from_utf8_lossy(&out.stderr).contains("diverged"));
+    let why = s["reason"].as_str().unwrap();
+    assert!(why.contains("exceeds 1000 m at t = 47.07"), "{why}");
+}
+
+/// A command line's number reaches the domain check, negative or not, and
+/// the message writes it as a person does.
+#[test]
+fn negative_and_absurd_numbers_reach_the_domain_check() {
+    for (flag, value, message) in [
+        ("--dt", "-1", "dt: must be in (0, t_end] s, got -1"),
+        ("--t-end", "-5", "t_end: must be > 0 s, got -5"),
+        (
+            "--t0",
+            "-1",
+            "tank.T_0: must be in [0, tank.T_max = 20] J, got -1",
+        ),
+        ("--dt", "1e15", "dt: must be in (0, t_end] s, got 1e15"),
+        (
+            "--f-max",
+            "-3",
+            "F_max: must be > 0 N (inf for unlimited), got -3",
+        ),
+    ] {
+        let run = bin()
+            .args([
+                "simulate",
+                "--controller",
+                "exponential",
+                "--scenario",
+                "step",
+                flag,
+                value,
+            ])
+            .output()
+            .unwrap();
+        assert_eq!(run.status.code(), Some(2), "{flag} {value}");
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert!(err.contains(message), "{flag} {value}: {err}");
+    }
+}
+
+/// A mistyped key names its table (four tables have an `amplitude`) and line.
+#[test]
+fn a_mistyped_key_names_its_table_and_line() {
+    let out = bin()
+        .args(["scenario", "--print", "step"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8(out.stdout).unwrap();
+    let line = text
+        .lines()
+        .position(|l| l.trim() == "[impedance.K]")
+        .unwrap()
+        + 3; // constant, amplitude
+    let bad: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if i + 1 == line {
+                l.replace("amplitude", "amplitud")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    assert!(bad[line - 1].starts_with("amplitud "), "{}", bad[line - 1]);
+    let file = tmp("typo.toml");
+    std::fs::write(&file, bad.join("\n")).unwrap();
+    let run = bin()
+        .args(["simulate", "--controller", "exponential", "--scenario-file"])
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        err.contains("impedance.K.amplitud: unknown field `amplitud`"),
+        "{err}"
+    );
+    assert!(err.contains(&format!("(line {line})")), "{err}");
 }
 
 #[test]

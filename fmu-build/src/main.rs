@@ -110,6 +110,38 @@ fn documentation(t: &Table) -> String {
         ));
     }
     let id = &t.model_identifier;
+    // enumerations: fmpy's start_values take the integer code, so list them
+    let mut codes = String::new();
+    for v in &t.variables {
+        if let Kind::Enumeration { type_index, .. } = v.kind {
+            let e = &t.enums[type_index];
+            let items: Vec<String> = e
+                .items
+                .iter()
+                .enumerate()
+                .map(|(k, (name, desc))| {
+                    format!(
+                        "<li><code>{}</code> = <code>{}</code>: {}</li>",
+                        k + 1,
+                        html_escape(name),
+                        html_escape(desc)
+                    )
+                })
+                .collect();
+            codes.push_str(&format!(
+                "<p><code>{}</code> ({}):</p><ul>{}</ul>\n",
+                html_escape(&v.name),
+                html_escape(e.name),
+                items.join("")
+            ));
+        }
+    }
+    if !codes.is_empty() {
+        codes = format!(
+            "<h2>Enumeration codes</h2>\n<p>Set these with their integer code (fmpy: <code>start_values={{\"name\": code}}</code>); \
+             a code outside the list is refused with a message that lists the valid ones.</p>\n{codes}"
+        );
+    }
     format!(
         r#"<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{id}</title>
@@ -130,7 +162,7 @@ result = simulate_fmu("{id}.fmu", stop_time=10.0, output_interval=1e-3)
 print(result.dtype.names)</pre>
 <p>The repository's <code>examples/paper_scenarios.py</code> couples all three FMUs in a scripted master
 and reproduces the paper's figures.</p>
-<h2>Variables</h2>
+{codes}<h2>Variables</h2>
 <table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>
 {rows}</table>
 </body></html>

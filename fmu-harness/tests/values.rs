@@ -104,7 +104,7 @@ fn bad_parameters_are_refused_at_initialization_by_name() {
     let ctrl = "TankImpedanceController";
     refused_at_init(ctrl, &[("T_min", 5.0), ("T_max", 2.0)], &[], "T_max", "2");
     refused_at_init(ctrl, &[("T_0", 25.0)], &[], "T_0", "25");
-    refused_at_init(ctrl, &[("T_0", 0.01)], &[], "T_0", "0.01"); // below T_min with the exact tank
+    refused_at_init(ctrl, &[("T_max", 5.0), ("T_0", 6.0)], &[], "T_0", "6");
     refused_at_init(
         ctrl,
         &[("Lambda_c", 0.0)],

@@ -67,19 +67,19 @@ enum Command {
         #[arg(long)]
         scenario_file: Option<PathBuf>,
         /// Communication step, s (overrides the scenario's).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         dt: Option<f64>,
         /// End time, s (overrides the scenario's).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         t_end: Option<f64>,
         /// Initial tank energy, J (overrides tank.T_0).
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         t0: Option<f64>,
         /// exact: discrete energy bookkeeping; paper: the paper's ODE, explicitly.
         #[arg(long, value_enum, default_value = "exact")]
         tank_update: Update,
         /// Actuator limit per component, N.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         f_max: Option<f64>,
         /// Degrees of freedom (every scalar of the scenario on every axis).
         #[arg(long, value_enum, default_value = "1")]

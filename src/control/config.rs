@@ -4,6 +4,7 @@
 use super::impedance::min_eigenvalue;
 use super::impedance::ConstantImpedance;
 use super::{Matrix, Storage, TankUpdate};
+use crate::numbers::Human;
 use nalgebra::Cholesky;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -97,31 +98,44 @@ impl<const N: usize> ControllerConfig<N> {
         let TankParams { t_max, t_min, t_0 } = self.tank;
         for (name, v) in [("T_max", t_max), ("T_min", t_min), ("T_0", t_0)] {
             if !v.is_finite() {
-                return Err(ConfigError::new(name, format!("must be finite, got {v}")));
+                return Err(ConfigError::new(
+                    name,
+                    format!("must be finite, got {}", Human(v)),
+                ));
             }
         }
         if t_min <= 0.0 {
             return Err(ConfigError::new(
                 "T_min",
-                format!("must be > 0 J, got {t_min}"),
+                format!("must be > 0 J, got {}", Human(t_min)),
             ));
         }
         if t_max <= t_min {
             return Err(ConfigError::new(
                 "T_max",
-                format!("must be > T_min = {t_min} J, got {t_max}"),
+                format!("must be > T_min = {} J, got {}", Human(t_min), Human(t_max)),
             ));
         }
+        // One rule for every entry point (CLI, scenario file, FMU). A tank may
+        // start below T_min, even empty: the valve then stays closed until the
+        // damper has refilled it to T_min, which is passive.
         if !(0.0..=t_max).contains(&t_0) {
             return Err(ConfigError::new(
                 "T_0",
-                format!("must be in [0, T_max = {t_max}] J, got {t_0}"),
+                format!(
+                    "must be in [0, T_max = {}] J, got {}",
+                    Human(t_max),
+                    Human(t_0)
+                ),
             ));
         }
         if self.f_max.is_nan() || self.f_max <= 0.0 {
             return Err(ConfigError::new(
                 "F_max",
-                format!("must be > 0 N (inf for unlimited), got {}", self.f_max),
+                format!(
+                    "must be > 0 N (inf for unlimited), got {}",
+                    Human(self.f_max)
+                ),
             ));
         }
         if !(self.inertia_floor > 0.0 && self.inertia_floor <= 1.0) {
@@ -129,7 +143,7 @@ impl<const N: usize> ControllerConfig<N> {
                 "inertia_floor",
                 format!(
                     "must be in (0, 1] (a fraction of Lambda_c), got {}",
-                    self.inertia_floor
+                    Human(self.inertia_floor)
                 ),
             ));
         }
@@ -144,7 +158,10 @@ impl<const N: usize> ControllerConfig<N> {
 
 fn finite_matrix<const N: usize>(name: &str, m: &Matrix<N>) -> Result<(), ConfigError> {
     if let Some(v) = m.iter().find(|v| !v.is_finite()) {
-        return Err(ConfigError::new(name, format!("must be finite, got {v}")));
+        return Err(ConfigError::new(
+            name,
+            format!("must be finite, got {}", Human(*v)),
+        ));
     }
     Ok(())
 }

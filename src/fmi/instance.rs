@@ -5,6 +5,7 @@ use super::abi::send_log;
 use super::model::{Model, ModelError, Values};
 use super::table::{Causality, Kind, Table, VarSpec, Variability};
 use super::xml::LOG_CATEGORIES;
+use crate::numbers::Human;
 use fmi_sys::fmi2::*;
 use std::ffi::CString;
 
@@ -332,7 +333,13 @@ impl Instance {
                 if !(lo..=hi).contains(&x) {
                     return self.error(
                         F,
-                        format!("{} = {x:e} rejected: outside [{lo:e}, {hi:e}]", spec.name),
+                        format!(
+                            "{} = {} rejected: outside [{}, {}]",
+                            spec.name,
+                            Human(x),
+                            Human(lo),
+                            Human(hi)
+                        ),
                     );
                 }
             }

@@ -143,13 +143,18 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         param(
             Some("J"),
             0.1,
-            "Tank reserve: the valve keeps T >= T_min (eq. 26)",
+            "Tank reserve (eq. 26): the valve plans each step to keep T >= T_min; with an exact robot model T undershoots it by at most 25 % of T_min (docs/controller.md 6), and under model error or actuator saturation T can go lower, even negative",
         )
         .min(0.0),
     );
     let t_0 = t.scalar(
         "T_0",
-        param(Some("J"), 1.0, "Initial tank energy, in [0, T_max]").min(0.0),
+        param(
+            Some("J"),
+            1.0,
+            "Initial tank energy, in [0, T_max]; below T_min the valve stays closed until the damper has refilled the tank",
+        )
+        .min(0.0),
     );
     let lambda = mat(
         &mut t,
@@ -401,15 +406,6 @@ impl<const N: usize> Default for ControllerFmu<N> {
 impl<const N: usize> Model for ControllerFmu<N> {
     fn initialize(&mut self, values: &Values, _start_time: f64) -> Result<(), ModelError> {
         let (kind, cfg) = self.config(values)?;
-        let TankParams { t_min, t_max, t_0 } = cfg.tank;
-        // The exact tank must start inside its bounds; only the paper update
-        // (an experiment on the paper's claims) may start below T_min.
-        if kind != ControllerKind::Conventional
-            && cfg.update == TankUpdate::Exact
-            && !(t_min..=t_max).contains(&t_0)
-        {
-            return Err(ModelError(format!("T_0 = {t_0} J rejected: must be in [T_min, T_max] = [{t_min}, {t_max}] J (tank_update = paper allows [0, T_max])")));
-        }
         self.controller = Some(build_controller(kind, &cfg)?);
         self.hint = values.real(self.vars.step_size_hint);
         self.last_step = None;

@@ -264,3 +264,21 @@ def test_two_instances_side_by_side_are_independent():
     b.free()
     assert np.array_equal(np.array(rows_a), alone["conventional"])
     assert np.array_equal(np.array(rows_b), alone["exponential"])
+
+
+@pytest.mark.parametrize("path", FMUS, ids=os.path.basename)
+def test_documentation_lists_every_enumeration_code(path):
+    """fmpy's start_values take enumeration codes, so the FMU's documentation
+    lists each code next to its item, as the XML declares them."""
+    import zipfile
+
+    from fmpy import read_model_description
+
+    md = read_model_description(path)
+    html = zipfile.ZipFile(path).read("documentation/index.html").decode()
+    types = {t.name: t for t in md.typeDefinitions}
+    for v in md.modelVariables:
+        if v.type == "Enumeration":
+            assert f"<code>{v.name}</code>" in html
+            for item in types[v.declaredType.name].items:
+                assert f"<li><code>{item.value}</code> = <code>{item.name}</code>" in html, (v.name, item.name)
