@@ -9,10 +9,11 @@ source scripts/setup.sh
 # the house rules: formatted, and clippy-clean with warnings as errors
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
-# the Rust tests; fmu-harness builds the FMUs it loads from these sources
-cargo test --workspace --locked
+# the Rust tests, in the release profile that ./run-paper.sh builds too (one
+# build of the dependencies for both); fmu-harness builds the FMUs it loads
+cargo test --workspace --release --locked
 # the FMUs and the native runner the Python tests and memcheck use
-cargo run -q -p fmu-build --release --locked -- --out dist
+cargo run -p fmu-build --release --locked -- --out dist
 # the FMUs under valgrind: lifecycles, co-simulations, states, threads, hostile calls
 ./scripts/memcheck.sh
 .venv/bin/python -m pytest tests/python -q

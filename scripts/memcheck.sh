@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export FMU_HARNESS_DIST="$PWD/dist" LIFECYCLES=300 WARM_UP=10 HOSTILE_CALLS=20000
-bins=$(cargo test -p fmu-harness --locked --tests --no-run 2>&1 | grep -o '(.*/deps/[a-z_]*-[0-9a-f]*)' | tr -d '()' | grep -v '/fmu_harness-' | sort -u)
+bins=$(cargo test -p fmu-harness --release --locked --tests --no-run 2>&1 | grep -o '(.*/deps/[a-z_]*-[0-9a-f]*)' | tr -d '()' | grep -v '/fmu_harness-' | sort -u)
 [ -n "$bins" ] || { echo "memcheck: no test binaries found" >&2; exit 1; }
 for b in $bins; do
     echo "memcheck: $(basename "$b")"

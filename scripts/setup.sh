@@ -21,7 +21,15 @@ if ! command -v valgrind >/dev/null 2>&1; then
     DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq valgrind >/dev/null
 fi
 if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox" 2>/dev/null; then
-    echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib"
-    python3 -m venv .venv
-    .venv/bin/pip install -q --disable-pip-version-check -r tests/python/requirements.txt
+    echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib, libcosimpy, fmu-manipulation-toolbox"
+    if ! python3 -m venv .venv; then
+        # Debian's python3 has no ensurepip without python3-venv
+        echo "setup: installing python3-venv"
+        if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+        $SUDO apt-get update -qq
+        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq python3-venv >/dev/null
+        rm -rf .venv
+        python3 -m venv .venv
+    fi
+    .venv/bin/pip install --disable-pip-version-check --progress-bar off -r tests/python/requirements.txt
 fi

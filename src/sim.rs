@@ -206,6 +206,11 @@ pub fn run<const N: usize>(
 pub struct CsvSink<W: Write> {
     writer: csv::Writer<W>,
     fields: Vec<String>,
+    /// Write every `every`-th sample (1: all); the last one is always written.
+    every: usize,
+    seen: usize,
+    /// The last sample, when it was skipped.
+    pending: bool,
 }
 
 impl<W: Write> CsvSink<W> {
@@ -224,7 +229,16 @@ impl<W: Write> CsvSink<W> {
         Ok(Self {
             writer,
             fields: Vec::with_capacity(header.len()),
+            every: 1,
+            seen: 0,
+            pending: false,
         })
+    }
+
+    /// Keeps only every `every`-th row (and the last), for smaller files.
+    pub fn every(mut self, every: usize) -> Self {
+        self.every = every.max(1);
+        self
     }
 
     pub fn row<const N: usize>(&mut self, s: &Sample<N>, o: &Output<N>) -> csv::Result<()> {
@@ -240,10 +254,18 @@ impl<W: Write> CsvSink<W> {
             self.fields.push(v.map(num).unwrap_or_default());
         }
         self.fields.push(num(o.valve));
+        self.seen += 1;
+        self.pending = (self.seen - 1) % self.every != 0;
+        if self.pending {
+            return Ok(());
+        }
         self.writer.write_record(&self.fields)
     }
 
     pub fn finish(mut self) -> std::io::Result<()> {
+        if self.pending {
+            self.writer.write_record(&self.fields)?;
+        }
         self.writer.flush()
     }
 }

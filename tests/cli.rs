@@ -297,3 +297,52 @@ fn multi_dof_csv_names_each_axis() {
         &text[..60]
     );
 }
+
+/// `--csv` into a folder that does not exist yet creates it, and `paper`'s
+/// CSVs keep every K-th row and the last.
+#[test]
+fn output_folders_are_created_and_paper_csvs_are_decimated() {
+    let dir = tmp("nested").join("a").join("b");
+    let csv = dir.join("run.csv");
+    let run = bin()
+        .args([
+            "simulate",
+            "--controller",
+            "exponential",
+            "--scenario",
+            "free",
+            "--t-end",
+            "1",
+            "--csv",
+        ])
+        .arg(&csv)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let rows = std::fs::read_to_string(&csv).unwrap().lines().count();
+    assert_eq!(rows, 1 + 1001, "every step, at full resolution");
+
+    let paper = tmp("paper-out");
+    let run = bin()
+        .args(["paper", "--csv-every", "10", "--out"])
+        .arg(&paper)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let text = std::fs::read_to_string(paper.join("step-exponential.csv")).unwrap();
+    let times: Vec<f64> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(times.len(), 10_001, "rows 0, 10, ..., 100 000");
+    assert!((times[1] - 0.01).abs() < 1e-12 && (times.last().unwrap() - 100.0).abs() < 1e-9);
+}

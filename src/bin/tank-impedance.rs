@@ -101,6 +101,9 @@ enum Command {
         /// Where CSV and JSON files go.
         #[arg(long, default_value = "dist/paper")]
         out: PathBuf,
+        /// Keep every K-th row of each CSV (and the last); 1 keeps all 100 001.
+        #[arg(long, default_value_t = 10)]
+        csv_every: usize,
     },
 }
 
@@ -128,14 +131,22 @@ fn run_to_files<const N: usize>(
     spec: RunSpec,
     csv: Option<&Path>,
     json: Option<&Path>,
+    every: usize,
 ) -> Result<RunResult, Failure> {
     let open = |p: &Path| {
+        if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
         File::create(p)
             .map(BufWriter::new)
             .map_err(|e| format!("{}: {e}", p.display()))
     };
     let mut sink = match csv {
-        Some(p) => Some(CsvSink::new(open(p)?, N).map_err(|e| e.to_string())?),
+        Some(p) => Some(
+            CsvSink::new(open(p)?, N)
+                .map_err(|e| e.to_string())?
+                .every(every),
+        ),
         None => None,
     };
     let mut io_error = None;
@@ -209,9 +220,9 @@ fn simulate(
     }
     let (csv, json) = (csv.as_deref(), json.as_deref());
     let r = match dof {
-        Dof::One => run_to_files::<1>(&sc, &name, spec, csv, json),
-        Dof::Three => run_to_files::<3>(&sc, &name, spec, csv, json),
-        Dof::Seven => run_to_files::<7>(&sc, &name, spec, csv, json),
+        Dof::One => run_to_files::<1>(&sc, &name, spec, csv, json, 1),
+        Dof::Three => run_to_files::<3>(&sc, &name, spec, csv, json, 1),
+        Dof::Seven => run_to_files::<7>(&sc, &name, spec, csv, json, 1),
     }?;
     let s = &r.summary;
     eprintln!(
@@ -233,7 +244,7 @@ fn opt(v: Option<f64>, prec: usize) -> String {
     v.map_or("-".into(), |v| format!("{v:.prec$}"))
 }
 
-fn paper(out: &Path) -> Result<(), Failure> {
+fn paper(out: &Path, csv_every: usize) -> Result<(), Failure> {
     std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
     println!("Native runner, dt = 1 ms, t_end = 100 s, exact tank update.\n");
     println!("| scenario | controller | diverged at | rms error (m) | max error (m) | T min (J) | T max (J) | passivity margin min (J) |");
@@ -247,6 +258,7 @@ fn paper(out: &Path) -> Result<(), Failure> {
                 RunSpec::new(k),
                 Some(&base.with_extension("csv")),
                 Some(&base.with_extension("json")),
+                csv_every,
             )?;
             let s = &r.summary;
             println!(
@@ -282,6 +294,7 @@ fn paper(out: &Path) -> Result<(), Failure> {
                 spec,
                 Some(&base.with_extension("csv")),
                 Some(&base.with_extension("json")),
+                csv_every,
             )?;
             let s = &r.summary;
             println!(
@@ -332,7 +345,7 @@ fn main() -> ExitCode {
             print!("{}", preset(print).scenario().to_toml());
             Ok(())
         }
-        Command::Paper { out } => paper(&out),
+        Command::Paper { out, csv_every } => paper(&out, csv_every),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
