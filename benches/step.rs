@@ -3,6 +3,7 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
+use tank_impedance::choice::Choice;
 use tank_impedance::control::{build_controller, ControllerKind, Plant, Vector};
 use tank_impedance::scenario::{ForceProfile, Preset};
 

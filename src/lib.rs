@@ -13,6 +13,7 @@
 
 #![deny(unsafe_code)] // only the FMI ABI (src/fmi/abi.rs) may use it
 
+pub mod choice;
 pub mod control;
 pub mod fmi;
 pub mod models;

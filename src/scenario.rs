@@ -2,6 +2,7 @@
 //! schedule, plant, external force, tank. For an N-DOF run every scalar means
 //! that value on every axis (or on the diagonal).
 
+use crate::choice::Choice;
 use crate::control::{
     ConfigError, ControllerConfig, Matrix, PlantParams, Sample, TankParams, Vector,
 };
@@ -79,6 +80,30 @@ pub enum ForceKind {
     None,
     Step,
     Random,
+}
+
+impl Choice for ForceKind {
+    const SET_NAME: &'static str = "ForceKind";
+    const SET_DESCRIPTION: &'static str = "External force profile";
+    const CHOICES: &'static [Self] = &[ForceKind::None, ForceKind::Step, ForceKind::Random];
+
+    fn name(self) -> &'static str {
+        match self {
+            ForceKind::None => "none",
+            ForceKind::Step => "step",
+            ForceKind::Random => "random",
+        }
+    }
+
+    fn description(self) -> &'static str {
+        match self {
+            ForceKind::None => "No external force (free motion)",
+            ForceKind::Step => "force.magnitude from force.time on",
+            ForceKind::Random => {
+                "Band-limited random force, RMS force.magnitude, up to force.bandwidth"
+            }
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -3,6 +3,7 @@
 //! over [t_k, t_k+1), and the plant integrates exactly under it. The external
 //! force is sampled and held the same way.
 
+use crate::choice::Choice;
 use crate::control::{
     build_controller, ConfigError, ControllerKind, Output, Plant, Sample, TankUpdate, Vector,
 };

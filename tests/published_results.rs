@@ -10,6 +10,7 @@
 
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
+use tank_impedance::choice::Choice;
 use tank_impedance::control::{ControllerKind, TankUpdate};
 use tank_impedance::scenario::{ForceKind, Preset};
 use tank_impedance::sim::{self, RunResult, RunSpec, DIVERGENCE_LIMIT};

@@ -284,6 +284,19 @@ impl ModelDescription {
             .unwrap_or_default()
     }
 
+    /// The code of item `item` of enumeration variable `variable`, as the XML
+    /// declares it (an importer never assumes the codes).
+    pub fn code(&self, variable: &str, item: &str) -> i32 {
+        let v = self
+            .by_name(variable)
+            .unwrap_or_else(|| panic!("no variable {variable}"));
+        self.items(v)
+            .iter()
+            .find(|i| i.name == item)
+            .unwrap_or_else(|| panic!("{variable} has no item {item}"))
+            .value
+    }
+
     /// The variables listed under `<InitialUnknowns>` or with causality output:
     /// what may be read in Initialization Mode (table footnote 2).
     pub fn readable_in_initialization(&self, v: &ScalarVariable) -> bool {

@@ -188,10 +188,12 @@ pub struct PaperRun {
 }
 
 impl PaperRun {
-    pub fn new(controller: i32, steps: usize) -> Self {
+    /// `controller` and `tank_update` by item name, coded as the controller's XML says.
+    pub fn new(controller: &str, tank_update: &str, steps: usize) -> Self {
+        let md = &fmu("TankImpedanceController").md;
         Self {
-            controller,
-            tank_update: 1,
+            controller: md.code("controller", controller),
+            tank_update: md.code("tank_update", tank_update),
             t_0: 1.0,
             force_magnitude: 5.0,
             steps,

@@ -10,7 +10,11 @@ fn eight_threads_give_the_same_outputs_as_one_after_another() {
     let runs: Vec<PaperRun> = (0..8)
         .map(|k| PaperRun {
             force_magnitude: 2.0 + k as f64,
-            ..PaperRun::new([1, 2, 3][k % 3], 20_000)
+            ..PaperRun::new(
+                ["conventional", "quadratic", "exponential"][k % 3],
+                "exact",
+                20_000,
+            )
         })
         .collect();
     let sequential: Vec<Vec<f64>> = runs

@@ -41,15 +41,9 @@ fn the_paper_update_through_the_c_abi_reproduces_the_readme() {
         let [tank, t0, result, rms, max, margin] = row.as_slice() else {
             panic!("{row:?}")
         };
-        let controller = match tank.as_str() {
-            "quadratic" => 2,
-            "exponential" => 3,
-            other => panic!("{other}"),
-        };
         let run = PaperRun {
-            tank_update: 2,
             t_0: t0.parse().unwrap(),
-            ..PaperRun::new(controller, 100_001)
+            ..PaperRun::new(tank, "paper", 100_001)
         };
         let trace = paper_run(&format!("paper-{tank}-{t0}"), run);
         if result == "runs" {

@@ -209,7 +209,7 @@ fn a_diverging_loop_ends_in_a_clean_error_never_nan() {
     // the conventional controller on the paper's schedule: run past the zero
     // of Lambda_d at 47.12 s until some FMU refuses; every value read is a
     // number (paper_run asserts it)
-    let trace = paper_run("div", PaperRun::new(1, 60_000));
+    let trace = paper_run("div", PaperRun::new("conventional", "exact", 60_000));
     let (t, status) = trace
         .failed
         .expect("the conventional controller diverges on the paper's schedule");

@@ -5,6 +5,7 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use tank_impedance::choice::Choice;
 use tank_impedance::control::{ControllerKind, TankUpdate};
 use tank_impedance::scenario::{Preset, Scenario};
 use tank_impedance::sim::{self, CsvSink, RunResult, RunSpec};
@@ -20,23 +21,10 @@ struct Cli {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
-enum Kind {
-    Conventional,
-    Quadratic,
-    Exponential,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
 enum PresetArg {
     Free,
     Step,
     Random,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Update {
-    Exact,
-    Paper,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -53,8 +41,8 @@ enum Dof {
 enum Command {
     /// Run one closed-loop simulation.
     Simulate {
-        #[arg(long, value_enum)]
-        controller: Kind,
+        #[arg(long, value_parser = choice::<ControllerKind>())]
+        controller: ControllerKind,
         /// A built-in preset of the paper's section 5.
         #[arg(
             long,
@@ -76,8 +64,8 @@ enum Command {
         #[arg(long, allow_negative_numbers = true)]
         t0: Option<f64>,
         /// exact: discrete energy bookkeeping; paper: the paper's ODE, explicitly.
-        #[arg(long, value_enum, default_value = "exact")]
-        tank_update: Update,
+        #[arg(long, value_parser = choice::<TankUpdate>(), default_value = "exact")]
+        tank_update: TankUpdate,
         /// Actuator limit per component, N.
         #[arg(long, allow_negative_numbers = true)]
         f_max: Option<f64>,
@@ -107,12 +95,11 @@ enum Command {
     },
 }
 
-fn kind(k: Kind) -> ControllerKind {
-    match k {
-        Kind::Conventional => ControllerKind::Conventional,
-        Kind::Quadratic => ControllerKind::Quadratic,
-        Kind::Exponential => ControllerKind::Exponential,
-    }
+/// A clap parser for a [`Choice`]: its names are the possible values.
+fn choice<C: Choice + Send + Sync + Clone>() -> impl clap::builder::TypedValueParser<Value = C> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(C::names())
+        .map(|s: String| C::from_name(&s).expect("a possible value"))
 }
 
 fn preset(p: PresetArg) -> Preset {
@@ -173,13 +160,13 @@ fn run_to_files<const N: usize>(
 
 #[allow(clippy::too_many_arguments)]
 fn simulate(
-    controller: Kind,
+    controller: ControllerKind,
     scenario: Option<PresetArg>,
     scenario_file: Option<PathBuf>,
     dt: Option<f64>,
     t_end: Option<f64>,
     t0: Option<f64>,
-    tank_update: Update,
+    tank_update: TankUpdate,
     f_max: Option<f64>,
     dof: Dof,
     csv: Option<PathBuf>,
@@ -210,11 +197,8 @@ fn simulate(
         sc.tank.t_0 = t0;
     }
     sc.validate().map_err(|e| e.to_string())?;
-    let mut spec = RunSpec::new(kind(controller));
-    spec.update = match tank_update {
-        Update::Exact => TankUpdate::Exact,
-        Update::Paper => TankUpdate::Paper,
-    };
+    let mut spec = RunSpec::new(controller);
+    spec.update = tank_update;
     if let Some(f) = f_max {
         spec.f_max = f;
     }

@@ -11,6 +11,7 @@ use super::config::{ConfigError, ControllerConfig, RobotModel, TankParams};
 use super::impedance::{impedance_rhs, solve_unprotected, ConstantImpedance, InertiaFloor};
 use super::tank::{Storage, TankUpdate};
 use super::{Matrix, Vector};
+use crate::choice::Choice;
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 
@@ -33,14 +34,6 @@ impl ControllerKind {
         ControllerKind::Exponential,
     ];
 
-    pub fn name(self) -> &'static str {
-        match self {
-            ControllerKind::Conventional => "conventional",
-            ControllerKind::Quadratic => "quadratic",
-            ControllerKind::Exponential => "exponential",
-        }
-    }
-
     /// The tank's storage function, `None` for the conventional controller.
     pub fn storage(self) -> Option<Storage> {
         match self {
@@ -51,15 +44,35 @@ impl ControllerKind {
     }
 }
 
+impl Choice for ControllerKind {
+    const SET_NAME: &'static str = "ControllerKind";
+    const SET_DESCRIPTION: &'static str = "Which controller computes F_tau";
+    const CHOICES: &'static [Self] = &Self::ALL;
+
+    fn name(self) -> &'static str {
+        match self {
+            ControllerKind::Conventional => "conventional",
+            ControllerKind::Quadratic => "quadratic",
+            ControllerKind::Exponential => "exponential",
+        }
+    }
+
+    fn description(self) -> &'static str {
+        match self {
+            ControllerKind::Conventional => {
+                "The desired impedance (18) applied directly, no tank (unprotected baseline)"
+            }
+            ControllerKind::Quadratic => "Energy tank with T = x_t^2/2 (eqs. 36-37)",
+            ControllerKind::Exponential => "Energy tank with T = exp(x_t) (eqs. 25-29)",
+        }
+    }
+}
+
 impl FromStr for ControllerKind {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, String> {
-        Self::ALL
-            .into_iter()
-            .find(|k| k.name() == s)
-            .ok_or_else(|| {
-                format!("unknown controller '{s}' (conventional, quadratic, exponential)")
-            })
+        Self::from_name(s)
+            .ok_or_else(|| format!("unknown controller '{s}' ({})", Self::names().join(", ")))
     }
 }
 

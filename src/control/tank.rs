@@ -1,5 +1,6 @@
 //! Energy tanks: the storage function `T(x_t)` and the two ways of updating it.
 
+use crate::choice::Choice;
 use serde::{Deserialize, Serialize};
 
 /// The storage function of the tank.
@@ -81,11 +82,24 @@ pub enum TankUpdate {
     Paper,
 }
 
-impl TankUpdate {
-    pub fn name(self) -> &'static str {
+impl Choice for TankUpdate {
+    const SET_NAME: &'static str = "TankUpdate";
+    const SET_DESCRIPTION: &'static str = "How the tank is updated between communication points";
+    const CHOICES: &'static [Self] = &[TankUpdate::Exact, TankUpdate::Paper];
+
+    fn name(self) -> &'static str {
         match self {
             TankUpdate::Exact => "exact",
             TankUpdate::Paper => "paper",
+        }
+    }
+
+    fn description(self) -> &'static str {
+        match self {
+            TankUpdate::Exact => "Discrete-time energy bookkeeping: passive at any step size",
+            TankUpdate::Paper => {
+                "The paper's ODE (25)/(36), forward Euler: for testing the paper's claims"
+            }
         }
     }
 }

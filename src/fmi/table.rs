@@ -29,7 +29,8 @@ pub enum Variability {
 pub struct EnumType {
     pub name: &'static str,
     pub description: &'static str,
-    pub items: &'static [(&'static str, &'static str)],
+    /// (name, description) of each item; item k has value k + 1.
+    pub items: Vec<(&'static str, &'static str)>,
 }
 
 #[derive(Clone, Debug, PartialEq)]

@@ -1,42 +1,12 @@
 //! `TankImpedanceController`: the controller core as an FMU.
 
-use super::{axis, diagonal, entry, identifier, input, output, param};
+use super::{axis, decode, diagonal, entry, enum_type, identifier, input, output, param};
 use crate::control::{
     build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, RobotModel,
     Sample, Step, Storage, TankParams, TankUpdate,
 };
-use crate::fmi::{
-    EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar,
-};
+use crate::fmi::{MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar};
 use serde::{Deserialize, Serialize};
-
-const KINDS: EnumType = EnumType {
-    name: "ControllerKind",
-    description: "Which controller computes F_tau",
-    items: &[
-        (
-            "conventional",
-            "The desired impedance (18) applied directly, no tank (unprotected baseline)",
-        ),
-        ("quadratic", "Energy tank with T = x_t^2/2 (eqs. 36-37)"),
-        ("exponential", "Energy tank with T = exp(x_t) (eqs. 25-29)"),
-    ],
-};
-
-const UPDATES: EnumType = EnumType {
-    name: "TankUpdate",
-    description: "How the tank is updated between communication points",
-    items: &[
-        (
-            "exact",
-            "Discrete-time energy bookkeeping: passive at any step size",
-        ),
-        (
-            "paper",
-            "The paper's ODE (25)/(36), forward Euler: for testing the paper's claims",
-        ),
-    ],
-};
 
 /// Value references of the controller FMU.
 #[derive(Clone, Copy, Debug)]
@@ -85,8 +55,8 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         ),
     );
     t.default_experiment = (0.0, 100.0, 1e-3);
-    let kinds = t.enum_type(KINDS);
-    let updates = t.enum_type(UPDATES);
+    let kinds = t.enum_type(enum_type::<ControllerKind>());
+    let updates = t.enum_type(enum_type::<TankUpdate>());
     let controller = t.scalar(
         "controller",
         VarSpec::enumeration(
@@ -348,11 +318,7 @@ impl<const N: usize> ControllerFmu<N> {
 
     fn config(&self, v: &Values) -> Result<(ControllerKind, ControllerConfig<N>), ModelError> {
         let w = &self.vars;
-        let kind = match v.int(w.controller) {
-            1 => ControllerKind::Conventional,
-            2 => ControllerKind::Quadratic,
-            _ => ControllerKind::Exponential,
-        };
+        let kind = decode::<ControllerKind>(v.int(w.controller), "controller")?;
         let cfg = ControllerConfig {
             lambda_c: v.matrix(w.lambda_c),
             d_c: v.matrix(w.d_c),
@@ -367,11 +333,7 @@ impl<const N: usize> ControllerFmu<N> {
                 t_0: v.real(w.t_0),
             },
             storage: kind.storage().unwrap_or(Storage::Exponential),
-            update: if v.int(w.tank_update) == 2 {
-                TankUpdate::Paper
-            } else {
-                TankUpdate::Exact
-            },
+            update: decode::<TankUpdate>(v.int(w.tank_update), "tank_update")?,
             f_max: v.real(w.f_max),
             inertia_floor: v.real(w.inertia_floor),
         };

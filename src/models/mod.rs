@@ -7,7 +7,8 @@ mod null;
 mod plant;
 mod scenario;
 
-use crate::fmi::{Causality, ModelFactory, VarSpec};
+use crate::choice::Choice;
+use crate::fmi::{Causality, EnumType, ModelError, ModelFactory, VarSpec};
 
 pub use controller::ControllerFmu;
 pub use null::NullFmu;
@@ -71,4 +72,28 @@ fn diagonal(i: usize, j: usize, v: f64) -> f64 {
     } else {
         0.0
     }
+}
+
+/// The FMI enumeration type of a [`Choice`]: its items are the choices' names
+/// and descriptions, their values the choices' codes.
+fn enum_type<C: Choice>() -> EnumType {
+    EnumType {
+        name: C::SET_NAME,
+        description: C::SET_DESCRIPTION,
+        items: C::CHOICES
+            .iter()
+            .map(|c| (c.name(), c.description()))
+            .collect(),
+    }
+}
+
+/// The choice an enumeration variable's code stands for; an unknown code is
+/// an error, never a default.
+fn decode<C: Choice>(code: i32, variable: &str) -> Result<C, ModelError> {
+    C::from_code(code).ok_or_else(|| {
+        ModelError(format!(
+            "{variable} = {code} is not one of {}",
+            C::listing()
+        ))
+    })
 }

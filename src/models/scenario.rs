@@ -1,26 +1,14 @@
 //! `ImpedanceScenario`: the paper's experiments as a source FMU. Its
 //! parameters are the scenario file's keys, with the same names and meanings.
 
+use super::enum_type;
 use super::{axis, entry, identifier, output, param};
+use crate::choice::Choice;
 use crate::control::Vector;
 use crate::fmi::{
-    Causality, EnumType, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec,
-    VecVar,
+    Causality, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar,
 };
 use crate::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
-
-const FORCE_KINDS: EnumType = EnumType {
-    name: "ForceKind",
-    description: "External force profile",
-    items: &[
-        ("none", "No external force (free motion)"),
-        ("step", "force.magnitude from force.time on"),
-        (
-            "random",
-            "Band-limited random force, RMS force.magnitude, up to force.bandwidth",
-        ),
-    ],
-};
 
 #[derive(Clone, Copy, Debug)]
 struct Vars<const N: usize> {
@@ -100,7 +88,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             ),
         ];
     }
-    let kinds = t.enum_type(FORCE_KINDS);
+    let kinds = t.enum_type(enum_type::<ForceKind>());
     let kind = t.scalar(
         "force.kind",
         VarSpec::enumeration(kinds, 2, "External force profile: none, step or random"),
@@ -272,8 +260,13 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         sc.impedance.damping = sched(1);
         sc.impedance.stiffness = sched(2);
         sc.force = Force {
-            kind: [ForceKind::None, ForceKind::Step, ForceKind::Random]
-                [(v.int(w.kind) as usize).clamp(1, 3) - 1],
+            kind: ForceKind::from_code(v.int(w.kind)).ok_or_else(|| {
+                ModelError(format!(
+                    "force.kind = {} is not one of {}",
+                    v.int(w.kind),
+                    ForceKind::listing()
+                ))
+            })?,
             magnitude: v.real(w.magnitude),
             time: v.real(w.time),
             bandwidth: v.real(w.bandwidth),

@@ -17,20 +17,31 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
-CONTROLLERS = {"conventional": 1, "quadratic": 2, "exponential": 3}
-UPDATES = {"exact": 1, "paper": 2}
-# the scenario FMU starts at the `step` preset; these change it into the others
-PRESETS = {
-    "free": {"force.kind": 1, "force.magnitude": 0.0, "force.time": 0.0},
-    "step": {"force.kind": 2, "force.magnitude": 5.0, "force.time": 20.0},
-    "random": {"force.kind": 3, "force.magnitude": 5.0, "force.time": 0.0},
-}
-DIVERGENCE_LIMIT = 1000.0
-COLUMNS = ["time", "x", "v", "x_d", "v_d", "e", "F_tau", "F_ext", "T", "x_t", "sigma", "valve"]
 
 
 def dist_dir() -> str:
     return os.environ.get("FMU_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "dist"))
+
+
+def enumeration_codes(model: str, type_name: str) -> dict:
+    """{item name: code} of an enumeration type, from the FMU's XML: the codes
+    are declared once, in the Rust `Choice`s, and reach Python only this way."""
+    md = read_model_description(os.path.join(dist_dir(), f"{model}.fmu"))
+    (t,) = [t for t in md.typeDefinitions if t.name == type_name]
+    return {item.name: int(item.value) for item in t.items}
+
+
+CONTROLLERS = enumeration_codes("TankImpedanceController", "ControllerKind")
+UPDATES = enumeration_codes("TankImpedanceController", "TankUpdate")
+FORCES = enumeration_codes("ImpedanceScenario", "ForceKind")
+# the scenario FMU starts at the `step` preset; these change it into the others
+PRESETS = {
+    "free": {"force.kind": FORCES["none"], "force.magnitude": 0.0, "force.time": 0.0},
+    "step": {"force.kind": FORCES["step"], "force.magnitude": 5.0, "force.time": 20.0},
+    "random": {"force.kind": FORCES["random"], "force.magnitude": 5.0, "force.time": 0.0},
+}
+DIVERGENCE_LIMIT = 1000.0
+COLUMNS = ["time", "x", "v", "x_d", "v_d", "e", "F_tau", "F_ext", "T", "x_t", "sigma", "valve"]
 
 
 def step_count(t_end: float, dt: float) -> int:

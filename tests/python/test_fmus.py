@@ -11,7 +11,7 @@ from fmpy.validation import validate_fmu
 
 from fmpy.fmi1 import FMICallException
 
-from cosim import COLUMNS, UPDATES, Fmu, Loop, dist_dir
+from cosim import COLUMNS, CONTROLLERS, FORCES, UPDATES, Fmu, Loop, dist_dir
 
 FMUS = sorted(glob.glob(os.path.join(dist_dir(), "*.fmu")))
 
@@ -103,7 +103,7 @@ def test_simulate_fmu_on_the_controller_alone():
         list(zip(t, np.sin(t), np.cos(t), 0.8 + 0 * t, 0.3 + 0 * t, 3 * np.cos(2 * t), -5 + np.sin(t), 1.0 + 0 * t)),
         dtype=[("time", float), ("x", float), ("v", float), ("x_d", float), ("v_d", float), ("F_ext", float), ("Lambda_v", float), ("D_v", float)],
     )
-    for controller in (1, 3):
+    for controller in (CONTROLLERS["conventional"], CONTROLLERS["exponential"]):
         res = simulate_fmu(
             os.path.join(dist_dir(), "TankImpedanceController.fmu"),
             stop_time=5.0,
@@ -120,12 +120,12 @@ def test_simulate_fmu_on_the_controller_alone():
         # the input table is sampled every 10 ms like the output, so no interpolation error
         np.testing.assert_allclose(res["F_tau"], expected, rtol=1e-9, atol=1e-9)
         np.testing.assert_allclose(res["e"], np.sin(t_in) - 0.8, rtol=1e-9, atol=1e-12)
-        if controller == 3:
+        if controller == CONTROLLERS["exponential"]:
             assert np.all(res["valve"] == 1.0)
             assert np.all(res["T"] > 0)
 
 
-@pytest.mark.parametrize("controller", [1, 2, 3])
+@pytest.mark.parametrize("controller", CONTROLLERS.values())
 def test_setting_only_the_constant_gains_gives_that_impedance_in_fmpy(controller):
     """An fmpy user sets K_c = 20 and a position, nothing else: the variable
     parts stay at their start values (0) and the force is the constant
@@ -138,11 +138,11 @@ def test_setting_only_the_constant_gains_gives_that_impedance_in_fmpy(controller
     )
     np.testing.assert_allclose(res["F_tau"], -2.0, rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(res["e"], 0.1, rtol=0, atol=0)
-    if controller != 1:
+    if controller != CONTROLLERS["conventional"]:
         assert np.all(res["valve"] == 1.0)
 
 
-@pytest.mark.parametrize("controller", [1, 2, 3])
+@pytest.mark.parametrize("controller", CONTROLLERS.values())
 def test_grounded_inputs_give_the_constant_impedance(controller):
     """A Simulink-style tool grounds every unconnected input to 0: with only
     the robot's state connected (x = 0.1 m, v = 0.2 m/s) the force is the
@@ -166,7 +166,7 @@ def test_grounded_inputs_give_the_constant_impedance(controller):
 
 def test_force_depends_directly_on_the_inputs():
     c = Fmu("TankImpedanceController", "direct")
-    c.initialize({"controller": 1})
+    c.initialize({"controller": CONTROLLERS["conventional"]})
     vr = c.vr
     # Lambda_d = 5, D_d = 2, K_d = 4 as variable parts on Lambda_c = 10, D_c = 1, K_c = 12
     c.slave.setReal([vr["x"], vr["v"], vr["x_d"], vr["v_d"], vr["a_d"], vr["F_ext"], vr["Lambda_v"], vr["D_v"], vr["K_v"], vr["F_g"]],
@@ -213,7 +213,7 @@ def run_steps(loop, k, h=1e-3):
 def test_reset_starts_over_identically():
     loop = Loop(controller="exponential", preset="step", name="reset")
     first = run_steps(loop, 2000)
-    for f, params in ((loop.sc, {"force.kind": 2}), (loop.ctrl, {"controller": 3, "step_size_hint": 1e-3}), (loop.plant, {})):
+    for f, params in ((loop.sc, {"force.kind": FORCES["step"]}), (loop.ctrl, {"controller": CONTROLLERS["exponential"], "step_size_hint": 1e-3}), (loop.plant, {})):
         f.slave.reset()
         f.initialize(params)
     loop.time = 0.0
