@@ -108,11 +108,12 @@ fn hundred_thousand_random_calls_do_what_the_standard_says() {
     assert_eq!(cov.calls, calls);
     let states: std::collections::BTreeSet<_> = cov.by_call.keys().map(|(_, s)| *s).collect();
     assert_eq!(states.len(), 5, "instantiated, initialization, stepComplete, terminated and error are all reached: {states:?}");
-    assert!(
-        cov.model_failures > 0,
-        "the risky configurations made the model fail at least once"
-    );
     if calls == 100_000 && seed == 20261213 {
+        // (shorter runs, e.g. memcheck's 20 000 calls, may not reach a model failure)
+        assert!(
+            cov.model_failures > 0,
+            "the risky configurations made the model fail at least once"
+        );
         assert_eq!(
             cov.by_call.len(),
             PAIRS_COVERED,

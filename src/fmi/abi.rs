@@ -9,7 +9,7 @@
 #![allow(unsafe_code, non_snake_case, clippy::missing_safety_doc)]
 
 use super::instance::{Call, Instance, Phase, DISCARD, ERROR, FATAL, MAGIC, OK};
-use super::model::ModelFactory;
+use super::model::Described;
 use super::state::{Snapshot, StateBox, STATE_MAGIC};
 use fmi_sys::fmi2::*;
 use std::ffi::{c_char, CStr, CString};
@@ -35,10 +35,13 @@ macro_rules! export_fmi2_models {
             visible: fmi_sys::fmi2::fmi2Boolean,
             loggingOn: fmi_sys::fmi2::fmi2Boolean,
         ) -> fmi_sys::fmi2::fmi2Component {
-            let factories: &[$crate::fmi::ModelFactory] = $factories;
+            // every model's table and GUID, built on the first call only
+            static MODELS: std::sync::OnceLock<Vec<$crate::fmi::Described>> =
+                std::sync::OnceLock::new();
+            let models = MODELS.get_or_init(|| $crate::fmi::Described::all($factories));
             unsafe {
                 $crate::fmi::abi::instantiate(
-                    factories,
+                    models,
                     instanceName,
                     fmuType,
                     fmuGUID,
@@ -93,7 +96,7 @@ unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
 
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate(
-    factories: &[ModelFactory],
+    models: &'static [Described],
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
@@ -131,18 +134,9 @@ pub unsafe fn instantiate(
         let Some(guid) = (unsafe { c_str(guid) }) else {
             return refuse("fmuGUID is null".into());
         };
-        for f in factories {
-            let table = (f.table)();
-            let model_guid = super::xml::guid(&table);
-            if model_guid == guid {
-                let inst = Box::new(Instance::new(
-                    cname.clone(),
-                    callbacks,
-                    logging_on != 0,
-                    table,
-                    model_guid,
-                    f.create,
-                ));
+        if let Some(m) = models.iter().find(|m| m.guid == guid) {
+            {
+                let inst = Box::new(Instance::new(cname.clone(), callbacks, logging_on != 0, m));
                 inst.log(
                     OK,
                     "logEvents",

@@ -2,7 +2,7 @@
 //! importer's callback, and the rules of which variable may be set when.
 
 use super::abi::send_log;
-use super::model::{Model, ModelError, Values};
+use super::model::{Described, Model, ModelError, Values};
 use super::table::{Causality, Kind, Table, VarSpec, Variability};
 use super::xml::LOG_CATEGORIES;
 use crate::numbers::Human;
@@ -75,9 +75,8 @@ pub struct Instance {
     callbacks: fmi2CallbackFunctions,
     logging_on: bool,
     enabled: Vec<bool>,
-    pub table: Table,
-    pub guid: String,
-    create: fn() -> Box<dyn Model>,
+    pub table: &'static Table,
+    pub guid: &'static str,
     pub model: Box<dyn Model>,
     pub values: Values,
     pub phase: Phase,
@@ -97,22 +96,18 @@ impl Instance {
         name: CString,
         callbacks: fmi2CallbackFunctions,
         logging_on: bool,
-        table: Table,
-        guid: String,
-        create: fn() -> Box<dyn Model>,
+        described: &'static Described,
     ) -> Self {
-        let values = Values::start(&table);
         Self {
             magic: MAGIC,
             name,
             callbacks,
             logging_on,
             enabled: vec![true; LOG_CATEGORIES.len()],
-            guid,
-            table,
-            create,
-            model: create(),
-            values,
+            guid: &described.guid,
+            table: &described.table,
+            model: (described.create)(),
+            values: Values::start(&described.table),
             phase: Phase::Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -521,8 +516,8 @@ impl Instance {
         if let Err(s) = self.check_phase("fmi2Reset", Call::Reset) {
             return s;
         }
-        self.model = (self.create)();
-        self.values = Values::start(&self.table);
+        self.model.reset();
+        self.values = Values::start(self.table);
         self.phase = Phase::Instantiated;
         self.time = 0.0;
         self.start_time = 0.0;

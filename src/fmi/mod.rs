@@ -9,7 +9,7 @@ mod state;
 mod table;
 mod xml;
 
-pub use model::{Model, ModelError, ModelFactory, Values};
+pub use model::{Described, Model, ModelError, ModelFactory, Values};
 pub use table::{
     Causality, EnumType, Kind, MatVar, Table, Var, VarSpec, Variability, VecVar, MAGNITUDE_LIMIT,
 };

@@ -79,6 +79,9 @@ pub trait Model: Send {
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), ModelError>;
     /// The model's own state beyond the values, for FMU state save/restore.
     fn save(&self) -> Vec<u8>;
+    /// Back to the state right after creation (fmi2Reset): forget the
+    /// initialization and everything since.
+    fn reset(&mut self);
     /// Restores what [`Model::save`] wrote; `values` are the snapshot's, so a
     /// model saved after initialization can rebuild itself from them first.
     fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8])
@@ -90,4 +93,30 @@ pub trait Model: Send {
 pub struct ModelFactory {
     pub table: fn() -> Table,
     pub create: fn() -> Box<dyn Model>,
+}
+
+/// A model's variable table and GUID, computed once per process (the first
+/// `fmi2Instantiate`) and shared by all its instances.
+pub struct Described {
+    pub table: Table,
+    pub guid: String,
+    pub create: fn() -> Box<dyn Model>,
+}
+
+impl Described {
+    /// Every factory's table and GUID.
+    pub fn all(factories: &[ModelFactory]) -> Vec<Described> {
+        factories
+            .iter()
+            .map(|f| {
+                let table = (f.table)();
+                let guid = super::xml::guid(&table);
+                Described {
+                    table,
+                    guid,
+                    create: f.create,
+                }
+            })
+            .collect()
+    }
 }

@@ -35,7 +35,7 @@ impl Snapshot {
         Self {
             format: FORMAT.into(),
             version: VERSION,
-            guid: i.guid.clone(),
+            guid: i.guid.to_string(),
             phase: i.phase,
             time: i.time,
             start_time: i.start_time,

@@ -307,8 +307,12 @@ impl<const N: usize> ControllerFmu<N> {
     };
 
     pub fn new() -> Self {
+        Self::fresh(table::<N>().1)
+    }
+
+    fn fresh(vars: Vars<N>) -> Self {
         Self {
-            vars: table::<N>().1,
+            vars,
             controller: None,
             hint: 1e-3,
             last_step: None,
@@ -404,6 +408,17 @@ impl<const N: usize> Model for ControllerFmu<N> {
         self.controller.as_mut().expect("initialized").commit(&step);
         self.last_step = Some(h);
         Ok(())
+    }
+
+    fn reset(&mut self) {
+        let vars = self.vars;
+        *self = Self {
+            vars,
+            controller: None,
+            hint: 1e-3,
+            last_step: None,
+            pending: None,
+        };
     }
 
     fn save(&self) -> Vec<u8> {

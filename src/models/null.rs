@@ -31,6 +31,8 @@ impl Model for NullFmu {
     fn do_step(&mut self, _: &mut Values, _: f64, _: f64) -> Result<(), ModelError> {
         Ok(())
     }
+    fn reset(&mut self) {}
+
     fn save(&self) -> Vec<u8> {
         Vec::new()
     }

@@ -158,6 +158,10 @@ impl<const N: usize> Model for PlantFmu<N> {
         Ok(())
     }
 
+    fn reset(&mut self) {
+        self.plant = None;
+    }
+
     fn save(&self) -> Vec<u8> {
         postcard::to_stdvec(&Saved::<N> {
             state: self.plant.as_ref().map(|p| (p.x, p.v)),

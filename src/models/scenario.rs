@@ -304,6 +304,10 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         Ok(()) // a pure function of time
     }
 
+    fn reset(&mut self) {
+        self.built = None;
+    }
+
     fn save(&self) -> Vec<u8> {
         vec![self.built.is_some() as u8]
     }
