@@ -231,7 +231,13 @@ pub fn build_controller<const N: usize>(
 ) -> Result<Box<dyn Controller<N>>, ConfigError> {
     Ok(match kind.storage() {
         None => Box::new(Conventional::new(cfg)?),
-        Some(storage) => Box::new(TankController::new(&ControllerConfig { storage, ..*cfg })?),
+        Some(storage) => {
+            let cfg = ControllerConfig { storage, ..*cfg };
+            match cfg.update {
+                TankUpdate::Exact => Box::new(TankController::<N, ExactBookkeeping>::new(&cfg)?),
+                TankUpdate::Paper => Box::new(TankController::<N, PaperOde>::new(&cfg)?),
+            }
+        }
     })
 }
 
@@ -382,22 +388,197 @@ impl<const N: usize> Controller<N> for Conventional<N> {
 
 /// A time-varying impedance controller with an energy tank: the constant
 /// impedance (22) is always realised; the tank pays for the time-varying part
-/// through the valve, eqs. (25)-(29) with the sign of (26) corrected.
+/// through the valve, eqs. (25)-(29) with the sign of (26) corrected. How the
+/// tank is booked and when the valve opens is its [`TankLaw`]: the exact
+/// bookkeeping or the paper's own ODE.
 #[derive(Clone, Debug)]
-pub struct TankController<const N: usize> {
+pub struct TankController<const N: usize, L: TankLaw> {
     imp: ConstantImpedance<N>,
     floor: InertiaFloor<N>,
     robot: RobotModel<N>,
     robot_lambda_inv: Matrix<N>,
     tank: TankParams,
     storage: Storage,
-    update: TankUpdate,
     f_max: f64,
     memory: ControllerState<N>,
+    law: std::marker::PhantomData<L>,
+}
+
+/// The tank at a sample, as booked for the step that ended there.
+#[derive(Clone, Copy, Debug)]
+pub struct Booked {
+    /// `T`, J.
+    pub tank: f64,
+    /// `x_t`, the storage function's coordinate of `T`.
+    pub x_t: f64,
+    /// Exact: 1 if the step stored all its energy, 0 if a full tank refused
+    /// some. Paper: eq. (8) at `T(t_k)`.
+    pub sigma: f64,
+}
+
+/// The tank's update rule, the one place where the exact bookkeeping and the
+/// paper's ODE differ (docs/controller.md §5-§6 and §10).
+pub trait TankLaw: Clone + std::fmt::Debug + Send + Sync + 'static {
+    /// Step 1: the tank at this sample, from the step that just ended.
+    fn book<const N: usize>(
+        c: &TankController<N, Self>,
+        prev: Option<&Memory<N>>,
+        s: &Sample<N>,
+        e: &Vector<N>,
+        v_c: f64,
+    ) -> Result<Booked, ControlError>;
+    /// Step 2: how much of the time-varying part the tank lets through next.
+    fn valve<const N: usize>(c: &TankController<N, Self>, plan: &Plan<N>, booked: &Booked) -> f64;
+    /// Step 3: what the memory keeps of the tank (`Memory::tank`) and the
+    /// rate it integrates over the next step (`Memory::x_t_rate`).
+    fn remember<const N: usize>(
+        c: &TankController<N, Self>,
+        plan: &Plan<N>,
+        booked: &Booked,
+        valve: f64,
+    ) -> Result<(f64, f64), ControlError>;
+    /// `T` of a remembered memory.
+    fn energy_of<const N: usize>(c: &TankController<N, Self>, m: &Memory<N>) -> f64;
+}
+
+/// Discrete-time energy bookkeeping (docs/controller.md §5) and the
+/// predictive valve (§6): passive at any step size.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ExactBookkeeping;
+
+/// The paper's ODE (25)/(36), forward Euler from the samples, with the on/off
+/// gates (8) and (26) (docs/controller.md §10): kept to test its claims.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PaperOde;
+
+impl TankLaw for ExactBookkeeping {
+    fn book<const N: usize>(
+        c: &TankController<N, Self>,
+        prev: Option<&Memory<N>>,
+        _s: &Sample<N>,
+        e: &Vector<N>,
+        v_c: f64,
+    ) -> Result<Booked, ControlError> {
+        // Everything that left V_c over the step and did not come in through
+        // the port (F_ext held, so its work is F_ext . de) went into the tank;
+        // everything that came into V_c otherwise was paid by it. Energy that
+        // would overfill the tank is dissipated.
+        let booked = match prev {
+            None => c.tank.t_0,
+            Some(m) => m.tank + m.f_ext.dot(&(e - m.e)) - (v_c - m.storage),
+        };
+        let (tank, sigma) = if booked > c.tank.t_max {
+            (c.tank.t_max, 0.0)
+        } else {
+            (booked, 1.0)
+        };
+        Ok(Booked {
+            tank,
+            x_t: c.storage.state(tank),
+            sigma,
+        })
+    }
+
+    fn valve<const N: usize>(c: &TankController<N, Self>, plan: &Plan<N>, _booked: &Booked) -> f64 {
+        c.choose_valve(plan)
+    }
+
+    fn remember<const N: usize>(
+        _c: &TankController<N, Self>,
+        _plan: &Plan<N>,
+        booked: &Booked,
+        _valve: f64,
+    ) -> Result<(f64, f64), ControlError> {
+        Ok((booked.tank, 0.0))
+    }
+
+    fn energy_of<const N: usize>(_c: &TankController<N, Self>, m: &Memory<N>) -> f64 {
+        m.tank
+    }
+}
+
+impl TankLaw for PaperOde {
+    fn book<const N: usize>(
+        c: &TankController<N, Self>,
+        prev: Option<&Memory<N>>,
+        s: &Sample<N>,
+        _e: &Vector<N>,
+        _v_c: f64,
+    ) -> Result<Booked, ControlError> {
+        let t_0 = c.tank.t_0;
+        let x_t = match prev {
+            None => c.storage.paper_initial_state(t_0),
+            Some(m) => m.tank + (s.t - m.t) * m.x_t_rate,
+        };
+        if !x_t.is_finite() {
+            return Err(ControlError::Tank {
+                t: s.t,
+                reason: format!(
+                    "the {} tank's state x_t = {x_t} is not finite (T_0 = {t_0} J)",
+                    c.storage.name()
+                ),
+            });
+        }
+        let tank = c.storage.energy(x_t);
+        if !tank.is_finite() {
+            return Err(ControlError::Tank {
+                t: s.t,
+                reason: format!("T(x_t = {x_t}) overflows"),
+            });
+        }
+        // eq. (8)
+        Ok(Booked {
+            tank,
+            x_t,
+            sigma: if tank <= c.tank.t_max { 1.0 } else { 0.0 },
+        })
+    }
+
+    /// The gate of (26).
+    fn valve<const N: usize>(c: &TankController<N, Self>, _plan: &Plan<N>, booked: &Booked) -> f64 {
+        if booked.tank >= c.tank.t_min {
+            1.0
+        } else {
+            0.0
+        }
+    }
+
+    /// (25)/(36): the tank pays F_w^T e' while open and stores e'^T D_c e'
+    /// while sigma = 1.
+    fn remember<const N: usize>(
+        c: &TankController<N, Self>,
+        plan: &Plan<N>,
+        booked: &Booked,
+        valve: f64,
+    ) -> Result<(f64, f64), ControlError> {
+        let e_dot = plan.e_dot;
+        let f_w = c.imp.inertia_force(&(plan.e_dd_open - plan.e_dd_closed)) * valve;
+        let x_t = booked.x_t;
+        let rate = c.storage.paper_rate(
+            x_t,
+            booked.sigma,
+            e_dot.dot(&(c.imp.damping * e_dot)),
+            f_w.dot(&e_dot),
+        );
+        if !rate.is_finite() {
+            return Err(ControlError::Tank {
+                t: plan.s.t,
+                reason: format!(
+                    "x_t' = {rate} at x_t = {x_t}: 1/y_t with y_t = {} is singular",
+                    c.storage.port_gain(x_t)
+                ),
+            });
+        }
+        Ok((x_t, rate))
+    }
+
+    fn energy_of<const N: usize>(c: &TankController<N, Self>, m: &Memory<N>) -> f64 {
+        c.storage.energy(m.tank)
+    }
 }
 
 /// What the valve search needs to predict the tank over the next step.
-struct Plan<'a, const N: usize> {
+pub struct Plan<'a, const N: usize> {
     s: &'a Sample<N>,
     e: Vector<N>,
     e_dot: Vector<N>,
@@ -420,7 +601,7 @@ fn blend<const N: usize>(closed: &Vector<N>, open: &Vector<N>, v: f64) -> Vector
     closed * (1.0 - v) + open * v
 }
 
-impl<const N: usize> TankController<N> {
+impl<const N: usize, L: TankLaw> TankController<N, L> {
     pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
         cfg.validate()?;
         let imp = cfg.constant_impedance();
@@ -437,9 +618,9 @@ impl<const N: usize> TankController<N> {
             robot_lambda_inv,
             tank: cfg.tank,
             storage: cfg.storage,
-            update: cfg.update,
             f_max: cfg.f_max,
             memory: None,
+            law: std::marker::PhantomData,
         })
     }
 
@@ -493,7 +674,7 @@ impl<const N: usize> TankController<N> {
     }
 }
 
-impl<const N: usize> Controller<N> for TankController<N> {
+impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
     fn kind(&self) -> ControllerKind {
         match self.storage {
             Storage::Quadratic => ControllerKind::Quadratic,
@@ -507,52 +688,11 @@ impl<const N: usize> Controller<N> for TankController<N> {
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
         let v_c = self.imp.storage(&e, &e_dot);
-        let TankParams { t_max, t_min, t_0 } = self.tank;
         let dt = prev.map_or(0.0, |m| s.t - m.t);
 
         // 1. Book the step that just ended.
-        let (tank, x_t, sigma) = match self.update {
-            TankUpdate::Exact => {
-                // Everything that left V_c over the step and did not come in
-                // through the port (F_ext held, so its work is F_ext . de) went
-                // into the tank; everything that came into V_c otherwise was paid
-                // by it. Energy that would overfill the tank is dissipated.
-                let booked = match prev {
-                    None => t_0,
-                    Some(m) => m.tank + m.f_ext.dot(&(e - m.e)) - (v_c - m.storage),
-                };
-                let (tank, sigma) = if booked > t_max {
-                    (t_max, 0.0)
-                } else {
-                    (booked, 1.0)
-                };
-                (tank, self.storage.state(tank), sigma)
-            }
-            TankUpdate::Paper => {
-                let x_t = match prev {
-                    None => self.storage.paper_initial_state(t_0),
-                    Some(m) => m.tank + dt * m.x_t_rate,
-                };
-                if !x_t.is_finite() {
-                    return Err(ControlError::Tank {
-                        t: s.t,
-                        reason: format!(
-                            "the {} tank's state x_t = {x_t} is not finite (T_0 = {t_0} J)",
-                            self.storage.name()
-                        ),
-                    });
-                }
-                let tank = self.storage.energy(x_t);
-                if !tank.is_finite() {
-                    return Err(ControlError::Tank {
-                        t: s.t,
-                        reason: format!("T(x_t = {x_t}) overflows"),
-                    });
-                }
-                // eq. (8)
-                (tank, x_t, if tank <= t_max { 1.0 } else { 0.0 })
-            }
-        };
+        let booked = L::book(self, prev, s, &e, v_c)?;
+        let tank = booked.tank;
 
         // 2. The force for the next step.
         let h = horizon_or_zero(horizon);
@@ -561,63 +701,31 @@ impl<const N: usize> Controller<N> for TankController<N> {
         let (e_dd_open, inertia_limited) = self.floor.solve(&s.lambda_d, &rhs);
         let jerk = reference_jerk(prev, s);
         let a_ff = feedforward(s, &jerk, h);
-        let valve = match self.update {
-            TankUpdate::Exact => self.choose_valve(&Plan {
-                s,
-                e,
-                e_dot,
-                v_c,
-                tank,
-                h,
-                jerk,
-                a_ff,
-                e_dd_closed,
-                e_dd_open,
-            }),
-            // the gate of (26)
-            TankUpdate::Paper => {
-                if tank >= t_min {
-                    1.0
-                } else {
-                    0.0
-                }
-            }
+        let plan = Plan {
+            s,
+            e,
+            e_dot,
+            v_c,
+            tank,
+            h,
+            jerk,
+            a_ff,
+            e_dd_closed,
+            e_dd_open,
         };
+        let valve = L::valve(self, &plan, &booked);
         let e_dd = blend(&e_dd_closed, &e_dd_open, valve);
         let f_tau = robot_force(&self.robot, self.f_max, s, &a_ff, &e_dd);
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }
 
-        let x_t_rate = match self.update {
-            TankUpdate::Exact => 0.0,
-            TankUpdate::Paper => {
-                // (25)/(36): the tank pays F_w^T e' while open and stores
-                // e'^T D_c e' while sigma = 1.
-                let f_w = self.imp.inertia_force(&(e_dd_open - e_dd_closed)) * valve;
-                let rate = self.storage.paper_rate(
-                    x_t,
-                    sigma,
-                    e_dot.dot(&(self.imp.damping * e_dot)),
-                    f_w.dot(&e_dot),
-                );
-                if !rate.is_finite() {
-                    return Err(ControlError::Tank {
-                        t: s.t,
-                        reason: format!(
-                            "x_t' = {rate} at x_t = {x_t}: 1/y_t with y_t = {} is singular",
-                            self.storage.port_gain(x_t)
-                        ),
-                    });
-                }
-                rate
-            }
-        };
-
+        // 3. What the next sample books from.
+        let (remembered, x_t_rate) = L::remember(self, &plan, &booked, valve)?;
         let w = v_c + tank; // (27)
         let (port_work, w0) = carried(prev, &e, w);
         let p_tank = match prev {
-            Some(m) if dt > 0.0 => (self.storage_energy_of(m) - tank) / dt,
+            Some(m) if dt > 0.0 => (L::energy_of(self, m) - tank) / dt,
             _ => 0.0,
         };
         Ok(Step {
@@ -626,8 +734,8 @@ impl<const N: usize> Controller<N> for TankController<N> {
                 e,
                 e_dot,
                 tank_energy: Some(tank),
-                x_t: Some(x_t),
-                sigma: Some(sigma),
+                x_t: Some(booked.x_t),
+                sigma: Some(booked.sigma),
                 valve,
                 p_tank,
                 storage: w,
@@ -641,10 +749,7 @@ impl<const N: usize> Controller<N> for TankController<N> {
                 f_ext: s.f_ext,
                 a_d: s.a_d,
                 storage: v_c,
-                tank: match self.update {
-                    TankUpdate::Exact => tank,
-                    TankUpdate::Paper => x_t,
-                },
+                tank: remembered,
                 x_t_rate,
                 port_work,
                 w0,
@@ -657,14 +762,5 @@ impl<const N: usize> Controller<N> for TankController<N> {
     }
     fn set_state(&mut self, state: ControllerState<N>) {
         self.memory = state;
-    }
-}
-
-impl<const N: usize> TankController<N> {
-    fn storage_energy_of(&self, m: &Memory<N>) -> f64 {
-        match self.update {
-            TankUpdate::Exact => m.tank,
-            TankUpdate::Paper => self.storage.energy(m.tank),
-        }
     }
 }

@@ -8,8 +8,9 @@ mod tank;
 
 pub use config::{ConfigError, ControllerConfig, RobotModel, TankParams};
 pub use controller::{
-    build_controller, ControlError, Controller, ControllerKind, ControllerState, Conventional,
-    Memory, Output, Sample, Step, TankController,
+    build_controller, Booked, ControlError, Controller, ControllerKind, ControllerState,
+    Conventional, ExactBookkeeping, Memory, Output, PaperOde, Plan, Sample, Step, TankController,
+    TankLaw,
 };
 pub use impedance::{ConstantImpedance, InertiaFloor};
 pub use plant::{Plant, PlantParams};
