@@ -25,5 +25,5 @@ export_fmi2_models!(models::FACTORIES);
 
 pub use control::{
     build_controller, ConfigError, ControlError, Controller, ControllerConfig, ControllerKind,
-    Matrix, Output, Plant, PlantParams, Sample, Storage, TankParams, TankUpdate, Vector,
+    Matrix, Output, Plant, PlantParams, Sample, TankFunction, TankParams, TankUpdate, Vector,
 };

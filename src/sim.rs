@@ -113,7 +113,7 @@ pub fn run<const N: usize>(
     let (dt, t_end) = (scenario.dt, scenario.t_end);
     let steps = step_count(t_end, dt);
 
-    let has_tank = spec.kind.storage().is_some();
+    let has_tank = spec.kind.tank_function().is_some();
     let mut sum_sq = 0.0;
     let mut result = RunResult {
         summary: Summary {

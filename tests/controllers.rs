@@ -6,7 +6,7 @@ mod common;
 
 use common::Loop;
 use tank_impedance::control::{
-    build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Sample, Storage,
+    build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Sample, TankFunction,
     TankParams, TankUpdate, Vector,
 };
 use tank_impedance::scenario::Preset;
@@ -153,7 +153,7 @@ fn exact_booking_by_hand() {
             out.passivity_margin
         );
         assert_eq!(out.sigma, Some(1.0));
-        let storage = kind.storage().unwrap();
+        let storage = kind.tank_function().unwrap();
         assert!(close(out.x_t.unwrap(), storage.state(t)));
     }
 }
@@ -410,8 +410,11 @@ fn exact_tanks_differ_only_in_the_reported_state() {
             assert_eq!(o.f_tau, quad[k].f_tau);
             assert_eq!(o.tank_energy, quad[k].tank_energy);
             let t = o.tank_energy.unwrap();
-            assert!(close(o.x_t.unwrap(), Storage::Exponential.state(t)));
-            assert!(close(quad[k].x_t.unwrap(), Storage::Quadratic.state(t)));
+            assert!(close(o.x_t.unwrap(), TankFunction::Exponential.state(t)));
+            assert!(close(
+                quad[k].x_t.unwrap(),
+                TankFunction::Quadratic.state(t)
+            ));
             k += 1;
         },
     )

@@ -3,7 +3,7 @@
 
 use super::impedance::min_eigenvalue;
 use super::impedance::ConstantImpedance;
-use super::{Matrix, Storage, TankUpdate};
+use super::{Matrix, TankUpdate};
 use crate::numbers::Human;
 use nalgebra::Cholesky;
 
@@ -49,7 +49,6 @@ pub struct ControllerConfig<const N: usize> {
     pub k_c: Matrix<N>,
     pub robot: RobotModel<N>,
     pub tank: TankParams,
-    pub storage: Storage,
     pub update: TankUpdate,
     /// Actuator limit, applied per component: `|F_tau_i| <= F_max`.
     pub f_max: f64,
@@ -81,7 +80,6 @@ impl<const N: usize> ControllerConfig<N> {
                 mu: i * mu,
             },
             tank,
-            storage: Storage::Exponential,
             update: TankUpdate::Exact,
             f_max: f64::INFINITY,
             inertia_floor: Self::DEFAULT_INERTIA_FLOOR,

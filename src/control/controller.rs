@@ -9,7 +9,7 @@
 
 use super::config::{ConfigError, ControllerConfig, RobotModel, TankParams};
 use super::impedance::{impedance_rhs, solve_unprotected, ConstantImpedance, InertiaFloor};
-use super::tank::{Storage, TankUpdate};
+use super::tank::{TankFunction, TankUpdate};
 use super::{Matrix, Vector};
 use crate::choice::Choice;
 use serde::{Deserialize, Serialize};
@@ -34,12 +34,12 @@ impl ControllerKind {
         ControllerKind::Exponential,
     ];
 
-    /// The tank's storage function, `None` for the conventional controller.
-    pub fn storage(self) -> Option<Storage> {
+    /// The tank's energy function `T(x_t)`, `None` for the conventional controller.
+    pub fn tank_function(self) -> Option<TankFunction> {
         match self {
             ControllerKind::Conventional => None,
-            ControllerKind::Quadratic => Some(Storage::Quadratic),
-            ControllerKind::Exponential => Some(Storage::Exponential),
+            ControllerKind::Quadratic => Some(TankFunction::Quadratic),
+            ControllerKind::Exponential => Some(TankFunction::Exponential),
         }
     }
 }
@@ -151,7 +151,8 @@ pub struct Output<const N: usize> {
     pub valve: f64,
     /// Power drawn from the tank over the step that ended, W.
     pub p_tank: f64,
-    /// Storage `W`: eq. (27) with a tank, eq. (19) without.
+    /// The storage function `W` of the whole loop: eq. (27) with a tank, eq. (19)
+    /// without. "Storage" means this W everywhere in the code.
     pub storage: f64,
     /// `integral of e'^T F_ext dt - (W(t) - W(0))`, J: >= 0 while (34) holds.
     pub passivity_margin: f64,
@@ -169,8 +170,8 @@ pub struct Memory<const N: usize> {
     pub f_ext: Vector<N>,
     /// Desired acceleration at t (the tank extrapolates the reference's jerk).
     pub a_d: Vector<N>,
-    /// `V_c` (tanks) or `V_d` (conventional) at t.
-    pub storage: f64,
+    /// Energy of the impedance at t: `V_c` (23) with a tank, `V_d` (19) without.
+    pub impedance_energy: f64,
     /// Exact update: `T`. Paper update: `x_t`.
     pub tank: f64,
     /// Paper update: `x_t'` evaluated at t, integrated over the next step.
@@ -229,15 +230,14 @@ pub fn build_controller<const N: usize>(
     kind: ControllerKind,
     cfg: &ControllerConfig<N>,
 ) -> Result<Box<dyn Controller<N>>, ConfigError> {
-    Ok(match kind.storage() {
+    Ok(match kind.tank_function() {
         None => Box::new(Conventional::new(cfg)?),
-        Some(storage) => {
-            let cfg = ControllerConfig { storage, ..*cfg };
-            match cfg.update {
-                TankUpdate::Exact => Box::new(TankController::<N, ExactBookkeeping>::new(&cfg)?),
-                TankUpdate::Paper => Box::new(TankController::<N, PaperOde>::new(&cfg)?),
+        Some(tank_fn) => match cfg.update {
+            TankUpdate::Exact => {
+                Box::new(TankController::<N, ExactBookkeeping>::new(cfg, tank_fn)?)
             }
-        }
+            TankUpdate::Paper => Box::new(TankController::<N, PaperOde>::new(cfg, tank_fn)?),
+        },
     })
 }
 
@@ -367,7 +367,7 @@ impl<const N: usize> Controller<N> for Conventional<N> {
                 e_dot,
                 f_ext: s.f_ext,
                 a_d: s.a_d,
-                storage: w,
+                impedance_energy: w,
                 tank: 0.0,
                 x_t_rate: 0.0,
                 port_work,
@@ -398,7 +398,7 @@ pub struct TankController<const N: usize, L: TankLaw> {
     robot: RobotModel<N>,
     robot_lambda_inv: Matrix<N>,
     tank: TankParams,
-    storage: Storage,
+    tank_fn: TankFunction,
     f_max: f64,
     memory: ControllerState<N>,
     law: std::marker::PhantomData<L>,
@@ -409,7 +409,7 @@ pub struct TankController<const N: usize, L: TankLaw> {
 pub struct Booked {
     /// `T`, J.
     pub tank: f64,
-    /// `x_t`, the storage function's coordinate of `T`.
+    /// `x_t`, the tank state whose energy `T(x_t)` is.
     pub x_t: f64,
     /// Exact: 1 if the step stored all its energy, 0 if a full tank refused
     /// some. Paper: eq. (8) at `T(t_k)`.
@@ -465,7 +465,7 @@ impl TankLaw for ExactBookkeeping {
         // would overfill the tank is dissipated.
         let booked = match prev {
             None => c.tank.t_0,
-            Some(m) => m.tank + m.f_ext.dot(&(e - m.e)) - (v_c - m.storage),
+            Some(m) => m.tank + m.f_ext.dot(&(e - m.e)) - (v_c - m.impedance_energy),
         };
         let (tank, sigma) = if booked > c.tank.t_max {
             (c.tank.t_max, 0.0)
@@ -474,7 +474,7 @@ impl TankLaw for ExactBookkeeping {
         };
         Ok(Booked {
             tank,
-            x_t: c.storage.state(tank),
+            x_t: c.tank_fn.state(tank),
             sigma,
         })
     }
@@ -507,7 +507,7 @@ impl TankLaw for PaperOde {
     ) -> Result<Booked, ControlError> {
         let t_0 = c.tank.t_0;
         let x_t = match prev {
-            None => c.storage.paper_initial_state(t_0),
+            None => c.tank_fn.paper_initial_state(t_0),
             Some(m) => m.tank + (s.t - m.t) * m.x_t_rate,
         };
         if !x_t.is_finite() {
@@ -515,11 +515,11 @@ impl TankLaw for PaperOde {
                 t: s.t,
                 reason: format!(
                     "the {} tank's state x_t = {x_t} is not finite (T_0 = {t_0} J)",
-                    c.storage.name()
+                    c.tank_fn.name()
                 ),
             });
         }
-        let tank = c.storage.energy(x_t);
+        let tank = c.tank_fn.energy(x_t);
         if !tank.is_finite() {
             return Err(ControlError::Tank {
                 t: s.t,
@@ -554,7 +554,7 @@ impl TankLaw for PaperOde {
         let e_dot = plan.e_dot;
         let f_w = c.imp.inertia_force(&(plan.e_dd_open - plan.e_dd_closed)) * valve;
         let x_t = booked.x_t;
-        let rate = c.storage.paper_rate(
+        let rate = c.tank_fn.paper_rate(
             x_t,
             booked.sigma,
             e_dot.dot(&(c.imp.damping * e_dot)),
@@ -565,7 +565,7 @@ impl TankLaw for PaperOde {
                 t: plan.s.t,
                 reason: format!(
                     "x_t' = {rate} at x_t = {x_t}: 1/y_t with y_t = {} is singular",
-                    c.storage.port_gain(x_t)
+                    c.tank_fn.port_gain(x_t)
                 ),
             });
         }
@@ -573,7 +573,7 @@ impl TankLaw for PaperOde {
     }
 
     fn energy_of<const N: usize>(c: &TankController<N, Self>, m: &Memory<N>) -> f64 {
-        c.storage.energy(m.tank)
+        c.tank_fn.energy(m.tank)
     }
 }
 
@@ -602,7 +602,7 @@ fn blend<const N: usize>(closed: &Vector<N>, open: &Vector<N>, v: f64) -> Vector
 }
 
 impl<const N: usize, L: TankLaw> TankController<N, L> {
-    pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
+    pub fn new(cfg: &ControllerConfig<N>, tank_fn: TankFunction) -> Result<Self, ConfigError> {
         cfg.validate()?;
         let imp = cfg.constant_impedance();
         let floor = InertiaFloor {
@@ -617,7 +617,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             robot: cfg.robot,
             robot_lambda_inv,
             tank: cfg.tank,
-            storage: cfg.storage,
+            tank_fn,
             f_max: cfg.f_max,
             memory: None,
             law: std::marker::PhantomData,
@@ -644,7 +644,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         let (h2, h3) = (h * h, h * h * h);
         let de = p.e_dot * h + e_dd * (0.5 * h2) + p.jerk.0 * (h3 / 12.0) - m * (h3 / 6.0);
         let e_dot_next = p.e_dot + e_dd * h - m * (0.5 * h2);
-        let dv = self.imp.storage(&(p.e + de), &e_dot_next) - p.v_c;
+        let dv = self.imp.energy(&(p.e + de), &e_dot_next) - p.v_c;
         p.tank + p.s.f_ext.dot(&de) - dv
     }
 
@@ -676,9 +676,9 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
 
 impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
     fn kind(&self) -> ControllerKind {
-        match self.storage {
-            Storage::Quadratic => ControllerKind::Quadratic,
-            Storage::Exponential => ControllerKind::Exponential,
+        match self.tank_fn {
+            TankFunction::Quadratic => ControllerKind::Quadratic,
+            TankFunction::Exponential => ControllerKind::Exponential,
         }
     }
 
@@ -687,7 +687,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         let prev = self.memory.as_ref();
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
-        let v_c = self.imp.storage(&e, &e_dot);
+        let v_c = self.imp.energy(&e, &e_dot);
         let dt = prev.map_or(0.0, |m| s.t - m.t);
 
         // 1. Book the step that just ended.
@@ -748,7 +748,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
                 e_dot,
                 f_ext: s.f_ext,
                 a_d: s.a_d,
-                storage: v_c,
+                impedance_energy: v_c,
                 tank: remembered,
                 x_t_rate,
                 port_work,

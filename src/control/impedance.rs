@@ -26,9 +26,9 @@ impl<const N: usize> ConstantImpedance<N> {
         })
     }
 
-    /// Storage of the constant impedance, eq. (23) with `p = Lambda_c e'`:
+    /// Energy of the constant impedance, eq. (23) with `p = Lambda_c e'`:
     /// `V = 1/2 e'^T Lambda_c e' + 1/2 e^T K_c e`.
-    pub fn storage(&self, e: &Vector<N>, e_dot: &Vector<N>) -> f64 {
+    pub fn energy(&self, e: &Vector<N>, e_dot: &Vector<N>) -> f64 {
         0.5 * e_dot.dot(&(self.lambda * e_dot)) + 0.5 * e.dot(&(self.stiffness * e))
     }
 

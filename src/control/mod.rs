@@ -14,7 +14,7 @@ pub use controller::{
 };
 pub use impedance::{ConstantImpedance, InertiaFloor};
 pub use plant::{Plant, PlantParams};
-pub use tank::{Storage, TankUpdate};
+pub use tank::{TankFunction, TankUpdate};
 
 /// An `N`-vector of `f64` (positions, velocities, forces).
 pub type Vector<const N: usize> = nalgebra::SVector<f64, N>;

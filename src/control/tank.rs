@@ -1,24 +1,24 @@
-//! Energy tanks: the storage function `T(x_t)` and the two ways of updating it.
+//! Energy tanks: the energy function `T(x_t)` and the two ways of updating it.
 
 use crate::choice::Choice;
 use serde::{Deserialize, Serialize};
 
-/// The storage function of the tank.
+/// The tank's energy as a function of its state, `T(x_t)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
-pub enum Storage {
+pub enum TankFunction {
     /// The earlier tank, `T = x_t^2 / 2` (eqs. 36-37).
     Quadratic,
     /// The paper's new tank, `T = exp(x_t)` (eqs. 6, 25).
     Exponential,
 }
 
-impl Storage {
+impl TankFunction {
     /// `T(x_t)`: eq. (6) or `x_t^2 / 2`.
     pub fn energy(self, x_t: f64) -> f64 {
         match self {
-            Storage::Quadratic => 0.5 * x_t * x_t,
-            Storage::Exponential => x_t.exp(),
+            TankFunction::Quadratic => 0.5 * x_t * x_t,
+            TankFunction::Exponential => x_t.exp(),
         }
     }
 
@@ -28,8 +28,8 @@ impl Storage {
     /// `ln(MIN_POSITIVE)` = -708.4 for the exponential one, whose `T` can never be 0.
     pub fn state(self, t: f64) -> f64 {
         match self {
-            Storage::Quadratic => (2.0 * t.max(0.0)).sqrt(),
-            Storage::Exponential => t.max(f64::MIN_POSITIVE).ln(),
+            TankFunction::Quadratic => (2.0 * t.max(0.0)).sqrt(),
+            TankFunction::Exponential => t.max(f64::MIN_POSITIVE).ln(),
         }
     }
 
@@ -37,16 +37,16 @@ impl Storage {
     /// the exponential tank, which is the point of the paper-mode experiment.
     pub fn paper_initial_state(self, t0: f64) -> f64 {
         match self {
-            Storage::Quadratic => (2.0 * t0).sqrt(),
-            Storage::Exponential => t0.ln(),
+            TankFunction::Quadratic => (2.0 * t0).sqrt(),
+            TankFunction::Exponential => t0.ln(),
         }
     }
 
     /// The tank's port output `y_t = dT/dx_t` (eq. 5): `exp(x_t)` or `x_t`.
     pub fn port_gain(self, x_t: f64) -> f64 {
         match self {
-            Storage::Quadratic => x_t,
-            Storage::Exponential => x_t.exp(),
+            TankFunction::Quadratic => x_t,
+            TankFunction::Exponential => x_t.exp(),
         }
     }
 
@@ -62,8 +62,8 @@ impl Storage {
 
     pub fn name(self) -> &'static str {
         match self {
-            Storage::Quadratic => "quadratic",
-            Storage::Exponential => "exponential",
+            TankFunction::Quadratic => "quadratic",
+            TankFunction::Exponential => "exponential",
         }
     }
 }
@@ -73,7 +73,7 @@ impl Storage {
 #[serde(rename_all = "lowercase")]
 pub enum TankUpdate {
     /// Discrete-time energy bookkeeping: the tank receives exactly the energy
-    /// that left the impedance storage over the step and was not supplied
+    /// that left the impedance's energy over the step and was not supplied
     /// through the interaction port. Passive by construction at any step size.
     #[default]
     Exact,
@@ -110,7 +110,7 @@ mod tests {
 
     #[test]
     fn state_inverts_energy() {
-        for s in [Storage::Quadratic, Storage::Exponential] {
+        for s in [TankFunction::Quadratic, TankFunction::Exponential] {
             for t in [1e-6, 0.1, 1.0, 20.0] {
                 let x = s.state(t);
                 assert!((s.energy(x) - t).abs() <= 1e-14 * t.max(1.0), "{s:?} {t}");
@@ -121,25 +121,25 @@ mod tests {
     #[test]
     fn paper_rate_is_power_over_port_gain() {
         // exponential tank at x_t = ln 2 (T = 2): y_t = 2
-        let r = Storage::Exponential.paper_rate(2f64.ln(), 1.0, 3.0, 1.0);
+        let r = TankFunction::Exponential.paper_rate(2f64.ln(), 1.0, 3.0, 1.0);
         assert!((r - 1.0).abs() < 1e-15);
         // quadratic tank at x_t = 2 (T = 2): y_t = 2; sigma = 0 stores nothing
-        assert_eq!(Storage::Quadratic.paper_rate(2.0, 0.0, 3.0, 1.0), -0.5);
+        assert_eq!(TankFunction::Quadratic.paper_rate(2.0, 0.0, 3.0, 1.0), -0.5);
     }
 
     #[test]
     fn empty_tanks_are_singular_in_the_paper_update() {
-        assert!(!Storage::Quadratic
+        assert!(!TankFunction::Quadratic
             .paper_rate(0.0, 1.0, 1.0, 0.0)
             .is_finite());
         // T_0 = 0 is x_t = -inf: not a state the exponential tank can be in
         assert_eq!(
-            Storage::Exponential.paper_initial_state(0.0),
+            TankFunction::Exponential.paper_initial_state(0.0),
             f64::NEG_INFINITY
         );
         // and T_0 = 1e-300 is a state whose 1/y_t overflows
-        let x0 = Storage::Exponential.paper_initial_state(1e-300);
-        assert!(!Storage::Exponential
+        let x0 = TankFunction::Exponential.paper_initial_state(1e-300);
+        assert!(!TankFunction::Exponential
             .paper_rate(x0, 1.0, 1e10, 0.0)
             .is_finite());
     }

@@ -3,7 +3,7 @@
 use super::{axis, decode, diagonal, entry, enum_type, identifier, input, output, param};
 use crate::control::{
     build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, RobotModel,
-    Sample, Step, Storage, TankParams, TankUpdate,
+    Sample, Step, TankParams, TankUpdate,
 };
 use crate::fmi::{MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar};
 use serde::{Deserialize, Serialize};
@@ -336,7 +336,6 @@ impl<const N: usize> ControllerFmu<N> {
                 t_min: v.real(w.t_min),
                 t_0: v.real(w.t_0),
             },
-            storage: kind.storage().unwrap_or(Storage::Exponential),
             update: decode::<TankUpdate>(v.int(w.tank_update), "tank_update")?,
             f_max: v.real(w.f_max),
             inertia_floor: v.real(w.inertia_floor),
