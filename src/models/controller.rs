@@ -1,16 +1,19 @@
 //! `TankImpedanceController`: the controller core as an FMU.
 
-use super::{axis, decode, diagonal, entry, enum_type, identifier, input, output, param};
+use super::{
+    axis, decode, diagonal, entry, enum_type, identifier, input, output, param, restore_state,
+    save_state, Adapter,
+};
 use crate::control::{
     build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, RobotModel,
     Sample, Step, TankParams, TankUpdate,
 };
-use crate::fmi::{MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar};
+use crate::fmi::{MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use serde::{Deserialize, Serialize};
 
 /// Value references of the controller FMU.
 #[derive(Clone, Copy, Debug)]
-pub struct Vars<const N: usize> {
+pub(super) struct Vars<const N: usize> {
     controller: Var,
     tank_update: Var,
     lambda_c: MatVar<N>,
@@ -293,23 +296,18 @@ pub struct ControllerFmu<const N: usize> {
     pending: Option<Step<N>>,
 }
 
+/// What an initialized controller remembers beyond its parameters.
 #[derive(Serialize, Deserialize)]
 struct Saved<const N: usize> {
-    initialized: bool,
     memory: ControllerState<N>,
     last_step: Option<f64>,
 }
 
-impl<const N: usize> ControllerFmu<N> {
-    pub const FACTORY: ModelFactory = ModelFactory {
-        table: || table::<N>().0,
-        create: || Box::new(Self::new()),
-    };
-
-    pub fn new() -> Self {
-        Self::fresh(table::<N>().1)
+impl<const N: usize> Adapter for ControllerFmu<N> {
+    type Vars = Vars<N>;
+    fn describe() -> (Table, Vars<N>) {
+        table::<N>()
     }
-
     fn fresh(vars: Vars<N>) -> Self {
         Self {
             vars,
@@ -319,7 +317,9 @@ impl<const N: usize> ControllerFmu<N> {
             pending: None,
         }
     }
+}
 
+impl<const N: usize> ControllerFmu<N> {
     fn config(&self, v: &Values) -> Result<(ControllerKind, ControllerConfig<N>), ModelError> {
         let w = &self.vars;
         let kind = decode::<ControllerKind>(v.int(w.controller), "controller")?;
@@ -359,12 +359,6 @@ impl<const N: usize> ControllerFmu<N> {
             k_d: v.matrix(w.k_c) + v.matrix(w.k_v),
             f_g: v.vector(w.f_g),
         }
-    }
-}
-
-impl<const N: usize> Default for ControllerFmu<N> {
-    fn default() -> Self {
-        Self::new()
     }
 }
 
@@ -421,12 +415,10 @@ impl<const N: usize> Model for ControllerFmu<N> {
     }
 
     fn save(&self) -> Vec<u8> {
-        let saved = Saved::<N> {
-            initialized: self.controller.is_some(),
-            memory: self.controller.as_ref().and_then(|c| c.state()),
+        save_state(self.controller.as_ref().map(|c| Saved::<N> {
+            memory: c.state(),
             last_step: self.last_step,
-        };
-        postcard::to_stdvec(&saved).expect("serializes")
+        }))
     }
 
     fn restore(
@@ -435,20 +427,18 @@ impl<const N: usize> Model for ControllerFmu<N> {
         start_time: f64,
         bytes: &[u8],
     ) -> Result<(), ModelError> {
-        let saved: Saved<N> = postcard::from_bytes(bytes)
-            .map_err(|e| ModelError(format!("controller state is corrupt ({e})")))?;
-        if saved.initialized {
-            self.initialize(values, start_time)?;
-            self.controller
-                .as_mut()
-                .expect("just built")
-                .set_state(saved.memory);
-            self.last_step = saved.last_step;
-        } else {
-            self.controller = None;
-            self.last_step = None;
+        match restore_state::<Saved<N>>("controller", bytes)? {
+            Some(saved) => {
+                self.initialize(values, start_time)?;
+                self.controller
+                    .as_mut()
+                    .expect("just built")
+                    .set_state(saved.memory);
+                self.last_step = saved.last_step;
+                self.pending = None;
+            }
+            None => self.reset(),
         }
-        self.pending = None;
         Ok(())
     }
 }

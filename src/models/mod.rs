@@ -8,7 +8,47 @@ mod plant;
 mod scenario;
 
 use crate::choice::Choice;
-use crate::fmi::{Causality, EnumType, ModelError, ModelFactory, VarSpec};
+use crate::fmi::{Causality, EnumType, Model, ModelError, ModelFactory, Table, VarSpec};
+use serde::{de::DeserializeOwned, Serialize};
+
+/// What every adapter has: a variable table with the typed handles its
+/// builder returned, and a fresh (uninitialized) model over those handles.
+/// [`factory`] turns it into the library's [`ModelFactory`].
+trait Adapter: Model + Sized + 'static {
+    /// The typed value references (`Var`, `VecVar<N>`, `MatVar<N>`).
+    type Vars: Copy;
+    /// The table, and the handles into it.
+    fn describe() -> (Table, Self::Vars);
+    /// The model before initialization.
+    fn fresh(vars: Self::Vars) -> Self;
+}
+
+fn table_of<A: Adapter>() -> Table {
+    A::describe().0
+}
+
+fn create<A: Adapter>() -> Box<dyn Model> {
+    Box::new(A::fresh(A::describe().1))
+}
+
+/// The factory of an adapter: one line per model in [`FACTORIES`].
+const fn factory<A: Adapter>() -> ModelFactory {
+    ModelFactory {
+        table: table_of::<A>,
+        create: create::<A>,
+    }
+}
+
+/// A model's own memory as FMU-state bytes (postcard), `None` before
+/// initialization; the FMI layer wraps them with its header and checksum.
+fn save_state<S: Serialize>(state: Option<S>) -> Vec<u8> {
+    postcard::to_stdvec(&state).expect("a model state serializes")
+}
+
+/// The memory [`save_state`] wrote; an error names the model.
+fn restore_state<S: DeserializeOwned>(model: &str, bytes: &[u8]) -> Result<Option<S>, ModelError> {
+    postcard::from_bytes(bytes).map_err(|e| ModelError(format!("{model} state is corrupt ({e})")))
+}
 
 pub use controller::ControllerFmu;
 pub use null::NullFmu;
@@ -17,13 +57,13 @@ pub use scenario::ScenarioFmu;
 
 /// Every model in the shared library; `fmi2Instantiate` picks one by GUID.
 pub const FACTORIES: &[ModelFactory] = &[
-    ControllerFmu::<1>::FACTORY,
-    PlantFmu::<1>::FACTORY,
-    ScenarioFmu::<1>::FACTORY,
-    ControllerFmu::<3>::FACTORY,
-    PlantFmu::<3>::FACTORY,
-    ScenarioFmu::<3>::FACTORY,
-    NullFmu::FACTORY,
+    factory::<ControllerFmu<1>>(),
+    factory::<PlantFmu<1>>(),
+    factory::<ScenarioFmu<1>>(),
+    factory::<ControllerFmu<3>>(),
+    factory::<PlantFmu<3>>(),
+    factory::<ScenarioFmu<3>>(),
+    factory::<NullFmu>(),
 ];
 
 /// `TankImpedanceController` for N = 1, `TankImpedanceController3` for N = 3.

@@ -2,8 +2,8 @@
 //! It exists to measure what an importer's master costs per step by itself,
 //! as the baseline of `benchmarks/fmpy_cosim.py`.
 
-use super::{input, output};
-use crate::fmi::{Model, ModelError, ModelFactory, Table, Values};
+use super::{input, output, Adapter};
+use crate::fmi::{Model, ModelError, Table, Values};
 
 fn table() -> Table {
     let mut t = Table::new("NullModel", "NullModel", "Does nothing: 16 inputs, 16 outputs held at 0 (a baseline for measuring a master's own cost per step)");
@@ -14,11 +14,14 @@ fn table() -> Table {
 
 pub struct NullFmu;
 
-impl NullFmu {
-    pub const FACTORY: ModelFactory = ModelFactory {
-        table,
-        create: || Box::new(NullFmu),
-    };
+impl Adapter for NullFmu {
+    type Vars = ();
+    fn describe() -> (Table, ()) {
+        (table(), ())
+    }
+    fn fresh(_: ()) -> Self {
+        NullFmu
+    }
 }
 
 impl Model for NullFmu {

@@ -1,12 +1,13 @@
 //! `ImpedancePlant`: the robot of eq. (11) as an FMU.
 
-use super::{axis, diagonal, entry, identifier, input, output, param};
+use super::{
+    axis, diagonal, entry, identifier, input, output, param, restore_state, save_state, Adapter,
+};
 use crate::control::{Plant, PlantParams, Vector};
-use crate::fmi::{MatVar, Model, ModelError, ModelFactory, Table, Values, VecVar};
-use serde::{Deserialize, Serialize};
+use crate::fmi::{MatVar, Model, ModelError, Table, Values, VecVar};
 
 #[derive(Clone, Copy, Debug)]
-struct Vars<const N: usize> {
+pub(super) struct Vars<const N: usize> {
     lambda: MatVar<N>,
     mu: MatVar<N>,
     x0: VecVar<N>,
@@ -90,28 +91,13 @@ pub struct PlantFmu<const N: usize> {
     plant: Option<Plant<N>>,
 }
 
-#[derive(Serialize, Deserialize)]
-struct Saved<const N: usize> {
-    state: Option<(Vector<N>, Vector<N>)>,
-}
-
-impl<const N: usize> PlantFmu<N> {
-    pub const FACTORY: ModelFactory = ModelFactory {
-        table: || table::<N>().0,
-        create: || Box::new(Self::new()),
-    };
-
-    pub fn new() -> Self {
-        Self {
-            vars: table::<N>().1,
-            plant: None,
-        }
+impl<const N: usize> Adapter for PlantFmu<N> {
+    type Vars = Vars<N>;
+    fn describe() -> (Table, Vars<N>) {
+        table::<N>()
     }
-}
-
-impl<const N: usize> Default for PlantFmu<N> {
-    fn default() -> Self {
-        Self::new()
+    fn fresh(vars: Vars<N>) -> Self {
+        Self { vars, plant: None }
     }
 }
 
@@ -159,14 +145,11 @@ impl<const N: usize> Model for PlantFmu<N> {
     }
 
     fn reset(&mut self) {
-        self.plant = None;
+        *self = Self::fresh(self.vars);
     }
 
     fn save(&self) -> Vec<u8> {
-        postcard::to_stdvec(&Saved::<N> {
-            state: self.plant.as_ref().map(|p| (p.x, p.v)),
-        })
-        .expect("serializes")
+        save_state(self.plant.as_ref().map(|p| (p.x, p.v)))
     }
 
     fn restore(
@@ -175,16 +158,14 @@ impl<const N: usize> Model for PlantFmu<N> {
         start_time: f64,
         bytes: &[u8],
     ) -> Result<(), ModelError> {
-        let saved: Saved<N> = postcard::from_bytes(bytes)
-            .map_err(|e| ModelError(format!("plant state is corrupt ({e})")))?;
-        match saved.state {
+        match restore_state::<(Vector<N>, Vector<N>)>("plant", bytes)? {
             Some((x, v)) => {
                 self.initialize(values, start_time)?;
                 let p = self.plant.as_mut().expect("just built");
                 p.x = x;
                 p.v = v;
             }
-            None => self.plant = None,
+            None => self.reset(),
         }
         Ok(())
     }

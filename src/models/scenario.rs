@@ -2,16 +2,14 @@
 //! parameters are the scenario file's keys, with the same names and meanings.
 
 use super::enum_type;
-use super::{axis, entry, identifier, output, param};
+use super::{axis, entry, identifier, output, param, restore_state, save_state, Adapter};
 use crate::choice::Choice;
 use crate::control::Vector;
-use crate::fmi::{
-    Causality, MatVar, Model, ModelError, ModelFactory, Table, Values, Var, VarSpec, VecVar,
-};
+use crate::fmi::{Causality, MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use crate::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
 
 #[derive(Clone, Copy, Debug)]
-struct Vars<const N: usize> {
+pub(super) struct Vars<const N: usize> {
     amplitude: Var,
     omega: Var,
     schedules: [[Var; 3]; 3],
@@ -225,23 +223,13 @@ pub struct ScenarioFmu<const N: usize> {
     built: Option<(Scenario, ForceProfile)>,
 }
 
-impl<const N: usize> ScenarioFmu<N> {
-    pub const FACTORY: ModelFactory = ModelFactory {
-        table: || table::<N>().0,
-        create: || Box::new(Self::new()),
-    };
-
-    pub fn new() -> Self {
-        Self {
-            vars: table::<N>().1,
-            built: None,
-        }
+impl<const N: usize> Adapter for ScenarioFmu<N> {
+    type Vars = Vars<N>;
+    fn describe() -> (Table, Vars<N>) {
+        table::<N>()
     }
-}
-
-impl<const N: usize> Default for ScenarioFmu<N> {
-    fn default() -> Self {
-        Self::new()
+    fn fresh(vars: Vars<N>) -> Self {
+        Self { vars, built: None }
     }
 }
 
@@ -305,11 +293,13 @@ impl<const N: usize> Model for ScenarioFmu<N> {
     }
 
     fn reset(&mut self) {
-        self.built = None;
+        *self = Self::fresh(self.vars);
     }
 
+    /// The scenario is a pure function of time and its parameters: all it
+    /// remembers is whether it was initialized.
     fn save(&self) -> Vec<u8> {
-        vec![self.built.is_some() as u8]
+        save_state(self.built.as_ref().map(|_| ()))
     }
 
     fn restore(
@@ -318,13 +308,12 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         start_time: f64,
         bytes: &[u8],
     ) -> Result<(), ModelError> {
-        match bytes {
-            [1] => self.initialize(values, start_time),
-            [0] => {
-                self.built = None;
+        match restore_state::<()>("scenario", bytes)? {
+            Some(()) => self.initialize(values, start_time),
+            None => {
+                self.reset();
                 Ok(())
             }
-            _ => Err(ModelError("scenario state is corrupt".into())),
         }
     }
 }
