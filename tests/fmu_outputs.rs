@@ -303,3 +303,38 @@ fn every_output_of_the_three_fmus_is_what_the_model_computes_n1() {
 fn every_output_of_the_three_fmus_is_what_the_model_computes_n3() {
     closed_loop::<3>("3", ControllerKind::Exponential, 100.0);
 }
+
+/// One rule for T_0: the CLI's path (ControllerConfig::validate, via the
+/// scenario) and the FMU's fmi2ExitInitializationMode accept and refuse the
+/// same values, with the exact and with the paper update.
+#[test]
+fn the_cli_and_the_fmu_agree_on_t_0() {
+    use tank_impedance::control::TankUpdate;
+    for update in [TankUpdate::Exact, TankUpdate::Paper] {
+        for t_0 in [0.0, 0.05, 0.1, 1.0, 20.0, 25.0, -1.0] {
+            let mut sc = Preset::Step.scenario();
+            sc.tank.t_0 = t_0;
+            sc.t_end = 0.01;
+            let spec = RunSpec {
+                update,
+                ..RunSpec::new(ControllerKind::Exponential)
+            };
+            // accepted: validated and running past t = 0 (the paper's tanks cannot
+            // start empty: the CLI reports a divergence at t = 0, the FMU refuses
+            // to initialize)
+            let cli_accepts = sim::run::<1>(&sc, "step", spec, |_, _| {})
+                .is_ok_and(|r| r.summary.t_diverged != Some(0.0));
+            let fmu = Fmu::new("TankImpedanceController");
+            let code = if update == TankUpdate::Exact { 1 } else { 2 };
+            let accepted = unsafe {
+                abi::fmi2SetInteger(fmu.c, &fmu.md.vr("tank_update"), 1, &code) == 0
+                    && abi::fmi2SetReal(fmu.c, &fmu.md.vr("T_0"), 1, &t_0) == 0
+                    && abi::fmi2ExitInitializationMode(fmu.c) == 0
+            };
+            assert_eq!(
+                cli_accepts, accepted,
+                "T_0 = {t_0} with the {update:?} update"
+            );
+        }
+    }
+}
