@@ -8,7 +8,9 @@ use clap::Parser;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
-use tank_impedance::fmi::{model_description, Causality, Kind, Table, Variability};
+use tank_impedance::fmi::{
+    model_description, model_description_generated_at, Causality, Kind, Table, Variability,
+};
 use tank_impedance::models::FACTORIES;
 use zip::write::SimpleFileOptions;
 
@@ -172,12 +174,51 @@ and reproduces the paper's figures.</p>
     )
 }
 
-fn write_fmu(out: &Path, t: &Table, lib: &[u8]) -> Result<PathBuf, String> {
+/// When the sources were made: `SOURCE_DATE_EPOCH` if set (the reproducible-
+/// builds convention), else the commit time of `HEAD`, else none. Never the
+/// wall clock, so that building one commit twice gives the same bytes.
+fn source_time(root: &Path) -> Result<Option<String>, String> {
+    let epoch = match std::env::var("SOURCE_DATE_EPOCH") {
+        Ok(s) => Some(
+            s.trim()
+                .parse::<i64>()
+                .map_err(|e| format!("SOURCE_DATE_EPOCH = {s:?}: {e}"))?,
+        ),
+        Err(_) => Command::new("git")
+            .args(["log", "-1", "--format=%ct"])
+            .current_dir(root)
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .and_then(|o| {
+                String::from_utf8_lossy(&o.stdout)
+                    .trim()
+                    .parse::<i64>()
+                    .ok()
+            }),
+    };
+    let Some(epoch) = epoch else { return Ok(None) };
+    let when = time::OffsetDateTime::from_unix_timestamp(epoch)
+        .map_err(|e| format!("time {epoch}: {e}"))?;
+    let format =
+        time::macros::format_description!("[year]-[month]-[day]T[hour]:[minute]:[second]Z");
+    when.format(&format).map(Some).map_err(|e| e.to_string())
+}
+
+fn write_fmu(
+    out: &Path,
+    t: &Table,
+    lib: &[u8],
+    generated: Option<&str>,
+) -> Result<PathBuf, String> {
     let path = out.join(format!("{}.fmu", t.model_identifier));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-    let (xml, doc) = (model_description(t), documentation(t));
+    let (xml, doc) = (
+        model_description_generated_at(t, generated),
+        documentation(t),
+    );
     let entries: [(String, &[u8]); 3] = [
         ("modelDescription.xml".into(), xml.as_bytes()),
         (format!("binaries/linux64/{}.so", t.model_identifier), lib),
@@ -212,9 +253,10 @@ fn run(args: Args) -> Result<(), String> {
     };
     let lib = std::fs::read(&lib_path).map_err(|e| format!("{}: {e}", lib_path.display()))?;
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    let generated = source_time(&root)?;
     for f in FACTORIES {
         let t = (f.table)();
-        let path = write_fmu(&args.out, &t, &lib)?;
+        let path = write_fmu(&args.out, &t, &lib, generated.as_deref())?;
         println!("wrote {}", path.display());
     }
     Ok(())

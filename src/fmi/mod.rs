@@ -13,4 +13,4 @@ pub use model::{Described, Model, ModelError, ModelFactory, Values};
 pub use table::{
     Causality, EnumType, Kind, MatVar, Table, Var, VarSpec, Variability, VecVar, MAGNITUDE_LIMIT,
 };
-pub use xml::{guid, model_description};
+pub use xml::{guid, model_description, model_description_generated_at};

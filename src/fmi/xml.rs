@@ -43,8 +43,23 @@ struct ModelDescription {
     guid: String,
     #[serde(rename = "@description")]
     description: String,
+    #[serde(rename = "@author")]
+    author: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@copyright")]
+    copyright: String,
+    #[serde(rename = "@license")]
+    license: &'static str,
     #[serde(rename = "@generationTool")]
     generation_tool: String,
+    /// When the sources were committed (never the build's wall clock, so that
+    /// two builds of one commit are byte-identical); not part of the GUID.
+    #[serde(
+        rename = "@generationDateAndTime",
+        skip_serializing_if = "Option::is_none"
+    )]
+    generated: Option<String>,
     #[serde(rename = "@variableNamingConvention")]
     naming: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
@@ -414,7 +429,12 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
         model_name: t.model_name.clone(),
         guid: guid.into(),
         description: t.description.clone(),
+        author: env!("CARGO_PKG_AUTHORS"),
+        version: env!("CARGO_PKG_VERSION"),
+        copyright: format!("Copyright (c) 2026 {}", env!("CARGO_PKG_AUTHORS")),
+        license: env!("CARGO_PKG_LICENSE"),
         generation_tool: format!("tank-impedance {}", env!("CARGO_PKG_VERSION")),
+        generated: None,
         naming: "structured",
         event_indicators: 0,
         co_simulation: CoSimulation {
@@ -470,7 +490,16 @@ pub fn guid(t: &Table) -> String {
     format!("{{{}}}", uuid::Uuid::new_v5(&namespace, text.as_bytes()))
 }
 
-/// The complete modelDescription.xml of `t`, with its GUID.
+/// The complete modelDescription.xml of `t`, with its GUID (the committed
+/// form, without a generation time).
 pub fn model_description(t: &Table) -> String {
-    render(&document(t, &guid(t)))
+    model_description_generated_at(t, None)
+}
+
+/// As [`model_description`], with `generationDateAndTime` (an xs:dateTime such
+/// as `2026-12-14T06:20:05Z`) when given. The GUID does not depend on it.
+pub fn model_description_generated_at(t: &Table, generated: Option<&str>) -> String {
+    let mut md = document(t, &guid(t));
+    md.generated = generated.map(String::from);
+    render(&md)
 }

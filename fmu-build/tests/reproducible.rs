@@ -1,0 +1,76 @@
+//! Two builds of the same sources give byte-identical `.fmu` files: fixed zip
+//! order and timestamps, and a `generationDateAndTime` taken from
+//! `SOURCE_DATE_EPOCH` (or the commit), never from the wall clock. (Two cold
+//! builds of the library in different clones were also compared once by hand:
+//! identical, see the closing note of issue 7/8.)
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn build(out: &PathBuf, epoch: Option<&str>) {
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_fmu-build"));
+    cmd.arg("--out").arg(out);
+    match epoch {
+        Some(e) => cmd.env("SOURCE_DATE_EPOCH", e),
+        None => cmd.env_remove("SOURCE_DATE_EPOCH"),
+    };
+    let run = cmd.output().expect("fmu-build runs");
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+}
+
+fn xml_of(fmu: &PathBuf) -> String {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut xml = String::new();
+    std::io::Read::read_to_string(&mut zip.by_name("modelDescription.xml").unwrap(), &mut xml)
+        .unwrap();
+    xml
+}
+
+#[test]
+fn two_builds_are_byte_identical_and_dated_by_the_source() {
+    let base = std::env::temp_dir().join(format!("fmu-build-repro-{}", std::process::id()));
+    let (a, b) = (base.join("a"), base.join("b"));
+    build(&a, Some("1765692000"));
+    std::thread::sleep(std::time::Duration::from_millis(1100)); // a wall clock would now differ
+    build(&b, Some("1765692000"));
+    let mut names: Vec<_> = std::fs::read_dir(&a)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    names.sort();
+    assert_eq!(names.len(), 7);
+    for name in &names {
+        let (x, y) = (
+            std::fs::read(a.join(name)).unwrap(),
+            std::fs::read(b.join(name)).unwrap(),
+        );
+        assert!(x == y, "{name:?} differs between two builds");
+    }
+    let fmu = a.join("TankImpedanceController.fmu");
+    let xml = xml_of(&fmu);
+    assert!(
+        xml.contains(r#"generationDateAndTime="2025-12-14T06:00:00Z""#),
+        "{}",
+        &xml[..600]
+    );
+    for attribute in [
+        "author=",
+        "version=\"0.1.0\"",
+        "copyright=",
+        "license=\"MIT OR Apache-2.0\"",
+    ] {
+        assert!(xml.contains(attribute), "{attribute}");
+    }
+    // the same build dated otherwise differs only in that attribute, and keeps its GUID
+    build(&b, Some("0"));
+    let other = xml_of(&b.join("TankImpedanceController.fmu"));
+    assert_eq!(
+        other.replace(r#"generationDateAndTime="1970-01-01T00:00:00Z""#, ""),
+        xml.replace(r#"generationDateAndTime="2025-12-14T06:00:00Z""#, "")
+    );
+    let _ = std::fs::remove_dir_all(&base);
+}
