@@ -282,3 +282,21 @@ def test_documentation_lists_every_enumeration_code(path):
             assert f"<code>{v.name}</code>" in html
             for item in types[v.declaredType.name].items:
                 assert f"<li><code>{item.value}</code> = <code>{item.name}</code>" in html, (v.name, item.name)
+
+
+@pytest.mark.parametrize("path", FMUS, ids=os.path.basename)
+def test_every_fmu_carries_an_icon_and_vendor_metadata(path):
+    """model.png at the root (FMI 2.0 lets tools show it on the block), and the
+    author, version, copyright, license and generation time a vendor expects."""
+    import struct
+    import zipfile
+
+    from fmpy import read_model_description
+
+    png = zipfile.ZipFile(path).read("model.png")
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    width, height = struct.unpack(">II", png[16:24])
+    assert (width, height) == (128, 128)
+    md = read_model_description(path)
+    assert md.author and md.version and md.copyright and md.license
+    assert md.generationDateAndTime and md.generationDateAndTime.endswith("Z")
