@@ -29,6 +29,11 @@ fn workspace_root() -> PathBuf {
         .to_path_buf()
 }
 
+/// Where the harness keeps what it builds and unpacks: `<target>/fmu-harness`.
+pub fn work_dir() -> PathBuf {
+    target_dir().join("fmu-harness")
+}
+
 fn target_dir() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR")
         .map(PathBuf::from)
