@@ -37,48 +37,52 @@ enum Dof {
     Seven,
 }
 
+/// `simulate`'s options.
+#[derive(clap::Args)]
+struct SimulateArgs {
+    #[arg(long, value_parser = choice::<ControllerKind>())]
+    controller: ControllerKind,
+    /// A built-in preset of the paper's section 5.
+    #[arg(
+        long,
+        value_enum,
+        conflicts_with = "scenario_file",
+        required_unless_present = "scenario_file"
+    )]
+    scenario: Option<PresetArg>,
+    /// A TOML scenario file (see `scenario --print`).
+    #[arg(long)]
+    scenario_file: Option<PathBuf>,
+    /// Communication step, s (overrides the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    dt: Option<f64>,
+    /// End time, s (overrides the scenario's).
+    #[arg(long, allow_negative_numbers = true)]
+    t_end: Option<f64>,
+    /// Initial tank energy, J (overrides tank.T_0).
+    #[arg(long, allow_negative_numbers = true)]
+    t0: Option<f64>,
+    /// exact: discrete energy bookkeeping; paper: the paper's ODE, explicitly.
+    #[arg(long, value_parser = choice::<TankUpdate>(), default_value = "exact")]
+    tank_update: TankUpdate,
+    /// Actuator limit per component, N.
+    #[arg(long, allow_negative_numbers = true)]
+    f_max: Option<f64>,
+    /// Degrees of freedom (every scalar of the scenario on every axis).
+    #[arg(long, value_enum, default_value = "1")]
+    dof: Dof,
+    /// Write one row per step.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Write the summary.
+    #[arg(long)]
+    json: Option<PathBuf>,
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Run one closed-loop simulation.
-    Simulate {
-        #[arg(long, value_parser = choice::<ControllerKind>())]
-        controller: ControllerKind,
-        /// A built-in preset of the paper's section 5.
-        #[arg(
-            long,
-            value_enum,
-            conflicts_with = "scenario_file",
-            required_unless_present = "scenario_file"
-        )]
-        scenario: Option<PresetArg>,
-        /// A TOML scenario file (see `scenario --print`).
-        #[arg(long)]
-        scenario_file: Option<PathBuf>,
-        /// Communication step, s (overrides the scenario's).
-        #[arg(long, allow_negative_numbers = true)]
-        dt: Option<f64>,
-        /// End time, s (overrides the scenario's).
-        #[arg(long, allow_negative_numbers = true)]
-        t_end: Option<f64>,
-        /// Initial tank energy, J (overrides tank.T_0).
-        #[arg(long, allow_negative_numbers = true)]
-        t0: Option<f64>,
-        /// exact: discrete energy bookkeeping; paper: the paper's ODE, explicitly.
-        #[arg(long, value_parser = choice::<TankUpdate>(), default_value = "exact")]
-        tank_update: TankUpdate,
-        /// Actuator limit per component, N.
-        #[arg(long, allow_negative_numbers = true)]
-        f_max: Option<f64>,
-        /// Degrees of freedom (every scalar of the scenario on every axis).
-        #[arg(long, value_enum, default_value = "1")]
-        dof: Dof,
-        /// Write one row per step.
-        #[arg(long)]
-        csv: Option<PathBuf>,
-        /// Write the summary.
-        #[arg(long)]
-        json: Option<PathBuf>,
-    },
+    Simulate(SimulateArgs),
     /// Print a built-in scenario as a TOML file.
     Scenario {
         #[arg(long, value_enum)]
@@ -158,20 +162,20 @@ fn run_to_files<const N: usize>(
     Ok(result)
 }
 
-#[allow(clippy::too_many_arguments)]
-fn simulate(
-    controller: ControllerKind,
-    scenario: Option<PresetArg>,
-    scenario_file: Option<PathBuf>,
-    dt: Option<f64>,
-    t_end: Option<f64>,
-    t0: Option<f64>,
-    tank_update: TankUpdate,
-    f_max: Option<f64>,
-    dof: Dof,
-    csv: Option<PathBuf>,
-    json: Option<PathBuf>,
-) -> Result<(), Failure> {
+fn simulate(args: SimulateArgs) -> Result<(), Failure> {
+    let SimulateArgs {
+        controller,
+        scenario,
+        scenario_file,
+        dt,
+        t_end,
+        t0,
+        tank_update,
+        f_max,
+        dof,
+        csv,
+        json,
+    } = args;
     let (mut sc, name) = match (scenario, scenario_file) {
         (Some(p), _) => (preset(p).scenario(), preset(p).name().to_string()),
         (None, Some(path)) => {
@@ -300,31 +304,7 @@ fn paper(out: &Path, csv_every: usize) -> Result<(), Failure> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Simulate {
-            controller,
-            scenario,
-            scenario_file,
-            dt,
-            t_end,
-            t0,
-            tank_update,
-            f_max,
-            dof,
-            csv,
-            json,
-        } => simulate(
-            controller,
-            scenario,
-            scenario_file,
-            dt,
-            t_end,
-            t0,
-            tank_update,
-            f_max,
-            dof,
-            csv,
-            json,
-        ),
+        Command::Simulate(args) => simulate(args),
         Command::Scenario { print } => {
             print!("{}", preset(print).scenario().to_toml());
             Ok(())
