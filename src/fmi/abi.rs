@@ -134,18 +134,16 @@ pub unsafe fn instantiate(
         let Some(guid) = (unsafe { c_str(guid) }) else {
             return refuse("fmuGUID is null".into());
         };
-        if let Some(m) = models.iter().find(|m| m.guid == guid) {
-            {
-                let inst = Box::new(Instance::new(cname.clone(), callbacks, logging_on != 0, m));
-                inst.log(
-                    OK,
-                    "logEvents",
-                    &format!("instantiated {} as '{name}'", inst.table.model_identifier),
-                );
-                return Box::into_raw(inst) as fmi2Component;
-            }
-        }
-        refuse(format!("fmuGUID {guid} matches no model in this binary (the modelDescription.xml and the binary do not belong together)"))
+        let Some(m) = models.iter().find(|m| m.guid == guid) else {
+            return refuse(format!("fmuGUID {guid} matches no model in this binary (the modelDescription.xml and the binary do not belong together)"));
+        };
+        let inst = Box::new(Instance::new(cname.clone(), callbacks, logging_on != 0, m));
+        inst.log(
+            OK,
+            "logEvents",
+            &format!("instantiated {} as '{name}'", inst.table.model_identifier),
+        );
+        Box::into_raw(inst) as fmi2Component
     }));
     result.unwrap_or(std::ptr::null_mut())
 }

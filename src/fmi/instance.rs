@@ -128,7 +128,9 @@ impl Instance {
         }
     }
 
-    /// Logs an error and returns `fmi2Error` (the instance stays usable).
+    /// Logs an error and returns `fmi2Error`. The instance then enters the
+    /// error state: `abi::with` makes that transition for every call that
+    /// returns `fmi2Error`, refused or failed alike (FMI 2.0, 2.1.3).
     pub fn error(&self, function: &str, message: impl AsRef<str>) -> fmi2Status {
         self.log(
             ERROR,
@@ -136,12 +138,6 @@ impl Instance {
             &format!("{function}: {}", message.as_ref()),
         );
         ERROR
-    }
-
-    /// Logs an error, enters the error state, returns `fmi2Error`.
-    pub fn fail(&mut self, function: &str, message: impl AsRef<str>) -> fmi2Status {
-        self.phase = Phase::Error;
-        self.error(function, message)
     }
 
     /// `Err(status)` (already logged) when `call` is not allowed now.
@@ -244,7 +240,7 @@ impl Instance {
                 self.outputs_stale = false;
                 Ok(())
             }
-            Err(ModelError(m)) => Err(self.fail(function, m)),
+            Err(ModelError(m)) => Err(self.error(function, m)),
         }
     }
 
@@ -446,7 +442,7 @@ impl Instance {
             return s;
         }
         if let Err(ModelError(m)) = self.model.initialize(&self.values, self.start_time) {
-            return self.fail(F, m);
+            return self.error(F, m);
         }
         self.phase = Phase::StepComplete;
         self.time = self.start_time;
@@ -494,7 +490,7 @@ impl Instance {
         }
         self.time = t;
         if let Err(ModelError(m)) = self.model.do_step(&mut self.values, t, h) {
-            return self.fail(F, m);
+            return self.error(F, m);
         }
         self.time = t + h;
         self.mark_outputs_stale();
