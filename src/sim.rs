@@ -33,12 +33,11 @@ pub struct Summary {
     pub reason: Option<String>,
 }
 
-/// A run's summary, why it stopped early (if it did), and diagnostics that
-/// are not part of the summary's fixed schema.
+/// A run's summary (with why it stopped early, if it did: `summary.reason`),
+/// and diagnostics that are not part of the summary's fixed schema.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunResult {
     pub summary: Summary,
-    pub message: Option<String>,
     pub samples: usize,
     /// Smallest valve opening seen.
     pub valve_min: f64,
@@ -131,7 +130,6 @@ pub fn run<const N: usize>(
             passivity_margin_min: f64::INFINITY,
             reason: None,
         },
-        message: None,
         samples: 0,
         valve_min: 1.0,
         inertia_limited: 0,
@@ -148,7 +146,7 @@ pub fn run<const N: usize>(
             Err(err) => {
                 summary.diverged = true;
                 summary.t_diverged = Some(t);
-                result.message = Some(err.to_string());
+                summary.reason = Some(err.to_string());
                 break;
             }
         };
@@ -175,7 +173,7 @@ pub fn run<const N: usize>(
         if !all_finite || out.e.amax() > DIVERGENCE_LIMIT {
             summary.diverged = true;
             summary.t_diverged = Some(t);
-            result.message = Some(if all_finite {
+            summary.reason = Some(if all_finite {
                 format!(
                     "|e| = {:.4e} m exceeds {DIVERGENCE_LIMIT} m at t = {t} s",
                     out.e.amax()
@@ -193,7 +191,6 @@ pub fn run<const N: usize>(
         t += h;
     }
     summary.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
-    summary.reason = result.message.clone();
     if !summary.passivity_margin_min.is_finite() {
         summary.passivity_margin_min = 0.0;
     }

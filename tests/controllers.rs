@@ -324,7 +324,11 @@ fn tanks_ride_through_the_zero_crossing_of_lambda_d() {
                 t_min_seen = t_min_seen.min(o.tank_energy.unwrap());
             })
             .unwrap();
-            assert!(!r.summary.diverged, "dt={dt} {kind:?}: {:?}", r.message);
+            assert!(
+                !r.summary.diverged,
+                "dt={dt} {kind:?}: {:?}",
+                r.summary.reason
+            );
             assert!(r.inertia_limited > 0);
             assert!(r.summary.passivity_margin_min >= -1e-9, "dt={dt}");
             assert!(
@@ -361,9 +365,9 @@ fn paper_update_with_an_empty_tank_ends_as_diverged() {
         let r = sim::run::<1>(&sc, "step", spec, |_, _| {}).unwrap();
         assert!(r.summary.diverged, "{kind:?}");
         assert!(
-            r.message.as_deref().unwrap().contains("tank"),
+            r.summary.reason.as_deref().unwrap().contains("tank"),
             "{:?}",
-            r.message
+            r.summary.reason
         );
     }
 }
@@ -378,7 +382,7 @@ fn paper_update_of_the_exponential_tank_overflows_from_a_tiny_tank() {
     };
     let r = sim::run::<1>(&sc, "step", spec, |_, _| {}).unwrap();
     assert!(r.summary.diverged);
-    assert!(r.message.unwrap().contains("overflows"));
+    assert!(r.summary.reason.unwrap().contains("overflows"));
     // while the exact update of the same tank starts from 1e-6 J and is fine
     let r = sim::run::<1>(
         &sc,

@@ -139,7 +139,7 @@ fn check<const N: usize>(c: &Case) -> Result<(), TestCaseError> {
         lowest_tank = lowest_tank.min(o.tank_energy.unwrap());
     })
     .map_err(|e| TestCaseError::fail(e.to_string()))?;
-    prop_assert!(!r.summary.diverged, "{:?}", r.message);
+    prop_assert!(!r.summary.diverged, "{:?}", r.summary.reason);
     prop_assert!(worst_margin >= -1e-9, "passivity margin {worst_margin}");
     prop_assert!(lowest_tank >= 0.0, "tank {lowest_tank}");
     let t_min = c.scenario.tank.t_min;

@@ -8,31 +8,13 @@
 //! the sentence it guards. Timings are printed-only (README, "Which numbers
 //! are guarded").
 
+use fmu_harness::readme::{self, like, table};
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
 use tank_impedance::choice::Choice;
 use tank_impedance::control::{ControllerKind, TankUpdate};
 use tank_impedance::scenario::{ForceKind, Preset};
 use tank_impedance::sim::{self, RunResult, RunSpec, DIVERGENCE_LIMIT};
-
-fn readme() -> &'static str {
-    static TEXT: OnceLock<String> = OnceLock::new();
-    TEXT.get_or_init(|| {
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md"))
-            .expect("README.md")
-    })
-}
-
-/// `v` formatted the way `printed` is: the same number of decimals, in
-/// scientific notation if `printed` is. The README's minus sign may be U+2212.
-fn like(printed: &str, v: f64) -> String {
-    let p = printed.trim().replace('\u{2212}', "-");
-    let decimals = |m: &str| m.split('.').nth(1).map_or(0, str::len);
-    match p.find('e') {
-        Some(at) => format!("{v:.d$e}", d = decimals(&p[..at])),
-        None => format!("{v:.d$}", d = decimals(&p)),
-    }
-}
 
 #[track_caller]
 fn assert_printed(what: &str, printed: &str, v: f64) {
@@ -54,26 +36,6 @@ fn assert_printed_opt(what: &str, printed: &str, v: Option<f64>) {
         ),
         Some(v) => assert_printed(what, printed, v),
     }
-}
-
-/// The rows of the markdown table whose header line starts with `header`.
-fn table(header: &str) -> Vec<Vec<String>> {
-    let mut lines = readme().lines().skip_while(|l| !l.starts_with(header));
-    assert!(
-        lines.next().is_some(),
-        "README has no table starting with {header:?}"
-    );
-    lines
-        .skip(1) // |---|
-        .take_while(|l| l.starts_with('|'))
-        .map(|l| {
-            l.trim()
-                .trim_matches('|')
-                .split(" | ")
-                .map(|c| c.trim().to_string())
-                .collect()
-        })
-        .collect()
 }
 
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
@@ -142,9 +104,9 @@ fn the_nine_paper_runs_match_the_readme_table_digit_for_digit() {
         assert_printed(&what("passivity margin"), margin, s.passivity_margin_min);
         if s.diverged {
             assert!(
-                r.message.as_deref().unwrap().contains("exceeds"),
+                r.summary.reason.as_deref().unwrap().contains("exceeds"),
                 "{:?}",
-                r.message
+                r.summary.reason
             );
         } else {
             assert_eq!(r.samples, 100_001, "{scenario} {controller} ran to the end");
@@ -167,7 +129,7 @@ fn the_paper_update_matches_the_readme_table() {
         let r = run(Preset::Step, kind(tank), TankUpdate::Paper, Some(t_0));
         let s = &r.summary;
         if result == "runs" {
-            assert!(!s.diverged, "{}: {:?}", what("runs"), r.message);
+            assert!(!s.diverged, "{}: {:?}", what("runs"), r.summary.reason);
             assert_eq!(r.samples, 100_001);
             assert_printed(&what("rms"), rms, s.rms_error);
             assert_printed(&what("max"), max, s.max_abs_error);
@@ -188,7 +150,7 @@ fn the_paper_update_matches_the_readme_table() {
                 .split('`')
                 .nth(1)
                 .unwrap_or_else(|| panic!("{}: no quoted message", what("why")));
-            let message = r.message.as_deref().unwrap();
+            let message = r.summary.reason.as_deref().unwrap();
             assert!(
                 message.contains(quoted),
                 "{}: the run says {message:?}, the README quotes {quoted:?}",
@@ -203,7 +165,7 @@ fn the_paper_update_matches_the_readme_table() {
 /// margin is: - free: ... (quadratic) and ... (exponential); - random: ...".
 #[test]
 fn the_paper_update_margins_on_the_other_presets_match_the_readme() {
-    let text = readme();
+    let text = readme::text();
     for preset in [Preset::Free, Preset::Random] {
         let prefix = format!("- {}: ", preset.name());
         let line = text
@@ -341,9 +303,9 @@ fn the_claims_table_holds() {
     );
     assert_eq!(r.summary.t_diverged, Some(1e-3));
     assert!(
-        r.message.as_deref().unwrap().contains("x_t = 986."),
+        r.summary.reason.as_deref().unwrap().contains("x_t = 986."),
         "{:?}",
-        r.message
+        r.summary.reason
     );
     // "The old quadratic tank survives T_0 = 1e-6 J, though it creates energy
     // doing so. Integrating T instead of x_t has no singularity for either

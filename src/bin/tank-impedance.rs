@@ -220,7 +220,8 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         s.rms_error,
         s.max_abs_error,
         s.passivity_margin_min,
-        r.message
+        r.summary
+            .reason
             .as_deref()
             .map(|m| format!("; diverged: {m}"))
             .unwrap_or_default()
@@ -294,7 +295,7 @@ fn paper(out: &Path, csv_every: usize) -> Result<(), Failure> {
                 opt(s.tank_energy_min, 6),
                 opt(s.tank_energy_max, 4),
                 s.passivity_margin_min,
-                r.message.as_deref().unwrap_or("")
+                r.summary.reason.as_deref().unwrap_or("")
             );
         }
     }

@@ -1,9 +1,9 @@
 //! `ImpedanceScenario`: the paper's experiments as a source FMU. Its
 //! parameters are the scenario file's keys, with the same names and meanings.
 
-use super::enum_type;
-use super::{axis, entry, identifier, output, param, restore_state, save_state, Adapter};
-use crate::choice::Choice;
+use super::{
+    axis, decode, entry, enum_type, identifier, output, param, restore_state, save_state, Adapter,
+};
 use crate::control::Vector;
 use crate::fmi::{Causality, MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use crate::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
@@ -248,13 +248,7 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         sc.impedance.damping = sched(1);
         sc.impedance.stiffness = sched(2);
         sc.force = Force {
-            kind: ForceKind::from_code(v.int(w.kind)).ok_or_else(|| {
-                ModelError(format!(
-                    "force.kind = {} is not one of {}",
-                    v.int(w.kind),
-                    ForceKind::listing()
-                ))
-            })?,
+            kind: decode::<ForceKind>(v.int(w.kind), "force.kind")?,
             magnitude: v.real(w.magnitude),
             time: v.real(w.time),
             bandwidth: v.real(w.bandwidth),
