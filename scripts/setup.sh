@@ -1,4 +1,14 @@
 # Sourced by run-tests.sh and run-paper.sh: installs what a fresh machine lacks.
+
+# apt_install PACKAGE WHY: installs a Debian package, with sudo unless root.
+apt_install() {
+    echo "setup: installing $1 ($2)"
+    local sudo=""
+    if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+    $sudo apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "$1" >/dev/null
+}
+
 # bindgen loads libclang.so or libclang-<version>.so; libclang-cpp.so (which
 # some images carry without libclang) does not count.
 have_libclang() {
@@ -9,25 +19,15 @@ have_libclang() {
     return 1
 }
 if ! have_libclang; then
-    echo "setup: installing libclang-dev (fmi-sys generates the FMI bindings with bindgen)"
-    if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
-    $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libclang-dev >/dev/null
+    apt_install libclang-dev "fmi-sys generates the FMI bindings with bindgen"
 fi
 if ! command -v valgrind >/dev/null 2>&1; then
-    echo "setup: installing valgrind (run-tests.sh runs the FMUs under memcheck)"
-    if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
-    $SUDO apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq valgrind >/dev/null
+    apt_install valgrind "run-tests.sh runs the FMUs under memcheck"
 fi
 if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox" 2>/dev/null; then
     echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib, libcosimpy, fmu-manipulation-toolbox"
     if ! python3 -m venv .venv; then
-        # Debian's python3 has no ensurepip without python3-venv
-        echo "setup: installing python3-venv"
-        if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
-        $SUDO apt-get update -qq
-        DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq python3-venv >/dev/null
+        apt_install python3-venv "Debian's python3 has no ensurepip without it"
         rm -rf .venv
         python3 -m venv .venv
     fi

@@ -152,9 +152,13 @@ fn documentation(t: &Table) -> String {
 <h1>{id}</h1>
 <p>{desc}</p>
 <p>FMI 2.0 Co-Simulation, part of <b>tank-impedance</b> {version}. Three FMUs work together:
-<code>ImpedanceScenario</code> (trajectory, desired impedance, external force) feeds
-<code>TankImpedanceController</code>, whose force <code>F_tau</code> drives
-<code>ImpedancePlant</code>, whose <code>x</code>, <code>v</code> go back to the controller.
+<code>ImpedanceScenario</code> feeds <code>TankImpedanceController</code> the desired trajectory
+(<code>x_d</code>, <code>v_d</code>, <code>a_d</code>), the external force <code>F_ext</code> and the
+time-varying parts of the desired impedance (<code>Lambda_v</code>, <code>D_v</code>, <code>K_v</code>;
+the controller adds them to its constant parameters <code>Lambda_c</code>, <code>D_c</code>,
+<code>K_c</code>, eq. 22, so left unconnected or grounded they give the constant impedance). The
+controller's force <code>F_tau</code> drives <code>ImpedancePlant</code>, whose <code>x</code>,
+<code>v</code> go back to the controller.
 Inputs are held over each communication step; outputs at a communication point describe that
 point (the controller's <code>F_tau</code> depends directly on its inputs, so read it after setting them).
 Variable step sizes, FMU state get/set/serialize and several instances per process are supported.</p>
@@ -269,25 +273,29 @@ fn icon() -> Vec<u8> {
     bytes
 }
 
-fn write_fmu(
-    out: &Path,
-    t: &Table,
-    lib: &[u8],
-    generated: Option<&str>,
-) -> Result<PathBuf, String> {
+/// What every FMU of one build shares: the library, the icon, the source time.
+struct Shared<'a> {
+    lib: &'a [u8],
+    icon: &'a [u8],
+    generated: Option<&'a str>,
+}
+
+fn write_fmu(out: &Path, t: &Table, shared: &Shared) -> Result<PathBuf, String> {
     let path = out.join(format!("{}.fmu", t.model_identifier));
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let (xml, doc) = (
-        model_description_generated_at(t, generated),
+        model_description_generated_at(t, shared.generated),
         documentation(t),
     );
-    let png = icon();
     let entries: [(String, &[u8]); 4] = [
         ("modelDescription.xml".into(), xml.as_bytes()),
-        ("model.png".into(), &png),
-        (format!("binaries/linux64/{}.so", t.model_identifier), lib),
+        ("model.png".into(), shared.icon),
+        (
+            format!("binaries/linux64/{}.so", t.model_identifier),
+            shared.lib,
+        ),
         ("documentation/index.html".into(), doc.as_bytes()),
     ];
     for (name, bytes) in entries {
@@ -320,9 +328,15 @@ fn run(args: Args) -> Result<(), String> {
     let lib = std::fs::read(&lib_path).map_err(|e| format!("{}: {e}", lib_path.display()))?;
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let generated = source_time(&root)?;
+    let icon = icon();
+    let shared = Shared {
+        lib: &lib,
+        icon: &icon,
+        generated: generated.as_deref(),
+    };
     for f in FACTORIES {
         let t = (f.table)();
-        let path = write_fmu(&args.out, &t, &lib, generated.as_deref())?;
+        let path = write_fmu(&args.out, &t, &shared)?;
         println!("wrote {}", path.display());
     }
     Ok(())
