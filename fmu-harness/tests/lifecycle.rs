@@ -82,80 +82,31 @@ fn percent_signs_reach_the_logger_intact_and_categories_are_checked() {
 
 #[test]
 fn instantiate_refuses_a_wrong_guid_type_or_callbacks() {
+    use std::ffi::c_char;
     let plant = fmu("ImpedancePlant");
-    let lib = &plant.lib;
     let cb = callbacks();
-    unsafe {
-        let name = c"refuse";
-        let wrong = lib.fmi2Instantiate(
-            name.as_ptr(),
-            fmi2Type_fmi2CoSimulation,
-            c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(wrong.is_null());
-        assert!(last_message("refuse").contains("GUID"));
-        let guid = std::ffi::CString::new(plant.md.guid.clone()).unwrap();
-        assert!(lib
-            .fmi2Instantiate(
-                name.as_ptr(),
-                fmi2Type_fmi2ModelExchange,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &cb,
-                0,
-                0
-            )
-            .is_null());
-        assert!(lib
-            .fmi2Instantiate(
-                name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                std::ptr::null(),
-                0,
-                0
-            )
-            .is_null());
-        assert!(lib
-            .fmi2Instantiate(
-                std::ptr::null(),
-                fmi2Type_fmi2CoSimulation,
-                guid.as_ptr(),
-                std::ptr::null(),
-                &cb,
-                0,
-                0
-            )
-            .is_null());
-        assert!(lib
-            .fmi2Instantiate(
-                name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
-                std::ptr::null(),
-                std::ptr::null(),
-                &cb,
-                0,
-                0
-            )
-            .is_null());
-        // and the GUID it declares works
-        let ok = lib.fmi2Instantiate(
-            name.as_ptr(),
-            fmi2Type_fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        );
-        assert!(!ok.is_null());
-        lib.fmi2FreeInstance(ok);
-    }
+    let (name, wrong_guid) = (
+        c"refuse".as_ptr(),
+        c"{00000000-0000-0000-0000-000000000000}".as_ptr(),
+    );
+    let guid = std::ffi::CString::new(plant.md.guid.clone()).unwrap();
+    let guid = guid.as_ptr();
+    let instantiate =
+        |name: *const c_char, kind, guid: *const c_char, cb: *const fmi2CallbackFunctions| unsafe {
+            plant
+                .lib
+                .fmi2Instantiate(name, kind, guid, std::ptr::null(), cb, 0, 0)
+        };
+    assert!(instantiate(name, fmi2Type_fmi2CoSimulation, wrong_guid, &cb).is_null());
+    assert!(last_message("refuse").contains("GUID"));
+    assert!(instantiate(name, fmi2Type_fmi2ModelExchange, guid, &cb).is_null());
+    assert!(instantiate(name, fmi2Type_fmi2CoSimulation, guid, std::ptr::null()).is_null());
+    assert!(instantiate(std::ptr::null(), fmi2Type_fmi2CoSimulation, guid, &cb).is_null());
+    assert!(instantiate(name, fmi2Type_fmi2CoSimulation, std::ptr::null(), &cb).is_null());
+    // and the GUID it declares works
+    let ok = instantiate(name, fmi2Type_fmi2CoSimulation, guid, &cb);
+    assert!(!ok.is_null());
+    unsafe { plant.lib.fmi2FreeInstance(ok) };
 }
 
 #[test]

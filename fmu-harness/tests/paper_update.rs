@@ -3,39 +3,12 @@
 //! reproduce its rms, max error and passivity margin at the printed
 //! precision, and the singular ones end in fmi2Error at the printed time.
 
+use fmu_harness::readme::{like, table};
 use fmu_harness::{paper_run, PaperRun};
-
-fn readme_rows() -> Vec<Vec<String>> {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md"))
-        .expect("README.md");
-    let mut lines = text
-        .lines()
-        .skip_while(|l| !l.starts_with("| tank | T_0 (J) | result |"))
-        .skip(2);
-    let mut rows = Vec::new();
-    for l in lines.by_ref() {
-        if !l.starts_with('|') {
-            break;
-        }
-        rows.push(
-            l.trim()
-                .trim_matches('|')
-                .split(" | ")
-                .map(|c| c.trim().to_string())
-                .collect(),
-        );
-    }
-    rows
-}
-
-fn like(printed: &str, v: f64) -> String {
-    let d = printed.split('.').nth(1).map_or(0, str::len);
-    format!("{v:.d$}")
-}
 
 #[test]
 fn the_paper_update_through_the_c_abi_reproduces_the_readme() {
-    let rows = readme_rows();
+    let rows = table("| tank | T_0 (J) | result |");
     assert_eq!(rows.len(), 6);
     for row in rows {
         let [tank, t0, result, rms, max, margin] = row.as_slice() else {
