@@ -15,6 +15,7 @@
 
 pub mod choice;
 pub mod control;
+pub mod elementary;
 pub mod fmi;
 pub mod models;
 pub mod numbers;

@@ -6,6 +6,7 @@ use crate::choice::Choice;
 use crate::control::{
     ConfigError, ControllerConfig, Matrix, PlantParams, Sample, TankParams, Vector,
 };
+use crate::elementary;
 use crate::numbers::Human;
 use rand_chacha::rand_core::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -226,14 +227,14 @@ impl Schedule {
 
     /// The time-varying part at t (the primed matrices of eq. 22).
     pub fn variable(&self, t: f64) -> f64 {
-        self.amplitude * (self.omega * t).sin()
+        self.amplitude * elementary::sin(self.omega * t)
     }
 }
 
 impl Trajectory {
     /// `(x_d, v_d, a_d)` at t.
     pub fn at(&self, t: f64) -> (f64, f64, f64) {
-        let (s, c) = (self.omega * t).sin_cos();
+        let (s, c) = elementary::sin_cos(self.omega * t);
         let (a, w) = (self.amplitude, self.omega);
         (a * s, a * w * c, -a * w * w * s)
     }
@@ -502,7 +503,7 @@ impl ForceProfile {
                 scale
                     * axes[axis]
                         .iter()
-                        .map(|(w, p)| (w * t + p).cos())
+                        .map(|(w, p)| elementary::cos(w * t + p))
                         .sum::<f64>()
             }
         }

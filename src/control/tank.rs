@@ -1,6 +1,7 @@
 //! Energy tanks: the energy function `T(x_t)` and the two ways of updating it.
 
 use crate::choice::Choice;
+use crate::elementary;
 use serde::{Deserialize, Serialize};
 
 /// The tank's energy as a function of its state, `T(x_t)`.
@@ -18,7 +19,7 @@ impl TankFunction {
     pub fn energy(self, x_t: f64) -> f64 {
         match self {
             TankFunction::Quadratic => 0.5 * x_t * x_t,
-            TankFunction::Exponential => x_t.exp(),
+            TankFunction::Exponential => elementary::exp(x_t),
         }
     }
 
@@ -29,7 +30,7 @@ impl TankFunction {
     pub fn state(self, t: f64) -> f64 {
         match self {
             TankFunction::Quadratic => (2.0 * t.max(0.0)).sqrt(),
-            TankFunction::Exponential => t.max(f64::MIN_POSITIVE).ln(),
+            TankFunction::Exponential => elementary::ln(t.max(f64::MIN_POSITIVE)),
         }
     }
 
@@ -38,7 +39,7 @@ impl TankFunction {
     pub fn paper_initial_state(self, t0: f64) -> f64 {
         match self {
             TankFunction::Quadratic => (2.0 * t0).sqrt(),
-            TankFunction::Exponential => t0.ln(),
+            TankFunction::Exponential => elementary::ln(t0),
         }
     }
 
@@ -46,7 +47,7 @@ impl TankFunction {
     pub fn port_gain(self, x_t: f64) -> f64 {
         match self {
             TankFunction::Quadratic => x_t,
-            TankFunction::Exponential => x_t.exp(),
+            TankFunction::Exponential => elementary::exp(x_t),
         }
     }
 
