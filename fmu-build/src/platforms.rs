@@ -1,0 +1,479 @@
+//! The platforms an FMU carries binaries for, and how each library is built.
+//!
+//! `linux64` is built by the cargo that runs fmu-build (rustup's, for the host).
+//! Every other target has no rustup standard library on these machines, so it
+//! is built by Debian's `rustc-web`/`cargo-web`, which compiles std from
+//! `rust-web-src` (`-Zbuild-std`, allowed on a stable compiler by
+//! `RUSTC_BOOTSTRAP=1`), into its own target directory so that the two
+//! toolchains never overwrite each other's artifacts. Linkers and C compilers
+//! are Debian's cross gcc for Windows and aarch64 Linux, and zig (through
+//! cargo-zigbuild, both from PyPI) for macOS; `llvm-lipo` merges the two macOS
+//! libraries into one universal file. `scripts/setup.sh` installs all of them.
+
+use crate::exports;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// One `binaries/<folder>` of an FMU.
+pub struct Platform {
+    /// The folder name (FMI 2.0's, or the FMI 3 platform tuple where FMI 2.0 has none).
+    pub folder: &'static str,
+    /// The Rust targets whose libraries make the binary: two make a universal Mach-O.
+    pub targets: &'static [Target],
+    /// `so`, `dll`, `dylib`.
+    pub extension: &'static str,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Target {
+    X86_64Linux,
+    Aarch64Linux,
+    X86_64Windows,
+    X86_64Darwin,
+    Aarch64Darwin,
+}
+
+impl Target {
+    pub fn triple(self) -> &'static str {
+        match self {
+            Target::X86_64Linux => "x86_64-unknown-linux-gnu",
+            Target::Aarch64Linux => "aarch64-unknown-linux-gnu",
+            Target::X86_64Windows => "x86_64-pc-windows-gnu",
+            Target::X86_64Darwin => "x86_64-apple-darwin",
+            Target::Aarch64Darwin => "aarch64-apple-darwin",
+        }
+    }
+
+    fn file_name(self) -> &'static str {
+        match self {
+            Target::X86_64Linux | Target::Aarch64Linux => "libtank_impedance.so",
+            Target::X86_64Windows => "tank_impedance.dll",
+            Target::X86_64Darwin | Target::Aarch64Darwin => "libtank_impedance.dylib",
+        }
+    }
+
+    fn is_apple(self) -> bool {
+        matches!(self, Target::X86_64Darwin | Target::Aarch64Darwin)
+    }
+
+    /// Debian's cross gcc for the targets it links (macOS is linked by zig).
+    fn gcc_prefix(self) -> Option<&'static str> {
+        match self {
+            Target::Aarch64Linux => Some("aarch64-linux-gnu"),
+            Target::X86_64Windows => Some("x86_64-w64-mingw32"),
+            _ => None,
+        }
+    }
+}
+
+pub const PLATFORMS: &[Platform] = &[
+    Platform {
+        folder: "linux64",
+        targets: &[Target::X86_64Linux],
+        extension: "so",
+    },
+    Platform {
+        folder: "win64",
+        targets: &[Target::X86_64Windows],
+        extension: "dll",
+    },
+    Platform {
+        folder: "aarch64-linux",
+        targets: &[Target::Aarch64Linux],
+        extension: "so",
+    },
+    Platform {
+        folder: "darwin64",
+        targets: &[Target::X86_64Darwin, Target::Aarch64Darwin],
+        extension: "dylib",
+    },
+    Platform {
+        folder: "aarch64-darwin",
+        targets: &[Target::Aarch64Darwin],
+        extension: "dylib",
+    },
+];
+
+/// The oldest macOS the libraries load on (`LC_BUILD_VERSION minos`).
+pub const MACOS_DEPLOYMENT_TARGET: &str = "11.0";
+
+pub fn by_folder(folder: &str) -> Result<&'static Platform, String> {
+    PLATFORMS
+        .iter()
+        .find(|p| p.folder == folder)
+        .ok_or_else(|| {
+            let known: Vec<_> = PLATFORMS.iter().map(|p| p.folder).collect();
+            format!(
+                "unknown platform {folder:?}: choose from {}",
+                known.join(", ")
+            )
+        })
+}
+
+/// One binary of one platform, ready to be zipped.
+pub struct Binary {
+    /// The path inside the FMU without the model identifier: `binaries/win64/`, `dll`.
+    pub folder: &'static str,
+    pub extension: &'static str,
+    pub bytes: Vec<u8>,
+}
+
+/// Where built libraries are, and how to build them.
+pub struct Builder {
+    pub root: PathBuf,
+    /// Reuse what is already built instead of running cargo.
+    pub no_build: bool,
+}
+
+impl Builder {
+    fn host_target_dir(&self) -> PathBuf {
+        std::env::var_os("CARGO_TARGET_DIR")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| self.root.join("target"))
+    }
+
+    /// The cross builds' own target directory, beside the host's.
+    fn cross_target_dir(&self) -> PathBuf {
+        self.host_target_dir().join("cross")
+    }
+
+    fn library(&self, t: Target) -> PathBuf {
+        match t {
+            Target::X86_64Linux => self.host_target_dir().join("release").join(t.file_name()),
+            _ => self
+                .cross_target_dir()
+                .join(t.triple())
+                .join("release")
+                .join(t.file_name()),
+        }
+    }
+
+    /// Builds every target the platforms need, then reads (and for a universal
+    /// binary, merges) their libraries. `placed` says which folder each
+    /// platform's binary goes in: its own, or another (the aarch64 library in
+    /// `linux64`, for importers that only look there).
+    pub fn binaries(
+        &self,
+        placed: &[(&'static Platform, &'static str)],
+    ) -> Result<Vec<Binary>, String> {
+        let mut targets: Vec<Target> = Vec::new();
+        for (p, _) in placed {
+            for t in p.targets {
+                if !targets.contains(t) {
+                    targets.push(*t);
+                }
+            }
+        }
+        if !self.no_build {
+            self.build(&targets)?;
+        }
+        let mut out = Vec::new();
+        for (p, folder) in placed {
+            let bytes = match p.targets {
+                [one] => read(&self.library(*one))?,
+                several => self.universal(p.folder, several)?,
+            };
+            out.push(Binary {
+                folder,
+                extension: p.extension,
+                bytes,
+            });
+        }
+        Ok(out)
+    }
+
+    fn build(&self, targets: &[Target]) -> Result<(), String> {
+        if targets.contains(&Target::X86_64Linux) {
+            if !cfg!(all(target_os = "linux", target_arch = "x86_64")) {
+                return Err("linux64 is built by the host's cargo: run fmu-build on x86_64 Linux, or leave linux64 out of --platforms".into());
+            }
+            let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            run(Command::new(cargo)
+                .args([
+                    "build",
+                    "--release",
+                    "--locked",
+                    "-p",
+                    "tank-impedance",
+                    "--lib",
+                ])
+                .current_dir(&self.root))?;
+        }
+        let gcc: Vec<Target> = targets
+            .iter()
+            .copied()
+            .filter(|t| t.gcc_prefix().is_some())
+            .collect();
+        let apple: Vec<Target> = targets.iter().copied().filter(|t| t.is_apple()).collect();
+        if !gcc.is_empty() {
+            let toolchain = Toolchain::find()?;
+            let mut cmd = toolchain.cargo(&self.root, &self.cross_target_dir());
+            for t in &gcc {
+                let prefix = t.gcc_prefix().expect("filtered");
+                let var = t.triple().replace('-', "_");
+                let tool = |name: &str| format!("{prefix}-{name}");
+                need(&tool("gcc"), "its gcc cross compiler")?;
+                let linker_var = format!("CARGO_TARGET_{}_LINKER", var.to_uppercase());
+                if *t == Target::X86_64Windows {
+                    // MinGW's ld exports whatever rustc's .def file lists: fmu-build filters it
+                    cmd.env(&linker_var, exports::this_program()?)
+                        .env(exports::REAL_LINKER, tool("gcc"));
+                } else {
+                    cmd.env(&linker_var, tool("gcc"));
+                }
+                cmd.env(format!("CC_{var}"), tool("gcc"))
+                    .env(format!("AR_{var}"), tool("ar"))
+                    .env(
+                        format!("BINDGEN_EXTRA_CLANG_ARGS_{var}"),
+                        format!(
+                            "-isystem {} -isystem /usr/{prefix}/include",
+                            toolchain.clang_include.display()
+                        ),
+                    );
+            }
+            cross_build(cmd, &gcc)?;
+        }
+        if !apple.is_empty() {
+            let toolchain = Toolchain::find()?;
+            let zigbuild = zigbuild(&self.root)?;
+            let cmd = toolchain.cargo(&self.root, &self.cross_target_dir());
+            // cargo-zigbuild runs `$CARGO build` with zig as the C compiler and linker
+            let cargo = cmd.get_program().to_owned();
+            let mut zig = Command::new(&zigbuild);
+            // cargo-zigbuild finds zig (python-zig, from the ziglang package) beside itself
+            let dir = zigbuild.parent().map(Path::to_path_buf).unwrap_or_default();
+            let path = std::env::var_os("PATH").unwrap_or_default();
+            let paths = std::iter::once(dir).chain(std::env::split_paths(&path));
+            zig.env(
+                "PATH",
+                std::env::join_paths(paths).map_err(|e| e.to_string())?,
+            );
+            zig.current_dir(&self.root);
+            for (k, v) in cmd.get_envs() {
+                match v {
+                    Some(v) => zig.env(k, v),
+                    None => zig.env_remove(k),
+                };
+            }
+            zig.env("CARGO", cargo)
+                .env("MACOSX_DEPLOYMENT_TARGET", MACOS_DEPLOYMENT_TARGET)
+                // rustc strips Apple binaries with rust-objcopy, which Debian lacks
+                .env("CARGO_PROFILE_RELEASE_STRIP", "false");
+            let zig_lib = zig_lib(&zigbuild)?;
+            let headers = format!(
+                "-isystem {} -isystem {}",
+                zig_lib.join("include").display(),
+                zig_lib.join("libc/include/any-darwin-any").display()
+            );
+            for t in &apple {
+                let var = t.triple().replace('-', "_");
+                // bindgen parses fmi2Functions.h (stdlib.h, stddef.h) for the
+                // target with zig's macOS headers. bindgen reads the dashed
+                // name first, and cargo-zigbuild sets that one itself unless it
+                // is set, with results that vary with its environment.
+                zig.env(format!("BINDGEN_EXTRA_CLANG_ARGS_{}", t.triple()), &headers)
+                    // zig's Mach-O linker ignores rustc's -exported_symbols_list, so
+                    // every Rust symbol is compiled hidden instead (see exports.rs)
+                    .env(
+                        format!("CARGO_TARGET_{}_RUSTFLAGS", var.to_uppercase()),
+                        "-Zdefault-visibility=hidden",
+                    );
+            }
+            cross_build(zig, &apple)?;
+        }
+        Ok(())
+    }
+
+    /// One Mach-O holding every target's library (`llvm-lipo -create`).
+    fn universal(&self, folder: &str, targets: &[Target]) -> Result<Vec<u8>, String> {
+        let out = self
+            .cross_target_dir()
+            .join(format!("universal-{folder}"))
+            .join("libtank_impedance.dylib");
+        std::fs::create_dir_all(out.parent().expect("a parent"))
+            .map_err(|e| format!("{}: {e}", out.display()))?;
+        let lipo = llvm_tool("llvm-lipo")?;
+        let mut cmd = Command::new(lipo);
+        cmd.arg("-create").arg("-output").arg(&out);
+        for t in targets {
+            cmd.arg(self.library(*t));
+        }
+        run(&mut cmd)?;
+        read(&out)
+    }
+}
+
+fn cross_build(mut cmd: Command, targets: &[Target]) -> Result<(), String> {
+    cmd.args([
+        "build",
+        "-Zbuild-std=std,panic_abort",
+        "--release",
+        "--locked",
+        "-p",
+        "tank-impedance",
+        "--lib",
+    ]);
+    for t in targets {
+        cmd.args(["--target", t.triple()]);
+    }
+    run(&mut cmd)
+}
+
+/// Debian's Rust toolchain, which can build std for any target.
+struct Toolchain {
+    cargo: PathBuf,
+    rustc: PathBuf,
+    rustdoc: PathBuf,
+    /// clang's builtin headers (stddef.h), which bindgen cannot find for a
+    /// foreign target without a clang binary.
+    clang_include: PathBuf,
+}
+
+impl Toolchain {
+    fn find() -> Result<Toolchain, String> {
+        let path = |var: &str, default: &str| {
+            PathBuf::from(std::env::var(var).unwrap_or_else(|_| default.to_string()))
+        };
+        let t = Toolchain {
+            cargo: path("FMU_BUILD_CROSS_CARGO", "/usr/bin/cargo"),
+            rustc: path("FMU_BUILD_CROSS_RUSTC", "/usr/bin/rustc"),
+            rustdoc: path("FMU_BUILD_CROSS_RUSTDOC", "/usr/bin/rustdoc"),
+            clang_include: clang_include()?,
+        };
+        for (p, what) in [(&t.cargo, "cargo-web"), (&t.rustc, "rustc-web")] {
+            if !p.is_file() {
+                return Err(format!(
+                    "{} not found: the platforms other than linux64 are built with Debian's {what} and rust-web-src \
+                     (scripts/setup.sh installs them), or choose --platforms linux64",
+                    p.display()
+                ));
+            }
+        }
+        Ok(t)
+    }
+
+    fn cargo(&self, root: &Path, target_dir: &Path) -> Command {
+        let mut cmd = Command::new(&self.cargo);
+        cmd.current_dir(root)
+            .env("RUSTC", &self.rustc)
+            .env("RUSTDOC", &self.rustdoc)
+            .env("RUSTC_BOOTSTRAP", "1")
+            .env("CARGO_TARGET_DIR", target_dir)
+            // what rustup's cargo set for fmu-build itself must not leak into the other toolchain
+            .env_remove("RUSTUP_TOOLCHAIN")
+            .env_remove("RUSTC_WRAPPER")
+            .env_remove("CARGO_ENCODED_RUSTFLAGS");
+        cmd
+    }
+}
+
+fn clang_include() -> Result<PathBuf, String> {
+    let mut found: Vec<PathBuf> = glob_dirs(Path::new("/usr/lib"), "llvm-")
+        .into_iter()
+        .flat_map(|llvm| glob_dirs(&llvm.join("lib").join("clang"), ""))
+        .map(|v| v.join("include"))
+        .filter(|inc| inc.join("stddef.h").is_file())
+        .collect();
+    found.sort();
+    found
+        .pop()
+        .ok_or_else(|| "clang's builtin headers (/usr/lib/llvm-*/lib/clang/*/include) not found: install libclang-dev".into())
+}
+
+fn glob_dirs(dir: &Path, prefix: &str) -> Vec<PathBuf> {
+    std::fs::read_dir(dir)
+        .map(|rd| {
+            rd.filter_map(|e| e.ok())
+                .filter(|e| e.file_name().to_string_lossy().starts_with(prefix))
+                .map(|e| e.path())
+                .filter(|p| p.is_dir())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// `llvm-lipo` and friends, versioned or not.
+pub fn llvm_tool(name: &str) -> Result<PathBuf, String> {
+    if let Some(p) = on_path(name) {
+        return Ok(p);
+    }
+    let mut versioned: Vec<PathBuf> = glob_dirs(Path::new("/usr/lib"), "llvm-")
+        .into_iter()
+        .map(|d| d.join("bin").join(name))
+        .filter(|p| p.is_file())
+        .collect();
+    versioned.sort();
+    versioned
+        .pop()
+        .ok_or_else(|| format!("{name} not found: install llvm (libclang-dev pulls it in)"))
+}
+
+/// cargo-zigbuild: `$FMU_BUILD_ZIGBUILD`, the repository's `.venv`, or PATH.
+fn zigbuild(root: &Path) -> Result<PathBuf, String> {
+    if let Some(p) = std::env::var_os("FMU_BUILD_ZIGBUILD") {
+        return Ok(PathBuf::from(p));
+    }
+    let venv = root.join(".venv").join("bin").join("cargo-zigbuild");
+    if venv.is_file() {
+        return Ok(venv);
+    }
+    on_path("cargo-zigbuild").ok_or_else(|| {
+        "cargo-zigbuild not found: the macOS libraries are linked by zig through cargo-zigbuild \
+         (pip install cargo-zigbuild; scripts/setup.sh puts it in .venv), or leave darwin64 and aarch64-darwin out of --platforms"
+            .into()
+    })
+}
+
+/// zig's own `lib` folder (its clang and macOS libc headers), in the
+/// `ziglang` package of the Python environment cargo-zigbuild is in.
+fn zig_lib(zigbuild: &Path) -> Result<PathBuf, String> {
+    let venv = zigbuild
+        .parent()
+        .and_then(Path::parent)
+        .map(|v| v.join("lib"))
+        .unwrap_or_default();
+    glob_dirs(&venv, "python")
+        .into_iter()
+        .map(|py| py.join("site-packages").join("ziglang").join("lib"))
+        .find(|lib| lib.join("libc/include/any-darwin-any/stdlib.h").is_file())
+        .ok_or_else(|| {
+            format!(
+                "zig's macOS headers not found beside {} (pip install ziglang into the same environment)",
+                zigbuild.display()
+            )
+        })
+}
+
+fn on_path(name: &str) -> Option<PathBuf> {
+    std::env::var_os("PATH").and_then(|paths| {
+        std::env::split_paths(&paths)
+            .map(|d| d.join(name))
+            .find(|p| p.is_file())
+    })
+}
+
+fn need(tool: &str, what: &str) -> Result<(), String> {
+    if on_path(tool).is_some() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{tool} ({what}) not found: scripts/setup.sh installs it"
+        ))
+    }
+}
+
+fn run(cmd: &mut Command) -> Result<(), String> {
+    let status = cmd
+        .status()
+        .map_err(|e| format!("cannot run {:?}: {e}", cmd.get_program()))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{:?} failed ({status})", cmd.get_program()))
+    }
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(path)
+        .map_err(|e| format!("{}: {e} (build it, or drop --no-build)", path.display()))
+}
