@@ -1,16 +1,21 @@
 /* A closed loop of the three tank-impedance FMUs, written as a C importer
- * writes one: the standard's fmi2Functions.h types, dlopen, a variadic
- * logger, the allocation callbacks. It couples ImpedanceScenario,
- * TankImpedanceController and ImpedancePlant for `steps` steps of 1 ms and
- * prints, at every communication point, the bits of every controller output
- * (one line per step, hexadecimal), so that runs of the same binary on other
- * platforms can be compared with this one bit for bit.
+ * writes one: the standard's fmi2Functions.h types, dlopen (LoadLibrary on
+ * Windows), a variadic logger, the allocation callbacks. It couples
+ * ImpedanceScenario, TankImpedanceController and ImpedancePlant for `steps`
+ * steps of 1 ms and prints, at every communication point, the bits of every
+ * output of the three FMUs (one line per step, hexadecimal), so that runs of
+ * the other platforms' binaries (under Wine and qemu) can be compared with
+ * the linux64 run bit for bit.
  *
  * The configuration comes from a file the test writes, one `key value` per
  * line (paths, GUIDs, value references), so that this program needs no XML
  * parser: fmu-harness/tests/c_importer.rs reads the XML and writes it.
  */
+#ifdef _WIN32
+#include <windows.h>
+#else
 #include <dlfcn.h>
+#endif
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -45,8 +50,18 @@ static void logger(fmi2ComponentEnvironment env, fmi2String name, fmi2Status sta
     va_end(args);
 }
 
+#ifdef _WIN32
+static void *open_library(const char *path) { return (void *)LoadLibraryA(path); }
+static void *find_symbol(void *lib, const char *name) { return (void *)GetProcAddress((HMODULE)lib, name); }
+static const char *library_error(void) { return "LoadLibraryA failed"; }
+#else
+static void *open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
+static void *find_symbol(void *lib, const char *name) { return dlsym(lib, name); }
+static const char *library_error(void) { return dlerror(); }
+#endif
+
 static void *sym(void *lib, const char *name) {
-    void *p = dlsym(lib, name);
+    void *p = find_symbol(lib, name);
     if (!p) {
         fprintf(stderr, "missing %s\n", name);
         exit(3);
@@ -56,9 +71,9 @@ static void *sym(void *lib, const char *name) {
 
 static Fmu load(const char *path, const char *guid, const char *name) {
     Fmu f;
-    f.lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    f.lib = open_library(path);
     if (!f.lib) {
-        fprintf(stderr, "dlopen %s: %s\n", path, dlerror());
+        fprintf(stderr, "loading %s: %s\n", path, library_error());
         exit(2);
     }
     f.instantiate = (fmi2InstantiateTYPE *)sym(f.lib, "fmi2Instantiate");
@@ -154,9 +169,11 @@ int main(int argc, char **argv) {
     for (int i = 0; i < 3; i++) CHECK(all[i]->exit_init(all[i]->c));
 
     fmi2ValueReference s_out[MAX], c_in[MAX], p_out[MAX], p_in[MAX], c_out[MAX];
+    fmi2ValueReference s_all[MAX], c_all[MAX], p_all[MAX];
     int ns = vrs("scenario.out", s_out), nci = vrs("controller.in", c_in), npo = vrs("plant.out", p_out);
     int npi = vrs("plant.in", p_in), nco = vrs("controller.out", c_out);
-    fmi2Real buf[MAX], out[MAX], fin[2];
+    int nsa = vrs("scenario.all", s_all), nca = vrs("controller.all", c_all), npa = vrs("plant.all", p_all);
+    fmi2Real buf[MAX], out[MAX], fin[2], all_out[3 * MAX];
     double t = 0.0;
     for (k = 0; k < steps; k++) {
         CHECK(sc.get_real(sc.c, s_out, ns, buf));          /* x_d v_d a_d Lambda_v D_v K_v F_ext */
@@ -166,10 +183,15 @@ int main(int argc, char **argv) {
         fin[0] = out[0];
         fin[1] = buf[ns - 1];
         CHECK(pl.set_real(pl.c, p_in, npi, fin));
-        for (int j = 0; j < nco; j++) {
+        /* every output: the controller's, the scenario's, the plant's */
+        CHECK(ct.get_real(ct.c, c_all, nca, all_out));
+        CHECK(sc.get_real(sc.c, s_all, nsa, all_out + nca));
+        CHECK(pl.get_real(pl.c, p_all, npa, all_out + nca + nsa));
+        int n = nca + nsa + npa;
+        for (int j = 0; j < n; j++) {
             uint64_t bits;
-            memcpy(&bits, &out[j], sizeof bits);
-            printf("%016" PRIx64 "%c", bits, j + 1 < nco ? ' ' : '\n');
+            memcpy(&bits, &all_out[j], sizeof bits);
+            printf("%016" PRIx64 "%c", bits, j + 1 < n ? ' ' : '\n');
         }
         for (int i = 0; i < 3; i++) CHECK(all[i]->do_step(all[i]->c, t, 1e-3, fmi2True));
         t += 1e-3;

@@ -2,8 +2,8 @@
 //! their `modelDescription.xml` read, their `binaries/linux64/<id>.so` loaded.
 //!
 //! The archives are built from the current sources the first time a test
-//! process asks for one (`cargo run -p fmu-build --release` into
-//! `target/fmu-harness/dist`), so a test can never run against a stale
+//! process asks for one (`cargo run -p fmu-build --release -- --platforms
+//! linux64` into `target/fmu-harness/dist`), so a test can never run against a stale
 //! library: cargo rebuilds whatever changed and does nothing otherwise.
 //! `FMU_HARNESS_DIST=<dir>` tests prebuilt FMUs instead (e.g. under valgrind,
 //! where run-tests.sh has just built them).
@@ -58,6 +58,10 @@ pub fn dist() -> &'static Path {
                 "-p",
                 "fmu-build",
                 "--",
+                // the harness loads linux64; the other platforms are tested
+                // against the full build (tests/platforms.rs)
+                "--platforms",
+                "linux64",
                 "--out",
             ])
             .arg(&out)

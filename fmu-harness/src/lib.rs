@@ -11,6 +11,7 @@
 pub mod description;
 pub mod fmu;
 pub mod oracle;
+pub mod platform;
 pub mod readme;
 pub mod standard;
 
