@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Runs every test of the repository on a fresh machine. `.ci/run` calls exactly this.
-# Installs what it needs: libclang (Debian) for fmi-sys's bindgen, valgrind, and a
-# Python venv with fmpy, numpy, pytest, libcosimpy and fmu-manipulation-toolbox.
+# Installs what it needs (scripts/setup.sh): libclang (Debian) for fmi-sys's
+# bindgen, valgrind, the cross toolchains (Debian's rustc-web with
+# rust-web-src, MinGW and aarch64 gcc, llvm-lipo), Wine and qemu-user to run
+# the foreign binaries, and a Python venv with fmpy, numpy, scipy, pytest,
+# libcosimpy, fmu-manipulation-toolbox and cargo-zigbuild (with zig).
 set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
@@ -9,11 +12,16 @@ source scripts/setup.sh
 # the house rules: formatted, and clippy-clean with warnings as errors
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
+# the FMUs for every platform (a cross-build of std and the library per
+# target: the longest step on a fresh machine), the native runner, and the
+# FMI Cross-Check tree the Python tests validate
+cargo run -p fmu-build --release --locked -- --out dist --cross-check dist/cross-check
 # the Rust tests, in the release profile that ./run-paper.sh builds too (one
-# build of the dependencies for both); fmu-harness builds the FMUs it loads
+# build of the dependencies for both); fmu-harness builds the linux64 FMUs it loads
 cargo test --workspace --release --locked
-# the FMUs and the native runner the Python tests and memcheck use
-cargo run -p fmu-build --release --locked -- --out dist
+# every platform's binaries: exports, Mach-O architectures and minimum macOS,
+# and the C importer's closed loop under Wine and qemu, bit for bit against linux64
+FMU_HARNESS_DIST="$PWD/dist" cargo test -p fmu-harness --release --locked --test platforms -- --ignored
 # the FMUs under valgrind: lifecycles, co-simulations, states, threads, hostile calls
 ./scripts/memcheck.sh
 .venv/bin/python -m pytest tests/python -q

@@ -1,12 +1,13 @@
 # Sourced by run-tests.sh and run-paper.sh: installs what a fresh machine lacks.
 
-# apt_install PACKAGE WHY: installs a Debian package, with sudo unless root.
+# apt_install "PACKAGE..." WHY: installs Debian packages, with sudo unless root.
 apt_install() {
     echo "setup: installing $1 ($2)"
     local sudo=""
     if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
     $sudo apt-get update -qq
-    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "$1" >/dev/null
+    # shellcheck disable=SC2086 # a list of packages
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq $1 >/dev/null
 }
 
 # bindgen loads libclang.so or libclang-<version>.so; libclang-cpp.so (which
@@ -24,12 +25,31 @@ fi
 if ! command -v valgrind >/dev/null 2>&1; then
     apt_install valgrind "run-tests.sh runs the FMUs under memcheck"
 fi
-if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox" 2>/dev/null; then
-    echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib, libcosimpy, fmu-manipulation-toolbox"
+# fmu-build's cross toolchains (fmu-build/src/platforms.rs): Debian's Rust,
+# which builds std for any target, the MinGW and aarch64 cross gcc, and what
+# runs the foreign binaries in the tests (Wine, qemu-user)
+for need in /usr/bin/rustc:rustc-web /usr/bin/cargo:cargo-web /usr/lib/rustlib/src/rust/library/std:rust-web-src \
+    x86_64-w64-mingw32-gcc:gcc-mingw-w64-x86-64 aarch64-linux-gnu-gcc:gcc-aarch64-linux-gnu \
+    /usr/aarch64-linux-gnu/include/stdio.h:libc6-dev-arm64-cross qemu-aarch64:qemu-user wine:wine64; do
+    what="${need%%:*}" package="${need##*:}"
+    if ! [ -e "$what" ] && ! command -v "$what" >/dev/null 2>&1; then
+        missing_cross="${missing_cross:-} $package"
+    fi
+done
+if ! ls /usr/lib/llvm-*/bin/llvm-lipo >/dev/null 2>&1; then
+    missing_cross="${missing_cross:-} llvm" # llvm-lipo makes the universal macOS library
+fi
+if [ -n "${missing_cross:-}" ]; then
+    apt_install "$missing_cross" "fmu-build cross-builds the FMUs for win64, aarch64-linux and macOS"
+fi
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox" 2>/dev/null \
+    || [ ! -x .venv/bin/cargo-zigbuild ]; then
+    echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib, libcosimpy, fmu-manipulation-toolbox, cargo-zigbuild"
     if ! python3 -m venv .venv; then
         apt_install python3-venv "Debian's python3 has no ensurepip without it"
         rm -rf .venv
         python3 -m venv .venv
     fi
-    .venv/bin/pip install --disable-pip-version-check --progress-bar off -r tests/python/requirements.txt
+    .venv/bin/pip install --disable-pip-version-check --progress-bar off -r tests/python/requirements.txt \
+        -r scripts/build-requirements.txt
 fi
