@@ -4,16 +4,25 @@
 //! function of every crate it links, and fmi-sys has one (`callback_log`, the
 //! Rust side of its C logger, which importers use and the FMU does not). On
 //! Linux, GNU ld's `--exclude-libs ALL` hides the symbols of the linked
-//! archives (the dependencies' rlibs), leaving this crate's own. Windows and
-//! macOS builds are handled by fmu-build (fmu-build/src/exports.rs).
+//! archives (the dependencies' rlibs), leaving this crate's own; on Windows
+//! and macOS the linkers follow the export list rustc writes, which fmu-build
+//! cuts to the FMI functions (fmu-build/src/exports.rs).
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     match std::env::var("CARGO_CFG_TARGET_OS").as_deref() {
         Ok("linux") => println!("cargo:rustc-cdylib-link-arg=-Wl,--exclude-libs,ALL"),
-        // a dylib names itself by its install name: not the build folder's path
+        // a dylib names itself by its install name: not the build folder's
+        // path. fmu-build links macOS with ld64.lld itself, so these are the
+        // linker's own arguments, not a compiler driver's -Wl list.
         Ok("macos") => {
-            println!("cargo:rustc-cdylib-link-arg=-Wl,-install_name,@rpath/libtank_impedance.dylib")
+            println!("cargo:rustc-cdylib-link-arg=-install_name");
+            println!("cargo:rustc-cdylib-link-arg=@rpath/libtank_impedance.dylib");
+            // no local symbols: their names carry cargo's per-checkout hashes
+            println!("cargo:rustc-cdylib-link-arg=-x");
         }
+        // MinGW's ld keeps the COFF symbol table, whose names carry cargo's
+        // per-checkout hashes: two clones would give different DLLs
+        Ok("windows") => println!("cargo:rustc-cdylib-link-arg=-Wl,--strip-all"),
         _ => {}
     }
 }

@@ -36,6 +36,9 @@ for need in /usr/bin/rustc:rustc-web /usr/bin/cargo:cargo-web /usr/lib/rustlib/s
         missing_cross="${missing_cross:-} $package"
     fi
 done
+if ! ls /usr/lib/llvm-*/bin/ld64.lld >/dev/null 2>&1; then
+    missing_cross="${missing_cross:-} lld-16" # links the macOS libraries
+fi
 if ! ls /usr/lib/llvm-*/bin/llvm-lipo >/dev/null 2>&1; then
     missing_cross="${missing_cross:-} llvm" # llvm-lipo makes the universal macOS library
 fi

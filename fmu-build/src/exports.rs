@@ -3,14 +3,12 @@
 //! does not use (`callback_log`, the Rust half of its importer-side logger).
 //! - Linux: `build.rs` hides the dependencies' symbols with GNU ld's
 //!   `--exclude-libs ALL`.
-//! - Windows: MinGW's ld exports what the `.def` file rustc writes lists, so
+//! - Windows and macOS: MinGW's ld and ld64.lld export exactly what the list
+//!   rustc writes names (a `.def` file, an `-exported_symbols_list`), so
 //!   fmu-build puts itself between rustc and the linker: it cuts every name
-//!   that is not an `fmi2*`/`fmi3*` function out of that file, then runs the
-//!   real linker with the same arguments ([`link`]).
-//! - macOS: zig's Mach-O linker ignores export lists altogether. The Rust code
-//!   is compiled with `-Zdefault-visibility=hidden`, which leaves the FMI
-//!   functions and the few symbols listed in the platform test (fmi-sys's
-//!   `callback_log`, two of compiler-rt's, two the linker makes).
+//!   that is not an `fmi2*`/`fmi3*` function out of that list, then runs the
+//!   real linker with the same arguments ([`link`]). (zig's Mach-O linker
+//!   ignores export lists, which is why macOS is not linked by zig.)
 
 use std::ffi::OsString;
 use std::path::Path;
@@ -35,7 +33,9 @@ pub fn link(real: OsString) -> ExitCode {
     let args: Vec<OsString> = std::env::args_os().skip(1).collect();
     match filter_export_lists(&args) {
         Ok(0) => {
-            eprintln!("fmu-build (as linker): rustc passed no .def file");
+            eprintln!(
+                "fmu-build (as linker): rustc passed no export list (.def, -exported_symbols_list)"
+            );
             return ExitCode::FAILURE;
         }
         Ok(_) => {}
@@ -57,25 +57,28 @@ pub fn link(real: OsString) -> ExitCode {
     }
 }
 
-/// Rewrites each `.def` file among `args` in place; returns how many it
-/// found. rustc hands MinGW's ld the file itself (`-Wl,<dir>/list.def`).
+/// Rewrites each export list among `args` in place; returns how many it
+/// found. rustc hands MinGW's ld the `.def` file itself (`-Wl,<dir>/list.def`)
+/// and ld64.lld an `-exported_symbols_list <file>`.
 fn filter_export_lists(args: &[OsString]) -> Result<usize, String> {
     let mut found = 0;
+    let mut after_flag = false;
     for arg in args {
         let arg = arg.to_string_lossy();
         let path = arg.strip_prefix("-Wl,").unwrap_or(&arg);
-        if path.ends_with(".def") && Path::new(path).is_file() {
+        if after_flag || (path.ends_with(".def") && Path::new(path).is_file()) {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
             std::fs::write(path, keep_fmi_functions(&text)).map_err(|e| format!("{path}: {e}"))?;
             found += 1;
         }
+        after_flag = arg == "-exported_symbols_list";
     }
     Ok(found)
 }
 
-/// The `.def` file without the lines naming other symbols: it starts with
-/// `EXPORTS` and has one (quoted) name per line, maybe followed by a keyword
-/// such as `DATA`.
+/// The list without the lines naming other symbols. A `.def` file starts
+/// with `EXPORTS` and has one (quoted) name per line, maybe followed by a
+/// keyword such as `DATA`; a Mach-O list has one `_name` per line.
 fn keep_fmi_functions(list: &str) -> String {
     let mut out = String::new();
     for line in list.lines() {
@@ -103,5 +106,11 @@ mod tests {
             keep_fmi_functions(def),
             "EXPORTS\n  \"fmi2DoStep\"\n  \"fmi2GetReal\"\n"
         );
+    }
+
+    #[test]
+    fn a_mach_o_list_keeps_the_underscored_fmi_functions() {
+        let list = "_callback_log\n_fmi2DoStep\n_fmi3DoStep\n";
+        assert_eq!(keep_fmi_functions(list), "_fmi2DoStep\n_fmi3DoStep\n");
     }
 }

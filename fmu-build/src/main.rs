@@ -12,6 +12,7 @@ mod cross_check;
 mod documentation;
 mod exports;
 mod icon;
+mod macos_sdk;
 mod package;
 mod platforms;
 
@@ -119,7 +120,7 @@ fn run(args: Args) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    // rustc runs fmu-build as the linker of the Windows and macOS libraries
+    // rustc runs fmu-build as the linker of the Windows and macOS libraries (exports.rs)
     if let Some(real) = std::env::var_os(exports::REAL_LINKER) {
         return exports::link(real);
     }

@@ -6,11 +6,12 @@
 //! `rust-web-src` (`-Zbuild-std`, allowed on a stable compiler by
 //! `RUSTC_BOOTSTRAP=1`), into its own target directory so that the two
 //! toolchains never overwrite each other's artifacts. Linkers and C compilers
-//! are Debian's cross gcc for Windows and aarch64 Linux, and zig (through
-//! cargo-zigbuild, both from PyPI) for macOS; `llvm-lipo` merges the two macOS
-//! libraries into one universal file. `scripts/setup.sh` installs all of them.
+//! are Debian's cross gcc for Windows and aarch64 Linux; for macOS, zig
+//! (through cargo-zigbuild, both from PyPI) compiles the C and LLVM's ld64.lld
+//! links, and `llvm-lipo` merges the two macOS libraries into one universal
+//! file. `scripts/setup.sh` installs all of them.
 
-use crate::exports;
+use crate::{exports, macos_sdk};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -221,15 +222,19 @@ impl Builder {
                 } else {
                     cmd.env(&linker_var, tool("gcc"));
                 }
-                cmd.env(format!("CC_{var}"), tool("gcc"))
-                    .env(format!("AR_{var}"), tool("ar"))
-                    .env(
-                        format!("BINDGEN_EXTRA_CLANG_ARGS_{var}"),
-                        format!(
-                            "-isystem {} -isystem /usr/{prefix}/include",
-                            toolchain.clang_include.display()
-                        ),
-                    );
+                cmd.env(
+                    format!("CARGO_TARGET_{}_RUSTFLAGS", var.to_uppercase()),
+                    remap_paths(&self.cross_target_dir()),
+                )
+                .env(format!("CC_{var}"), tool("gcc"))
+                .env(format!("AR_{var}"), tool("ar"))
+                .env(
+                    format!("BINDGEN_EXTRA_CLANG_ARGS_{var}"),
+                    format!(
+                        "-isystem {} -isystem /usr/{prefix}/include",
+                        toolchain.clang_include.display()
+                    ),
+                );
             }
             cross_build(cmd, &gcc)?;
         }
@@ -237,7 +242,8 @@ impl Builder {
             let toolchain = Toolchain::find()?;
             let zigbuild = zigbuild(&self.root)?;
             let cmd = toolchain.cargo(&self.root, &self.cross_target_dir());
-            // cargo-zigbuild runs `$CARGO build` with zig as the C compiler and linker
+            // cargo-zigbuild runs `$CARGO build` with zig as the C compiler
+            // (fmi-sys's logger.c); the linker is LLVM's ld64.lld, see below
             let cargo = cmd.get_program().to_owned();
             let mut zig = Command::new(&zigbuild);
             // cargo-zigbuild finds zig (python-zig, from the ziglang package) beside itself
@@ -255,28 +261,39 @@ impl Builder {
                     None => zig.env_remove(k),
                 };
             }
+            let zig_lib = zig_lib(&zigbuild)?;
+            // zig's Mach-O linker ignores export lists: link with ld64.lld
+            // against a libSystem stub made from zig's (macos_sdk.rs), through
+            // fmu-build, which cuts rustc's export list to the FMI functions
+            let sdk = macos_sdk::write(&self.cross_target_dir().join("macos-sdk"), &zig_lib)?;
+            let lld = llvm_tool("ld64.lld")?;
             zig.env("CARGO", cargo)
                 .env("MACOSX_DEPLOYMENT_TARGET", MACOS_DEPLOYMENT_TARGET)
+                .env("SDKROOT", &sdk)
+                .env(exports::REAL_LINKER, &lld)
                 // rustc strips Apple binaries with rust-objcopy, which Debian lacks
                 .env("CARGO_PROFILE_RELEASE_STRIP", "false");
-            let zig_lib = zig_lib(&zigbuild)?;
             let headers = format!(
                 "-isystem {} -isystem {}",
                 zig_lib.join("include").display(),
                 zig_lib.join("libc/include/any-darwin-any").display()
             );
+            let linker = exports::this_program()?;
             for t in &apple {
-                let var = t.triple().replace('-', "_");
+                let var = t.triple().replace('-', "_").to_uppercase();
                 // bindgen parses fmi2Functions.h (stdlib.h, stddef.h) for the
                 // target with zig's macOS headers. bindgen reads the dashed
                 // name first, and cargo-zigbuild sets that one itself unless it
                 // is set, with results that vary with its environment.
                 zig.env(format!("BINDGEN_EXTRA_CLANG_ARGS_{}", t.triple()), &headers)
-                    // zig's Mach-O linker ignores rustc's -exported_symbols_list, so
-                    // every Rust symbol is compiled hidden instead (see exports.rs)
+                    // after cargo-zigbuild's own -C linker, so these win
                     .env(
-                        format!("CARGO_TARGET_{}_RUSTFLAGS", var.to_uppercase()),
-                        "-Zdefault-visibility=hidden",
+                        format!("CARGO_TARGET_{var}_RUSTFLAGS"),
+                        format!(
+                            "-Clinker={} -Clinker-flavor=ld64.lld {}",
+                            linker.display(),
+                            remap_paths(&self.cross_target_dir())
+                        ),
                     );
             }
             cross_build(zig, &apple)?;
@@ -301,6 +318,13 @@ impl Builder {
         run(&mut cmd)?;
         read(&out)
     }
+}
+
+/// Paths under the target directory (generated sources such as fmi-sys's
+/// bindings, named in panic messages) as `/target/...`, so that the library
+/// does not depend on where the checkout is.
+fn remap_paths(target_dir: &Path) -> String {
+    format!("--remap-path-prefix={}=/target", target_dir.display())
 }
 
 fn cross_build(mut cmd: Command, targets: &[Target]) -> Result<(), String> {
@@ -405,7 +429,9 @@ pub fn llvm_tool(name: &str) -> Result<PathBuf, String> {
     versioned.sort();
     versioned
         .pop()
-        .ok_or_else(|| format!("{name} not found: install llvm (libclang-dev pulls it in)"))
+        .ok_or_else(|| {
+            format!("{name} not found: install llvm (libclang-dev pulls it in) and lld-16 (scripts/setup.sh does)")
+        })
 }
 
 /// cargo-zigbuild: `$FMU_BUILD_ZIGBUILD`, the repository's `.venv`, or PATH.

@@ -17,20 +17,6 @@ fn ids() -> Vec<String> {
     ids
 }
 
-/// What zig's Mach-O linker exports beside the FMI functions: it ignores
-/// rustc's export list, so the library is compiled with hidden default
-/// visibility, and these five stay global (fmu-build/src/exports.rs).
-/// `callback_log` is fmi-sys's `#[no_mangle]` logger half, the two
-/// `___is*VersionAtLeast` are compiler-rt's `@available` helpers, and the
-/// last two are the image's own header symbols, which zig marks external.
-const MACH_O_EXTRA: &[&str] = &[
-    "___dso_handle",
-    "___isOSVersionAtLeast",
-    "___isPlatformVersionAtLeast",
-    "__mh_dylib_header",
-    "_callback_log",
-];
-
 #[test]
 #[ignore = "needs the multi-platform FMUs: run-tests.sh runs it with FMU_HARNESS_DIST=dist"]
 fn every_fmu_carries_every_platform_and_exports_only_the_fmi2_functions() {
@@ -43,12 +29,11 @@ fn every_fmu_carries_every_platform_and_exports_only_the_fmi2_functions() {
             let path = binary(f, p);
             assert!(path.is_file(), "{id} lacks {}", path.display());
             for (arch, names) in exports(&path) {
-                let mut want = fmi2.clone();
-                if p.extension == "dylib" {
-                    want = want.iter().map(|n| format!("_{n}")).collect();
-                    want.extend(MACH_O_EXTRA.iter().map(|s| s.to_string()));
-                    want.sort();
-                }
+                // Mach-O names carry a leading underscore
+                let want: Vec<String> = match p.extension {
+                    "dylib" => fmi2.iter().map(|n| format!("_{n}")).collect(),
+                    _ => fmi2.clone(),
+                };
                 assert_eq!(names, want, "{id} {} {arch}", p.folder);
             }
         }
