@@ -21,8 +21,11 @@ fn main() {
             println!("cargo:rustc-cdylib-link-arg=-x");
         }
         // MinGW's ld keeps the COFF symbol table, whose names carry cargo's
-        // per-checkout hashes: two clones would give different DLLs
-        Ok("windows") => println!("cargo:rustc-cdylib-link-arg=-Wl,--strip-all"),
+        // per-checkout hashes, and may stamp the link time into the header
+        Ok("windows") => {
+            println!("cargo:rustc-cdylib-link-arg=-Wl,--strip-all");
+            println!("cargo:rustc-cdylib-link-arg=-Wl,--no-insert-timestamp");
+        }
         _ => {}
     }
 }

@@ -1,10 +1,11 @@
-//! Two builds of the same sources give byte-identical `.fmu` files: fixed zip
-//! order and timestamps, and a `generationDateAndTime` taken from
-//! `SOURCE_DATE_EPOCH` (or the commit), never from the wall clock. (Two cold
-//! builds of the library in different clones were also compared once by hand:
-//! identical, see the closing note of issue 7/8.)
+//! Two builds of the same sources, every platform's library compiled and
+//! linked again in between, give byte-identical `.fmu` files: fixed zip order
+//! and timestamps, no link time in any binary, and a `generationDateAndTime`
+//! taken from `SOURCE_DATE_EPOCH` (or the commit), never from the wall clock.
+//! (Two cold builds in different clones were compared by hand: see
+//! docs/platforms.md for the one difference, the DLL's import order.)
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn build(out: &PathBuf, epoch: Option<&str>) {
@@ -33,10 +34,21 @@ fn xml_of(fmu: &PathBuf) -> String {
 #[test]
 fn two_builds_are_byte_identical_and_dated_by_the_source() {
     let base = std::env::temp_dir().join(format!("fmu-build-repro-{}", std::process::id()));
-    let (a, b) = (base.join("a"), base.join("b"));
-    build(&a, Some("1765692000"));
+    let (a, b, c) = (base.join("a"), base.join("b"), base.join("c"));
+    // as a user builds: no SOURCE_DATE_EPOCH (the XML is dated by the commit),
+    // so that nothing in the environment hides a linker's own time stamp
+    build(&a, None);
     std::thread::sleep(std::time::Duration::from_millis(1100)); // a wall clock would now differ
-    build(&b, Some("1765692000"));
+                                                                // the library's source is touched (its time only), so that cargo
+                                                                // compiles and links every platform's library again: a linker that
+                                                                // stamps the time (MinGW's ld does by default) would change the bytes
+    let lib_rs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../src/lib.rs");
+    std::fs::File::options()
+        .append(true)
+        .open(&lib_rs)
+        .and_then(|f| f.set_modified(std::time::SystemTime::now()))
+        .unwrap_or_else(|e| panic!("{}: {e}", lib_rs.display()));
+    build(&b, None);
     let mut names: Vec<_> = std::fs::read_dir(&a)
         .unwrap()
         .map(|e| e.unwrap().file_name())
@@ -50,8 +62,8 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
         );
         assert!(x == y, "{name:?} differs between two builds");
     }
-    let fmu = a.join("TankImpedanceController.fmu");
-    let xml = xml_of(&fmu);
+    build(&c, Some("1765692000"));
+    let xml = xml_of(&c.join("TankImpedanceController.fmu"));
     assert!(
         xml.contains(r#"generationDateAndTime="2025-12-14T06:00:00Z""#),
         "{}",
@@ -66,8 +78,8 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
         assert!(xml.contains(attribute), "{attribute}");
     }
     // the same build dated otherwise differs only in that attribute, and keeps its GUID
-    build(&b, Some("0"));
-    let other = xml_of(&b.join("TankImpedanceController.fmu"));
+    build(&c, Some("0"));
+    let other = xml_of(&c.join("TankImpedanceController.fmu"));
     assert_eq!(
         other.replace(r#"generationDateAndTime="1970-01-01T00:00:00Z""#, ""),
         xml.replace(r#"generationDateAndTime="2025-12-14T06:00:00Z""#, "")
