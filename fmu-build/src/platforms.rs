@@ -189,15 +189,10 @@ impl Builder {
                 return Err("linux64 is built by the host's cargo: run fmu-build on x86_64 Linux, or leave linux64 out of --platforms".into());
             }
             let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+            // the library and the native runner, which run-paper.sh and the
+            // Python tests use
             run(Command::new(cargo)
-                .args([
-                    "build",
-                    "--release",
-                    "--locked",
-                    "-p",
-                    "tank-impedance",
-                    "--lib",
-                ])
+                .args(["build", "--release", "--locked", "-p", "tank-impedance"])
                 .current_dir(&self.root))?;
         }
         let gcc: Vec<Target> = targets
