@@ -16,7 +16,7 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use tank_impedance::fmi::{Causality, Kind, Model, ModelFactory, Table, Values, Var};
+use tank_impedance::fmi::{Causality, Kind, Model, Table, Values, Var};
 use tank_impedance::models::FACTORIES;
 
 pub const PLATFORMS: &[&str] = &["linux64", "win64"];
@@ -38,13 +38,18 @@ struct Sim {
 }
 
 impl Sim {
-    fn new(f: &ModelFactory) -> Result<Sim, String> {
-        let table = (f.table)();
+    /// The model `id`, initialized with every start value.
+    fn new(id: &str) -> Result<Sim, String> {
+        let (f, table) = FACTORIES
+            .iter()
+            .map(|f| (f, (f.table)()))
+            .find(|(_, t)| t.model_identifier == id)
+            .ok_or_else(|| format!("no model {id}"))?;
         let values = Values::start(&table);
         let mut model = (f.create)();
         model
             .initialize(&values, 0.0)
-            .map_err(|e| format!("{}: {}", table.model_identifier, e.0))?;
+            .map_err(|e| format!("{id}: {}", e.0))?;
         Ok(Sim {
             table,
             values,
@@ -76,37 +81,22 @@ impl Sim {
         self.values.set_real(v, x);
     }
 
-    fn outputs(&mut self, t: f64) -> Result<Vec<f64>, String> {
-        self.model
-            .update_outputs(&mut self.values, t)
-            .map_err(|e| e.0)?;
-        Ok(self
-            .names(Causality::Output)
-            .iter()
-            .map(|n| self.values.real(self.var(n)))
-            .collect())
+    fn value(&self, name: &str) -> f64 {
+        self.values.real(self.var(name))
     }
 
-    fn get(&mut self, name: &str, t: f64) -> Result<f64, String> {
+    /// The outputs for `t` from the current inputs (what `fmi2GetReal` after
+    /// `fmi2SetReal` makes the model do); it does not advance the model.
+    fn update(&mut self, t: f64) -> Result<(), String> {
         self.model
             .update_outputs(&mut self.values, t)
-            .map_err(|e| e.0)?;
-        Ok(self.values.real(self.var(name)))
+            .map_err(|e| e.0)
     }
 
     fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        self.model
-            .update_outputs(&mut self.values, t)
-            .map_err(|e| e.0)?;
+        self.update(t)?;
         self.model.do_step(&mut self.values, t, h).map_err(|e| e.0)
     }
-}
-
-fn factory(id: &str) -> &'static ModelFactory {
-    FACTORIES
-        .iter()
-        .find(|f| (f.table)().model_identifier == id)
-        .unwrap_or_else(|| panic!("no model {id}"))
 }
 
 fn times() -> Vec<f64> {
@@ -144,28 +134,27 @@ impl Csv {
 /// plant received at each communication point.
 fn loop_inputs(ts: &[f64]) -> Result<(Csv, Csv), String> {
     let (mut sc, mut ct, mut pl) = (
-        Sim::new(factory("ImpedanceScenario"))?,
-        Sim::new(factory("TankImpedanceController"))?,
-        Sim::new(factory("ImpedancePlant"))?,
+        Sim::new("ImpedanceScenario")?,
+        Sim::new("TankImpedanceController")?,
+        Sim::new("ImpedancePlant")?,
     );
     let (c_in, p_in) = (ct.names(Causality::Input), pl.names(Causality::Input));
     let mut c_rows = Vec::new();
     let mut p_rows = Vec::new();
     for (k, &t) in ts.iter().enumerate() {
+        sc.update(t)?;
+        pl.update(t)?;
         for name in ["x_d", "v_d", "a_d", "Lambda_v", "D_v", "K_v", "F_ext"] {
-            let x = sc.get(name, t)?;
-            ct.set(name, x);
+            ct.set(name, sc.value(name));
         }
         for name in ["x", "v"] {
-            let x = pl.get(name, t)?;
-            ct.set(name, x);
+            ct.set(name, pl.value(name));
         }
-        let f_tau = ct.get("F_tau", t)?;
-        let f_ext = sc.get("F_ext", t)?;
-        pl.set("F_tau", f_tau);
-        pl.set("F_ext", f_ext);
-        c_rows.push(c_in.iter().map(|n| ct.values.real(ct.var(n))).collect());
-        p_rows.push(p_in.iter().map(|n| pl.values.real(pl.var(n))).collect());
+        ct.update(t)?;
+        pl.set("F_tau", ct.value("F_tau"));
+        pl.set("F_ext", sc.value("F_ext"));
+        c_rows.push(c_in.iter().map(|n| ct.value(n)).collect());
+        p_rows.push(p_in.iter().map(|n| pl.value(n)).collect());
         if k + 1 < ts.len() {
             for s in [&mut sc, &mut ct, &mut pl] {
                 s.step(t, ts[k + 1] - t)?;
@@ -191,8 +180,9 @@ fn loop_inputs(ts: &[f64]) -> Result<(Csv, Csv), String> {
 /// that depends directly on an input (the controller's F_tau) is reported at
 /// t_{k+1} from the inputs of t_k, one step behind the closed loop.
 fn reference(id: &str, inputs: Option<&Csv>, ts: &[f64], log: &mut String) -> Result<Csv, String> {
-    let mut sim = Sim::new(factory(id))?;
+    let mut sim = Sim::new(id)?;
     let names = sim.names(Causality::Output);
+    let outputs: Vec<Var> = names.iter().map(|n| sim.var(n)).collect();
     let set = |sim: &mut Sim, k: usize| {
         if let Some(inputs) = inputs {
             for (n, x) in inputs.names.iter().zip(&inputs.rows[k]) {
@@ -200,13 +190,17 @@ fn reference(id: &str, inputs: Option<&Csv>, ts: &[f64], log: &mut String) -> Re
             }
         }
     };
+    let read = |sim: &mut Sim, t: f64| -> Result<Vec<f64>, String> {
+        sim.update(t)?;
+        Ok(outputs.iter().map(|v| sim.values.real(*v)).collect())
+    };
     set(&mut sim, 0);
-    let mut rows = vec![sim.outputs(ts[0])?];
+    let mut rows = vec![read(&mut sim, ts[0])?];
     for k in 0..ts.len() - 1 {
         set(&mut sim, k);
         // the step as importers compute it: the next point minus this one
         sim.step(ts[k], ts[k + 1] - ts[k])?;
-        rows.push(sim.outputs(ts[k + 1])?);
+        rows.push(read(&mut sim, ts[k + 1])?);
     }
     writeln!(
         log,
@@ -238,6 +232,8 @@ pub fn write_tree(root: &Path, dist: &Path) -> Result<Vec<PathBuf>, String> {
              through the calls its FMI 2.0 co-simulation interface makes, from {id}_in.csv where it has inputs.\n"
         );
         let reference = reference(id, inputs, &ts, &mut log)?;
+        // the same text for every platform's folder
+        let (reference, inputs) = (reference.text(&ts), inputs.map(|i| i.text(&ts)));
         let fmu = std::fs::read(dist.join(format!("{id}.fmu")))
             .map_err(|e| format!("{}/{id}.fmu: {e}", dist.display()))?;
         for platform in PLATFORMS {
@@ -249,15 +245,9 @@ pub fn write_tree(root: &Path, dist: &Path) -> Result<Vec<PathBuf>, String> {
                 .join(id);
             std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
             write(&dir.join(format!("{id}.fmu")), &fmu)?;
-            write(
-                &dir.join(format!("{id}_ref.csv")),
-                reference.text(&ts).as_bytes(),
-            )?;
-            if let Some(inputs) = inputs {
-                write(
-                    &dir.join(format!("{id}_in.csv")),
-                    inputs.text(&ts).as_bytes(),
-                )?;
+            write(&dir.join(format!("{id}_ref.csv")), reference.as_bytes())?;
+            if let Some(inputs) = &inputs {
+                write(&dir.join(format!("{id}_in.csv")), inputs.as_bytes())?;
             }
             write(
                 &dir.join(format!("{id}_ref.opt")),
