@@ -57,7 +57,7 @@ impl Target {
         matches!(self, Target::X86_64Darwin | Target::Aarch64Darwin)
     }
 
-    /// Debian's cross gcc for the targets it links (macOS is linked by zig).
+    /// Debian's cross gcc for the targets it links (macOS is linked by ld64.lld).
     fn gcc_prefix(self) -> Option<&'static str> {
         match self {
             Target::Aarch64Linux => Some("aarch64-linux-gnu"),
@@ -201,9 +201,12 @@ impl Builder {
             .filter(|t| t.gcc_prefix().is_some())
             .collect();
         let apple: Vec<Target> = targets.iter().copied().filter(|t| t.is_apple()).collect();
+        if gcc.is_empty() && apple.is_empty() {
+            return Ok(());
+        }
+        let toolchain = Toolchain::find()?;
         if !gcc.is_empty() {
-            let toolchain = Toolchain::find()?;
-            let mut cmd = toolchain.cargo(&self.root, &self.cross_target_dir());
+            let mut cmd = toolchain.command(&toolchain.cargo, &self.root, &self.cross_target_dir());
             for t in &gcc {
                 let prefix = t.gcc_prefix().expect("filtered");
                 let var = t.triple().replace('-', "_");
@@ -234,13 +237,10 @@ impl Builder {
             cross_build(cmd, &gcc)?;
         }
         if !apple.is_empty() {
-            let toolchain = Toolchain::find()?;
             let zigbuild = zigbuild(&self.root)?;
-            let cmd = toolchain.cargo(&self.root, &self.cross_target_dir());
             // cargo-zigbuild runs `$CARGO build` with zig as the C compiler
             // (fmi-sys's logger.c); the linker is LLVM's ld64.lld, see below
-            let cargo = cmd.get_program().to_owned();
-            let mut zig = Command::new(&zigbuild);
+            let mut zig = toolchain.command(&zigbuild, &self.root, &self.cross_target_dir());
             // cargo-zigbuild finds zig (python-zig, from the ziglang package) beside itself
             let dir = zigbuild.parent().map(Path::to_path_buf).unwrap_or_default();
             let path = std::env::var_os("PATH").unwrap_or_default();
@@ -249,20 +249,13 @@ impl Builder {
                 "PATH",
                 std::env::join_paths(paths).map_err(|e| e.to_string())?,
             );
-            zig.current_dir(&self.root);
-            for (k, v) in cmd.get_envs() {
-                match v {
-                    Some(v) => zig.env(k, v),
-                    None => zig.env_remove(k),
-                };
-            }
             let zig_lib = zig_lib(&zigbuild)?;
             // zig's Mach-O linker ignores export lists: link with ld64.lld
             // against a libSystem stub made from zig's (macos_sdk.rs), through
             // fmu-build, which cuts rustc's export list to the FMI functions
             let sdk = macos_sdk::write(&self.cross_target_dir().join("macos-sdk"), &zig_lib)?;
             let lld = llvm_tool("ld64.lld")?;
-            zig.env("CARGO", cargo)
+            zig.env("CARGO", &toolchain.cargo)
                 .env("MACOSX_DEPLOYMENT_TARGET", MACOS_DEPLOYMENT_TARGET)
                 .env("SDKROOT", &sdk)
                 .env(exports::REAL_LINKER, &lld)
@@ -371,8 +364,10 @@ impl Toolchain {
         Ok(t)
     }
 
-    fn cargo(&self, root: &Path, target_dir: &Path) -> Command {
-        let mut cmd = Command::new(&self.cargo);
+    /// `program` (this cargo, or cargo-zigbuild, which runs it) with the
+    /// toolchain's environment.
+    fn command(&self, program: &Path, root: &Path, target_dir: &Path) -> Command {
+        let mut cmd = Command::new(program);
         cmd.current_dir(root)
             .env("RUSTC", &self.rustc)
             .env("RUSTDOC", &self.rustdoc)

@@ -9,7 +9,7 @@
  *
  * The configuration comes from a file the test writes, one `key value` per
  * line (paths, GUIDs, value references), so that this program needs no XML
- * parser: fmu-harness/tests/c_importer.rs reads the XML and writes it.
+ * parser: fmu-harness/src/platform.rs reads the XML and writes it.
  */
 #ifdef _WIN32
 #include <windows.h>
