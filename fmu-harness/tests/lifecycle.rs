@@ -158,71 +158,21 @@ fn foreign_memory_passed_as_an_instance_or_state_is_refused() {
     );
 }
 
-/// Each FMU's binary exports the 34 FMI 2.0 functions of the standard's
-/// headers and nothing else (read with binutils' nm, as a vendor checks it).
+/// Each FMU's linux64 binary exports the 34 FMI 2.0 functions of the
+/// standard's table and nothing else (its ELF dynamic symbols, read as
+/// tests/platforms.rs reads every platform's binary).
 #[test]
 fn the_binary_exports_exactly_the_34_fmi2_functions() {
-    let expected = [
-        "fmi2GetTypesPlatform",
-        "fmi2GetVersion",
-        "fmi2SetDebugLogging",
-        "fmi2Instantiate",
-        "fmi2FreeInstance",
-        "fmi2SetupExperiment",
-        "fmi2EnterInitializationMode",
-        "fmi2ExitInitializationMode",
-        "fmi2Terminate",
-        "fmi2Reset",
-        "fmi2GetReal",
-        "fmi2GetInteger",
-        "fmi2GetBoolean",
-        "fmi2GetString",
-        "fmi2SetReal",
-        "fmi2SetInteger",
-        "fmi2SetBoolean",
-        "fmi2SetString",
-        "fmi2GetFMUstate",
-        "fmi2SetFMUstate",
-        "fmi2FreeFMUstate",
-        "fmi2SerializedFMUstateSize",
-        "fmi2SerializeFMUstate",
-        "fmi2DeSerializeFMUstate",
-        "fmi2GetDirectionalDerivative",
-        "fmi2SetRealInputDerivatives",
-        "fmi2GetRealOutputDerivatives",
-        "fmi2DoStep",
-        "fmi2CancelStep",
-        "fmi2GetStatus",
-        "fmi2GetRealStatus",
-        "fmi2GetIntegerStatus",
-        "fmi2GetBooleanStatus",
-        "fmi2GetStringStatus",
-    ];
-    let mut expected: Vec<&str> = expected.to_vec();
+    let mut expected: Vec<String> = fmu_harness::standard::TABLE
+        .iter()
+        .map(|(f, _)| f.to_string())
+        .collect();
     expected.sort();
+    assert_eq!(expected.len(), 34);
+    let linux64 = fmu_harness::platform::platform("linux64");
     for id in fmu_harness::fmu::all_ids() {
-        let f = fmu(&id);
-        let so = f
-            .dir
-            .join("binaries")
-            .join("linux64")
-            .join(format!("{id}.so"));
-        let out = std::process::Command::new("nm")
-            .args(["-D", "--defined-only"])
-            .arg(&so)
-            .output()
-            .expect("nm runs");
-        assert!(out.status.success());
-        let mut exported: Vec<String> = String::from_utf8_lossy(&out.stdout)
-            .lines()
-            .filter_map(|l| {
-                let cols: Vec<&str> = l.split_whitespace().collect();
-                // text symbols only: T (and W for weak), as the functions are
-                (cols.len() == 3 && matches!(cols[1], "T" | "W" | "D" | "B" | "R"))
-                    .then(|| cols[2].to_string())
-            })
-            .collect();
-        exported.sort();
-        assert_eq!(exported, expected, "{id}");
+        let so = fmu_harness::platform::binary(fmu(&id), linux64);
+        let exported = fmu_harness::platform::exports(&so);
+        assert_eq!(exported, [(String::new(), expected.clone())], "{id}");
     }
 }
