@@ -3,10 +3,10 @@
 //! order a master actually uses (set, get, step). `cargo bench --bench fmi_cycle`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi_sys::fmi2::*;
+use fmi_layer::fmi_sys::fmi2::*;
 use std::ffi::CString;
 use std::hint::black_box;
-use tank_impedance::fmi::abi::{
+use tank_impedance::fmi2_abi::{
     fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
     fmi2GetReal, fmi2SetReal, fmi2SetupExperiment,
 };
@@ -18,7 +18,7 @@ fn instantiate(id: &str) -> (fmi2Component, Vec<u32>, Vec<f64>, Vec<u32>) {
         .find(|f| (f.table)().model_identifier == id)
         .unwrap();
     let table = (f.table)();
-    let guid = CString::new(tank_impedance::fmi::guid(&table)).unwrap();
+    let guid = CString::new(fmi_layer::xml::fmi2::guid(&table)).unwrap();
     let name = CString::new("bench").unwrap();
     let callbacks = fmi2CallbackFunctions {
         logger: None,
@@ -48,13 +48,13 @@ fn instantiate(id: &str) -> (fmi2Component, Vec<u32>, Vec<f64>, Vec<u32>) {
         .variables
         .iter()
         .enumerate()
-        .filter(|(_, v)| v.causality == tank_impedance::fmi::Causality::Input)
+        .filter(|(_, v)| v.causality == fmi_layer::Causality::Input)
         .map(|(i, _)| i as u32)
         .collect();
     let start: Vec<f64> = inputs
         .iter()
         .map(|&vr| match table.variables[vr as usize].kind {
-            tank_impedance::fmi::Kind::Real { start, .. } => start,
+            fmi_layer::Kind::Real { start, .. } => start,
             _ => 0.0,
         })
         .collect();

@@ -6,11 +6,11 @@
 //! the wrong quantity (say `T` and `x_t` swapped) fails `cargo test`, with no
 //! built `.so` needed.
 
-use fmi_sys::fmi2::*;
+use fmi_layer::fmi_sys::fmi2::*;
 use fmu_harness::ModelDescription;
 use std::ffi::CString;
 use tank_impedance::control::{ControllerKind, Output, Plant, Sample};
-use tank_impedance::fmi::abi;
+use tank_impedance::fmi2_abi as abi;
 use tank_impedance::scenario::Preset;
 use tank_impedance::sim::{self, RunSpec};
 

@@ -14,9 +14,9 @@
 //! The platforms are the ones the cross-check knows and the tests run here:
 //! linux64 and win64 (bit-identical, fmu-harness/tests/platforms.rs).
 
+use fmi_layer::{Causality, Kind, Model, Table, Values, Var};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use tank_impedance::fmi::{Causality, Kind, Model, Table, Values, Var};
 use tank_impedance::models::FACTORIES;
 
 pub const PLATFORMS: &[&str] = &["linux64", "win64"];

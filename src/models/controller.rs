@@ -8,7 +8,7 @@ use crate::control::{
     build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, RobotModel,
     Sample, Step, TankParams, TankUpdate,
 };
-use crate::fmi::{MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
+use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use serde::{Deserialize, Serialize};
 
 /// Value references of the controller FMU.

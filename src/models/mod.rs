@@ -1,6 +1,6 @@
 //! One adapter per FMU: each maps a core type onto its variable table. These
 //! are the only files that know both the science and the FMI layer's
-//! [`Model`](crate::fmi::Model) trait.
+//! [`Model`](fmi_layer::Model) trait.
 
 mod controller;
 mod null;
@@ -8,7 +8,8 @@ mod plant;
 mod scenario;
 
 use crate::choice::Choice;
-use crate::fmi::{Causality, EnumType, Model, ModelError, ModelFactory, Table, VarSpec};
+pub(crate) use fmi_layer::{axis, entry};
+use fmi_layer::{Causality, EnumType, Model, ModelError, ModelFactory, Product, Table, VarSpec};
 use serde::{de::DeserializeOwned, Serialize};
 
 /// What every adapter has: a variable table with the typed handles its
@@ -23,8 +24,19 @@ trait Adapter: Model + Sized + 'static {
     fn fresh(vars: Self::Vars) -> Self;
 }
 
+/// Who makes the FMUs, from this crate's Cargo metadata.
+const PRODUCT: Product = Product {
+    name: env!("CARGO_PKG_NAME"),
+    version: env!("CARGO_PKG_VERSION"),
+    authors: env!("CARGO_PKG_AUTHORS"),
+    license: env!("CARGO_PKG_LICENSE"),
+    year: 2026,
+};
+
 fn table_of<A: Adapter>() -> Table {
-    A::describe().0
+    let mut table = A::describe().0;
+    table.product = PRODUCT;
+    table
 }
 
 fn create<A: Adapter>() -> Box<dyn Model> {
@@ -72,22 +84,6 @@ fn identifier(base: &str, n: usize) -> String {
         base.to_string()
     } else {
         format!("{base}{n}")
-    }
-}
-
-fn axis(desc: &str, n: usize, i: usize) -> String {
-    if n == 1 {
-        desc.to_string()
-    } else {
-        format!("{desc} (axis {})", i + 1)
-    }
-}
-
-fn entry(desc: &str, n: usize, i: usize, j: usize) -> String {
-    if n == 1 {
-        desc.to_string()
-    } else {
-        format!("{desc} (row {}, column {})", i + 1, j + 1)
     }
 }
 

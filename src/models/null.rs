@@ -3,7 +3,7 @@
 //! as the baseline of `benchmarks/fmpy_cosim.py`.
 
 use super::{input, output, Adapter};
-use crate::fmi::{Model, ModelError, Table, Values};
+use fmi_layer::{Model, ModelError, Table, Values};
 
 fn table() -> Table {
     let mut t = Table::new("NullModel", "NullModel", "Does nothing: 16 inputs, 16 outputs held at 0 (a baseline for measuring a master's own cost per step)");

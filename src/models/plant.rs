@@ -4,7 +4,7 @@ use super::{
     axis, diagonal, entry, identifier, input, output, param, restore_state, save_state, Adapter,
 };
 use crate::control::{Plant, PlantParams, Vector};
-use crate::fmi::{MatVar, Model, ModelError, Table, Values, VecVar};
+use fmi_layer::{MatVar, Model, ModelError, Table, Values, VecVar};
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Vars<const N: usize> {

@@ -5,8 +5,8 @@ use super::{
     axis, decode, entry, enum_type, identifier, output, param, restore_state, save_state, Adapter,
 };
 use crate::control::Vector;
-use crate::fmi::{Causality, MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use crate::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
+use fmi_layer::{Causality, MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Vars<const N: usize> {

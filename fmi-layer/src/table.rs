@@ -7,7 +7,7 @@
 /// beyond this they would overflow. Declared as min/max in the XML.
 pub const MAGNITUDE_LIMIT: f64 = 1e15;
 
-/// FMI 2.0 causality (the subset these models use).
+/// FMI causality (the subset these models use).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
@@ -15,7 +15,7 @@ pub enum Causality {
     Output,
 }
 
-/// FMI 2.0 variability (the subset these models use).
+/// FMI variability (the subset these models use).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variability {
     Fixed,
@@ -89,6 +89,83 @@ impl<const N: usize> MatVar<N> {
     }
 }
 
+/// How the scalars of a table group into the variables an importer sees
+/// in FMI 3.0: a scalar, an N-vector or an N x N matrix. FMI 2.0 has only
+/// scalars (`x[1]`, `x[2]`, ...); FMI 3.0 has one array variable `x` with
+/// `<Dimension>`s, its elements in row-major order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    /// The array's name (`x`, not `x[1]`).
+    pub name: String,
+    /// The array's description (the elements' without their index).
+    pub description: String,
+    /// Value reference (table position) of the first scalar.
+    pub first: u32,
+    /// Empty for a scalar, `[N]` for a vector, `[N, N]` for a matrix.
+    pub shape: Vec<usize>,
+}
+
+impl Group {
+    /// How many scalars the group holds.
+    pub fn len(&self) -> usize {
+        self.shape.iter().product()
+    }
+
+    /// Whether the group holds no scalar (never, for a table's groups).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The scalars' value references.
+    pub fn scalars(&self) -> std::ops::Range<u32> {
+        self.first..self.first + self.len() as u32
+    }
+}
+
+/// `desc` for N = 1, `desc (axis i)` otherwise: an FMI 2.0 element's description.
+pub fn axis(desc: &str, n: usize, i: usize) -> String {
+    if n == 1 {
+        desc.to_string()
+    } else {
+        format!("{desc} (axis {})", i + 1)
+    }
+}
+
+/// `desc` for N = 1, `desc (row i, column j)` otherwise.
+pub fn entry(desc: &str, n: usize, i: usize, j: usize) -> String {
+    if n == 1 {
+        desc.to_string()
+    } else {
+        format!("{desc} (row {}, column {})", i + 1, j + 1)
+    }
+}
+
+/// Who makes a model: written into every modelDescription.xml. The model's
+/// crate fills it from its own Cargo metadata.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Product {
+    /// The generating tool's name, e.g. `tank-impedance`.
+    pub name: &'static str,
+    pub version: &'static str,
+    pub authors: &'static str,
+    pub license: &'static str,
+    /// The copyright year.
+    pub year: u32,
+}
+
+impl Product {
+    pub fn copyright(&self) -> String {
+        format!("Copyright (c) {} {}", self.year, self.authors)
+    }
+
+    pub fn generation_tool(&self) -> String {
+        format!("{} {}", self.name, self.version)
+    }
+}
+
+/// The FMI 3.0 value reference of the independent variable `time`.
+pub const TIME_REFERENCE: u32 = 0;
+
 /// Everything an FMU declares about itself.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Table {
@@ -96,7 +173,12 @@ pub struct Table {
     pub model_identifier: String,
     pub description: String,
     pub variables: Vec<VarSpec>,
+    /// The variables as FMI 3.0 sees them, in table order, covering every
+    /// scalar once.
+    pub groups: Vec<Group>,
     pub enums: Vec<EnumType>,
+    /// Author, version, license of the XML.
+    pub product: Product,
     /// DefaultExperiment: start, stop, step size.
     pub default_experiment: (f64, f64, f64),
 }
@@ -108,15 +190,54 @@ impl Table {
             model_identifier: model_identifier.into(),
             description: description.into(),
             variables: Vec::new(),
+            groups: Vec::new(),
             enums: Vec::new(),
+            product: Product::default(),
             default_experiment: (0.0, 1.0, 1e-3),
         }
     }
 
+    /// A scalar variable (its name already set).
     pub fn add(&mut self, spec: VarSpec) -> Var {
+        let vr = self.push(spec);
+        let last = &self.variables[vr as usize];
+        self.groups.push(Group {
+            name: last.name.clone(),
+            description: last.description.clone(),
+            first: vr,
+            shape: Vec::new(),
+        });
+        Var(vr)
+    }
+
+    fn push(&mut self, spec: VarSpec) -> u32 {
         let vr = self.variables.len() as u32;
         self.variables.push(spec);
-        Var(vr)
+        vr
+    }
+
+    /// Groups the scalars from `first` on as one array of `shape` (a scalar
+    /// when every dimension is 1). Its description is the first element's
+    /// without the index suffix of [`axis`] / [`entry`].
+    fn group(&mut self, name: &str, first: u32, shape: Vec<usize>, suffix: &str) {
+        let scalar = shape.iter().all(|&d| d == 1);
+        let description = &self.variables[first as usize].description;
+        let description = description
+            .strip_suffix(suffix)
+            .unwrap_or(description)
+            .to_string();
+        self.groups.push(Group {
+            name: name.into(),
+            description,
+            first,
+            shape: if scalar { Vec::new() } else { shape },
+        });
+    }
+
+    /// The group holding scalar `vr`.
+    pub fn group_of(&self, vr: u32) -> Option<usize> {
+        let k = self.groups.partition_point(|g| g.first <= vr);
+        (k > 0 && self.groups[k - 1].scalars().contains(&vr)).then(|| k - 1)
     }
 
     /// A scalar variable called `name`.
@@ -147,8 +268,9 @@ impl Table {
             } else {
                 format!("{name}[{}]", i + 1)
             };
-            self.add(s);
+            self.push(s);
         }
+        self.group(name, first, vec![N], " (axis 1)");
         VecVar(first)
     }
 
@@ -167,14 +289,29 @@ impl Table {
                 } else {
                     format!("{name}[{},{}]", i + 1, j + 1)
                 };
-                self.add(s);
+                self.push(s);
             }
         }
+        self.group(name, first, vec![N, N], " (row 1, column 1)");
         MatVar(first)
     }
 
     pub fn get(&self, vr: u32) -> Option<&VarSpec> {
         self.variables.get(vr as usize)
+    }
+
+    /// The FMI 3.0 value reference of group `k`: 0 is the independent
+    /// variable `time` ([`TIME_REFERENCE`]), group k is k + 1.
+    pub fn group_reference(k: usize) -> u32 {
+        k as u32 + 1
+    }
+
+    /// The group an FMI 3.0 value reference names (`None` for `time` and
+    /// for references this model does not have).
+    pub fn group_by_reference(&self, vr: u32) -> Option<&Group> {
+        (vr as usize)
+            .checked_sub(1)
+            .and_then(|k| self.groups.get(k))
     }
 }
 

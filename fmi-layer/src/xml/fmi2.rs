@@ -1,37 +1,16 @@
-//! modelDescription.xml from a [`Table`], written with serde + quick-xml.
+//! The FMI 2.0 modelDescription.xml of a [`Table`], written with serde +
+//! quick-xml.
 //!
 //! `fmi-schema` 0.8 was tried first: its FMI 2.0 `Real` element has no
 //! `unit`/`min`/`max` and its `Enumeration` element no `declaredType`/`start`,
 //! both needed here, so these few serde structs mirror the FMI 2.0 schema.
 
-use super::table::{Causality, Kind, Table, Variability};
+use super::{
+    categories, default_experiment, enumeration_items, num, render, unit_definitions, uuid_of,
+    variability, DefaultExperiment, Item, LogCategories, UnitDefinitions,
+};
+use crate::table::{Causality, Kind, Table};
 use serde::Serialize;
-
-/// Units used by the tables, as SI base-unit exponents (kg, m, s).
-const UNITS: &[(&str, i32, i32, i32)] = &[
-    ("m", 0, 1, 0),
-    ("m/s", 0, 1, -1),
-    ("m/s2", 0, 1, -2),
-    ("kg", 1, 0, 0),
-    ("N", 1, 1, -2),
-    ("N.s/m", 1, 0, -1),
-    ("N/m", 1, 0, -2),
-    ("J", 1, 2, -2),
-    ("W", 1, 2, -3),
-    ("s", 0, 0, 1),
-    ("Hz", 0, 0, -1),
-    ("rad/s", 0, 0, -1),
-];
-
-fn num(v: f64) -> String {
-    if v == f64::INFINITY {
-        "INF".into()
-    } else if v == f64::NEG_INFINITY {
-        "-INF".into()
-    } else {
-        format!("{v:?}") // shortest round-trip form
-    }
-}
 
 #[derive(Serialize)]
 struct ModelDescription {
@@ -107,34 +86,6 @@ struct CoSimulation {
 }
 
 #[derive(Serialize)]
-struct UnitDefinitions {
-    #[serde(rename = "Unit")]
-    units: Vec<Unit>,
-}
-
-#[derive(Serialize)]
-struct Unit {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "BaseUnit")]
-    base: BaseUnit,
-}
-
-#[derive(Serialize)]
-struct BaseUnit {
-    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
-    kg: i32,
-    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
-    m: i32,
-    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
-    s: i32,
-}
-
-fn is_zero(v: &i32) -> bool {
-    *v == 0
-}
-
-#[derive(Serialize)]
 struct TypeDefinitions {
     #[serde(rename = "SimpleType")]
     types: Vec<SimpleType>,
@@ -154,40 +105,6 @@ struct SimpleType {
 struct EnumerationType {
     #[serde(rename = "Item")]
     items: Vec<Item>,
-}
-
-#[derive(Serialize)]
-struct Item {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@value")]
-    value: i32,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct LogCategories {
-    #[serde(rename = "Category")]
-    categories: Vec<Category>,
-}
-
-#[derive(Serialize)]
-struct Category {
-    #[serde(rename = "@name")]
-    name: &'static str,
-    #[serde(rename = "@description")]
-    description: &'static str,
-}
-
-#[derive(Serialize)]
-struct DefaultExperiment {
-    #[serde(rename = "@startTime")]
-    start: String,
-    #[serde(rename = "@stopTime")]
-    stop: String,
-    #[serde(rename = "@stepSize")]
-    step: String,
 }
 
 #[derive(Serialize)]
@@ -270,41 +187,8 @@ struct Unknown {
     dependencies: Option<String>,
 }
 
-/// Log categories every model declares; `fmi2SetDebugLogging` accepts exactly these.
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logStatusError",
-        "Calls that return fmi2Error or fmi2Fatal, and why",
-    ),
-    (
-        "logStatusWarning",
-        "Calls that return fmi2Warning or fmi2Discard, and why",
-    ),
-    (
-        "logEvents",
-        "Lifecycle: instantiation, initialization, reset, state save and restore",
-    ),
-];
-
 fn document(t: &Table, guid: &str) -> ModelDescription {
-    let used: std::collections::BTreeSet<&str> = t
-        .variables
-        .iter()
-        .filter_map(|v| match v.kind {
-            Kind::Real { unit, .. } => unit,
-            _ => None,
-        })
-        .collect();
-    let units: Vec<Unit> = UNITS
-        .iter()
-        .filter(|(n, ..)| used.contains(n))
-        .map(|&(name, kg, m, s)| Unit {
-            name,
-            base: BaseUnit { kg, m, s },
-        })
-        .collect();
-    // an empty UnitDefinitions element is not valid FMI 2.0
-    let units = (!units.is_empty()).then_some(UnitDefinitions { units });
+    let units = unit_definitions(t, false);
     let variables = t
         .variables
         .iter()
@@ -315,12 +199,7 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
                 Causality::Input => ("input", None),
                 Causality::Output => ("output", None),
             };
-            let variability = match v.variability {
-                Variability::Fixed => "fixed",
-                Variability::Tunable => "tunable",
-                Variability::Discrete => "discrete",
-                Variability::Continuous => "continuous",
-            };
+            let variability = variability(v.variability);
             let (mut real, mut integer, mut enumeration) = (None, None, None);
             let has_start = v.causality != Causality::Output;
             match &v.kind {
@@ -409,31 +288,21 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
                 name: e.name,
                 description: e.description,
                 enumeration: EnumerationType {
-                    items: e
-                        .items
-                        .iter()
-                        .enumerate()
-                        .map(|(i, (name, description))| Item {
-                            name,
-                            value: i as i32 + 1,
-                            description,
-                        })
-                        .collect(),
+                    items: enumeration_items(e),
                 },
             })
             .collect(),
     });
-    let (start, stop, step) = t.default_experiment;
     ModelDescription {
         fmi_version: "2.0",
         model_name: t.model_name.clone(),
         guid: guid.into(),
         description: t.description.clone(),
-        author: env!("CARGO_PKG_AUTHORS"),
-        version: env!("CARGO_PKG_VERSION"),
-        copyright: format!("Copyright (c) 2026 {}", env!("CARGO_PKG_AUTHORS")),
-        license: env!("CARGO_PKG_LICENSE"),
-        generation_tool: format!("tank-impedance {}", env!("CARGO_PKG_VERSION")),
+        author: t.product.authors,
+        version: t.product.version,
+        copyright: t.product.copyright(),
+        license: t.product.license,
+        generation_tool: t.product.generation_tool(),
         generated: None,
         naming: "structured",
         event_indicators: 0,
@@ -452,17 +321,8 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
         },
         units,
         types,
-        log_categories: LogCategories {
-            categories: LOG_CATEGORIES
-                .iter()
-                .map(|&(name, description)| Category { name, description })
-                .collect(),
-        },
-        default_experiment: DefaultExperiment {
-            start: num(start),
-            stop: num(stop),
-            step: num(step),
-        },
+        log_categories: categories("fmi2"),
+        default_experiment: default_experiment(t),
         variables: ModelVariables { variables },
         structure: ModelStructure {
             outputs: Unknowns { unknowns: outputs },
@@ -473,21 +333,10 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
     }
 }
 
-fn render(md: &ModelDescription) -> String {
-    let mut body = String::new();
-    let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
-        .expect("a valid root name");
-    ser.indent(' ', 2);
-    md.serialize(ser).expect("the model description serializes");
-    format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n")
-}
-
 /// The GUID: a name-based UUID (v5) of the whole description written with an
 /// empty GUID, so that any change to the interface changes it.
 pub fn guid(t: &Table) -> String {
-    let text = render(&document(t, ""));
-    let namespace = uuid::Uuid::from_u128(0x6b1f_3c2e_9a4d_4e8b_b0a7_2f5c_8d91_e3a6);
-    format!("{{{}}}", uuid::Uuid::new_v5(&namespace, text.as_bytes()))
+    uuid_of(&render(&document(t, "")))
 }
 
 /// The complete modelDescription.xml of `t`, with its GUID (the committed

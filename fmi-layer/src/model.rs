@@ -1,6 +1,6 @@
 //! What the FMI layer asks of a model.
 
-use super::table::{Kind, MatVar, Table, Var, VecVar};
+use crate::table::{Kind, MatVar, Table, Var, VecVar};
 use nalgebra::{SMatrix, SVector};
 
 /// The current value of every variable, indexed by value reference (reals
@@ -55,7 +55,7 @@ impl Values {
     }
 }
 
-/// A failure the model reports; the layer logs it and returns `fmi2Error`.
+/// A failure the model reports; the layer logs it and returns an error status.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ModelError(pub String);
 
@@ -69,7 +69,7 @@ impl<E: std::fmt::Display> From<E> for ModelError {
 /// enforces causality, variability, bounds, finiteness and the state machine,
 /// and calls these methods in a valid order only.
 pub trait Model: Send {
-    /// `fmi2ExitInitializationMode`: read and validate parameters, build.
+    /// Exit from initialization mode: read and validate parameters, build.
     fn initialize(&mut self, values: &Values, start_time: f64) -> Result<(), ModelError>;
     /// Write every output for time `t` from the current values. Called before
     /// outputs are read whenever an input changed, and before every step.
@@ -79,7 +79,7 @@ pub trait Model: Send {
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), ModelError>;
     /// The model's own state beyond the values, for FMU state save/restore.
     fn save(&self) -> Vec<u8>;
-    /// Back to the state right after creation (fmi2Reset): forget the
+    /// Back to the state right after creation (`fmi2Reset`, `fmi3Reset`): forget the
     /// initialization and everything since.
     fn reset(&mut self);
     /// Restores what [`Model::save`] wrote; `values` are the snapshot's, so a
@@ -95,11 +95,13 @@ pub struct ModelFactory {
     pub create: fn() -> Box<dyn Model>,
 }
 
-/// A model's variable table and GUID, computed once per process (the first
-/// `fmi2Instantiate`) and shared by all its instances.
+/// A model's variable table, FMI 2.0 GUID and FMI 3.0 instantiation token,
+/// computed once per process (the first instantiation) and shared by all its
+/// instances.
 pub struct Described {
     pub table: Table,
     pub guid: String,
+    pub token: String,
     pub create: fn() -> Box<dyn Model>,
 }
 
@@ -110,10 +112,12 @@ impl Described {
             .iter()
             .map(|f| {
                 let table = (f.table)();
-                let guid = super::xml::guid(&table);
+                let guid = crate::xml::fmi2::guid(&table);
+                let token = crate::xml::fmi3::instantiation_token(&table);
                 Described {
                     table,
                     guid,
+                    token,
                     create: f.create,
                 }
             })

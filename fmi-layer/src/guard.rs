@@ -1,0 +1,120 @@
+//! What every FMI call does around its work, whichever version: a null or
+//! foreign instance pointer is an error, a panic becomes a fatal status
+//! (never an unwind into the host), and an error leaves the instance in the
+//! error state (FMI 2.0 2.1.3, FMI 3.0 2.2.3: only a reset or restoring an
+//! FMU state leads out).
+
+use crate::instance::{Instance, Phase, MAGIC};
+use crate::status::{Failure, Outcome, Status};
+use std::ffi::c_void;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+/// Runs `f` on the instance behind `c`.
+pub fn with(c: *mut c_void, f: impl FnOnce(&mut Instance) -> Outcome<Status>) -> Status {
+    if c.is_null() {
+        return Status::Error;
+    }
+    // SAFETY: a non-null instance pointer is what this library's instantiate
+    // returned (checked by the magic number, which catches most foreign pointers).
+    let inst = unsafe { &mut *(c as *mut Instance) };
+    if inst.magic != MAGIC {
+        return Status::Error;
+    }
+    match catch_unwind(AssertUnwindSafe(|| f(inst))) {
+        Ok(Ok(s)) => s,
+        Ok(Err(Failure(s))) => {
+            if s == Status::Error && inst.phase != Phase::Fatal {
+                inst.phase = Phase::Error;
+            }
+            if s == Status::Fatal {
+                inst.phase = Phase::Fatal;
+            }
+            s
+        }
+        Err(panic) => {
+            let what = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            inst.phase = Phase::Fatal;
+            inst.log(
+                Status::Fatal,
+                "logStatusError",
+                &format!("internal error (this is a bug): {what}"),
+            );
+            Status::Fatal
+        }
+    }
+}
+
+/// As [`with`], for calls whose success is plain OK.
+pub fn with_ok(c: *mut c_void, f: impl FnOnce(&mut Instance) -> Outcome) -> Status {
+    with(c, |i| f(i).map(|()| Status::Ok))
+}
+
+/// Frees what `instantiate` boxed; a null, foreign or already freed pointer
+/// is ignored, and a panic in a drop is contained.
+pub fn free(c: *mut c_void) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: c came from instantiate (checked by the magic number)
+        let inst = unsafe { &mut *(c as *mut Instance) };
+        if inst.magic != MAGIC {
+            return;
+        }
+        inst.magic = 0; // a second free, or use after free, is then refused (while the memory lasts)
+        drop(unsafe { Box::from_raw(c as *mut Instance) });
+    }));
+}
+
+/// The `n` elements behind `p`, an empty slice for `n == 0`; `None` when `p`
+/// is null with `n > 0`.
+///
+/// # Safety
+/// A non-null `p` points to `n` valid elements for the call's duration.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: as the caller promises
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// As [`slice`], writable.
+///
+/// # Safety
+/// A non-null `p` points to `n` valid, writable elements, aliased by nothing else.
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: as the caller promises
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// The string behind `p`, `None` for null or non-UTF-8.
+///
+/// # Safety
+/// A non-null `p` is NUL-terminated.
+pub unsafe fn c_str<'a>(p: *const std::ffi::c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: the standards require NUL-terminated strings
+        unsafe { std::ffi::CStr::from_ptr(p) }.to_str().ok()
+    }
+}
+
+/// A message as a C string, NULs replaced (a message is data, never truncated).
+pub fn c_string(s: &str) -> std::ffi::CString {
+    std::ffi::CString::new(s.replace('\0', "\u{FFFD}")).expect("NULs replaced")
+}
