@@ -1,0 +1,76 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="ImpedancePlant3" instantiationToken="{0d7798be-0d9a-5fe2-82eb-1fda18cea6bc}" description="Robot of eq. (11), 3 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="ImpedancePlant3" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi3Error or fmi3Fatal, and why"/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning or fmi3Discard, and why"/>
+    <Category name="logEvents" description="Lifecycle: instantiation, initialization, reset, state save and restore"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="Lambda" valueReference="1" description="Inertia, SPD" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0 0.0 0.0 0.0 10.0 0.0 0.0 0.0 10.0">
+      <Dimension start="3"/>
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="mu" valueReference="2" description="Damping / Coriolis matrix" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05 0.0 0.0 0.0 0.05 0.0 0.0 0.0 0.05">
+      <Dimension start="3"/>
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="x0" valueReference="3" description="Initial position" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="v0" valueReference="4" description="Initial velocity" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="F_tau" valueReference="5" description="Actuator force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="F_ext" valueReference="6" description="External force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="F_g" valueReference="7" description="Gravity force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="x" valueReference="8" description="Position" causality="output" variability="continuous" unit="m">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="v" valueReference="9" description="Velocity" causality="output" variability="continuous" unit="m/s">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="a" valueReference="10" description="Acceleration under the current inputs" causality="output" variability="continuous" unit="m/s2">
+      <Dimension start="3"/>
+    </Float64>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="8" dependencies=""/>
+    <Output valueReference="9" dependencies=""/>
+    <Output valueReference="10" dependencies="5 6 7"/>
+    <InitialUnknown valueReference="8" dependencies="1 2 3 4"/>
+    <InitialUnknown valueReference="9" dependencies="1 2 3 4"/>
+    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 6 7"/>
+  </ModelStructure>
+</fmiModelDescription>
