@@ -1,7 +1,8 @@
 //! `documentation/index.html`: what the FMU does, its variables, its
 //! enumeration codes, an example.
 
-use tank_impedance::fmi::{Causality, Kind, Table, Variability};
+use crate::package::FmiVersion;
+use fmi_layer::{Causality, Kind, Table, VarSpec, Variability, TIME_REFERENCE};
 
 fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -10,47 +11,142 @@ fn html_escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
-/// documentation/index.html: what the FMU does, its variables, an example.
-pub fn documentation(t: &Table) -> String {
-    let mut rows = String::new();
-    for (vr, v) in t.variables.iter().enumerate() {
-        let (unit, start) = match &v.kind {
-            Kind::Real { unit, start, .. } => (
-                unit.unwrap_or(""),
-                if v.causality == Causality::Output {
-                    String::new()
-                } else {
-                    format!("{start}")
-                },
-            ),
-            Kind::Integer { start, .. } => ("", start.to_string()),
-            Kind::Enumeration { type_index, start } => {
-                let e = &t.enums[*type_index];
-                (
-                    "",
-                    format!(
-                        "{} ({})",
-                        start,
-                        e.items.get(*start as usize - 1).map(|i| i.0).unwrap_or("?")
-                    ),
-                )
-            }
-        };
-        let causality = format!("{:?}", v.causality).to_lowercase();
-        let variability = match v.variability {
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        };
-        rows.push_str(&format!(
-            "<tr><td><code>{}</code></td><td>{vr}</td><td>{causality}</td><td>{variability}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
-            html_escape(&v.name),
-            html_escape(unit),
-            html_escape(&start),
-            html_escape(&v.description)
-        ));
+/// One row of the variables table.
+struct Row {
+    name: String,
+    value_reference: u32,
+    /// `3`, `3x3`, empty for a scalar (FMI 3.0 arrays).
+    shape: String,
+    causality: String,
+    variability: &'static str,
+    unit: &'static str,
+    start: String,
+    description: String,
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Discrete => "discrete",
+        Variability::Continuous => "continuous",
     }
+}
+
+/// A scalar's unit and start as the table shows them.
+fn unit_and_start(t: &Table, v: &VarSpec) -> (&'static str, String) {
+    match &v.kind {
+        Kind::Real { unit, start, .. } => (
+            unit.unwrap_or(""),
+            if v.causality == Causality::Output {
+                String::new()
+            } else {
+                format!("{start}")
+            },
+        ),
+        Kind::Integer { start, .. } => ("", start.to_string()),
+        Kind::Enumeration { type_index, start } => {
+            let e = &t.enums[*type_index];
+            (
+                "",
+                format!(
+                    "{} ({})",
+                    start,
+                    e.items.get(*start as usize - 1).map(|i| i.0).unwrap_or("?")
+                ),
+            )
+        }
+    }
+}
+
+/// FMI 2.0: every scalar with its own value reference.
+fn fmi2_rows(t: &Table) -> Vec<Row> {
+    t.variables
+        .iter()
+        .enumerate()
+        .map(|(vr, v)| {
+            let (unit, start) = unit_and_start(t, v);
+            Row {
+                name: v.name.clone(),
+                value_reference: vr as u32,
+                shape: String::new(),
+                causality: format!("{:?}", v.causality).to_lowercase(),
+                variability: variability(v.variability),
+                unit,
+                start,
+                description: v.description.clone(),
+            }
+        })
+        .collect()
+}
+
+/// FMI 3.0: `time`, then one row per array, its starts row-major.
+fn fmi3_rows(t: &Table) -> Vec<Row> {
+    let time = Row {
+        name: "time".into(),
+        value_reference: TIME_REFERENCE,
+        shape: String::new(),
+        causality: "independent".into(),
+        variability: "continuous",
+        unit: "s",
+        start: String::new(),
+        description: "Simulation time".into(),
+    };
+    let groups = t.groups.iter().enumerate().map(|(k, g)| {
+        let v = &t.variables[g.first as usize];
+        let (unit, _) = unit_and_start(t, v);
+        let starts: Vec<String> = g
+            .scalars()
+            .map(|vr| unit_and_start(t, &t.variables[vr as usize]).1)
+            .collect();
+        Row {
+            name: g.name.clone(),
+            value_reference: Table::group_reference(k),
+            shape: g
+                .shape
+                .iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join("x"),
+            causality: format!("{:?}", v.causality).to_lowercase(),
+            variability: variability(v.variability),
+            unit,
+            start: if starts.iter().all(String::is_empty) {
+                String::new()
+            } else {
+                starts.join(" ")
+            },
+            description: g.description.clone(),
+        }
+    });
+    std::iter::once(time).chain(groups).collect()
+}
+
+/// documentation/index.html: what the FMU does, its variables, an example.
+pub fn documentation(t: &Table, version: FmiVersion) -> String {
+    let rows: String = match version {
+        FmiVersion::Fmi2 => fmi2_rows(t),
+        FmiVersion::Fmi3 => fmi3_rows(t),
+    }
+    .iter()
+    .map(|r| {
+        format!(
+            "<tr><td><code>{}</code></td><td>{}</td>{}<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            html_escape(&r.name),
+            r.value_reference,
+            // FMI 2.0 has scalars only: no dimensions column
+            match version {
+                FmiVersion::Fmi2 => String::new(),
+                FmiVersion::Fmi3 => format!("<td>{}</td>", r.shape),
+            },
+            r.causality,
+            r.variability,
+            html_escape(r.unit),
+            html_escape(&r.start),
+            html_escape(&r.description)
+        )
+    })
+    .collect();
     let id = &t.model_identifier;
     // enumerations: fmpy's start_values take the integer code, so list them
     let mut codes = String::new();
@@ -91,7 +187,7 @@ pub fn documentation(t: &Table) -> String {
 </head><body>
 <h1>{id}</h1>
 <p>{desc}</p>
-<p>FMI 2.0 Co-Simulation, part of <b>tank-impedance</b> {version}. Three FMUs work together:
+<p>FMI {fmi} Co-Simulation, part of <b>tank-impedance</b> {version}. Three FMUs work together:
 <code>ImpedanceScenario</code> feeds <code>TankImpedanceController</code> the desired trajectory
 (<code>x_d</code>, <code>v_d</code>, <code>a_d</code>), the external force <code>F_ext</code> and the
 time-varying parts of the desired impedance (<code>Lambda_v</code>, <code>D_v</code>, <code>K_v</code>;
@@ -109,11 +205,16 @@ print(result.dtype.names)</pre>
 <p>The repository's <code>examples/paper_scenarios.py</code> couples all three FMUs in a scripted master
 and reproduces the paper's figures.</p>
 {codes}<h2>Variables</h2>
-<table><tr><th>name</th><th>value reference</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>
+<table><tr><th>name</th><th>value reference</th>{dimensions}<th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>
 {rows}</table>
 </body></html>
 "#,
         desc = html_escape(&t.description),
         version = env!("CARGO_PKG_VERSION"),
+        fmi = version.number(),
+        dimensions = match version {
+            FmiVersion::Fmi2 => "",
+            FmiVersion::Fmi3 => "<th>dimensions</th>",
+        },
     )
 }

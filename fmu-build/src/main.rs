@@ -1,11 +1,13 @@
 //! Packaging: builds the shared library for every platform, writes every
 //! model's modelDescription.xml from its variable table, and zips
-//! `dist/<id>.fmu`.
+//! `dist/<id>.fmu` (FMI 2.0) and `dist/fmi3/<id>.fmu` (FMI 3.0). One library
+//! serves both versions: it exports the fmi2 and the fmi3 functions.
 //!
 //! `cargo run -p fmu-build --release -- --out dist` (every platform)
 //! `cargo run -p fmu-build --release -- --out dist --platforms linux64,win64`
 //! `cargo run -p fmu-build --release -- --out dist-arm --aarch64-in-linux64`
 //! `cargo run -p fmu-build --release -- --out dist --cross-check dist/cross-check`
+//! `cargo run -p fmu-build --release -- --out dist --fmi-versions 3` (FMI 3.0 only)
 //! `cargo run -p fmu-build -- --xml-only modelDescription` (regenerate the committed XML)
 
 mod cross_check;
@@ -17,10 +19,10 @@ mod package;
 mod platforms;
 
 use clap::Parser;
+use package::FmiVersion;
 use platforms::{by_folder, Builder, Platform, PLATFORMS};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use tank_impedance::fmi::model_description;
 use tank_impedance::models::FACTORIES;
 
 #[derive(Parser)]
@@ -39,7 +41,12 @@ struct Args {
     /// look only in linux64 on aarch64 (fmpy 0.3.x, rust-fmi).
     #[arg(long)]
     aarch64_in_linux64: bool,
-    /// Only write <id>.xml for every model into this folder (no build, no zip).
+    /// The FMI versions to write, comma-separated: 2 (dist/<id>.fmu), 3
+    /// (dist/fmi3/<id>.fmu). Both by default.
+    #[arg(long, value_delimiter = ',', default_values = ["2", "3"])]
+    fmi_versions: Vec<FmiVersion>,
+    /// Only write <id>.xml (FMI 2.0) and fmi3/<id>.xml (FMI 3.0) for every
+    /// model into this folder (no build, no zip).
     #[arg(long)]
     xml_only: Option<PathBuf>,
     /// Also write an FMI Cross-Check submission into this folder (for
@@ -79,15 +86,27 @@ fn placement(args: &Args) -> Result<Vec<(&'static Platform, &'static str)>, Stri
     Ok(placed)
 }
 
+/// Where one version's files go: FMI 2.0 in `dir` itself (as before FMI 3.0
+/// existed), FMI 3.0 in `dir/fmi3`.
+fn version_dir(dir: &Path, version: FmiVersion) -> PathBuf {
+    match version {
+        FmiVersion::Fmi2 => dir.to_path_buf(),
+        FmiVersion::Fmi3 => dir.join("fmi3"),
+    }
+}
+
 fn run(args: Args) -> Result<(), String> {
     if let Some(dir) = &args.xml_only {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        for f in FACTORIES {
-            let t = (f.table)();
-            let path = dir.join(format!("{}.xml", t.model_identifier));
-            std::fs::write(&path, model_description(&t))
-                .map_err(|e| format!("{}: {e}", path.display()))?;
-            println!("wrote {}", path.display());
+        for &version in &args.fmi_versions {
+            let dir = version_dir(dir, version);
+            std::fs::create_dir_all(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+            for f in FACTORIES {
+                let t = (f.table)();
+                let path = dir.join(format!("{}.xml", t.model_identifier));
+                std::fs::write(&path, version.model_description(&t, None))
+                    .map_err(|e| format!("{}: {e}", path.display()))?;
+                println!("wrote {}", path.display());
+            }
         }
         return Ok(());
     }
@@ -98,20 +117,30 @@ fn run(args: Args) -> Result<(), String> {
         no_build: args.no_build,
     };
     let binaries = builder.binaries(&placed)?;
-    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let generated = package::source_time(&root)?;
     let icon = icon::icon();
-    let shared = package::Shared {
-        binaries: &binaries,
-        icon: &icon,
-        generated: generated.as_deref(),
-    };
-    for f in FACTORIES {
-        let t = (f.table)();
-        let path = package::write_fmu(&args.out, &t, &shared)?;
-        println!("wrote {}", path.display());
+    for &version in &args.fmi_versions {
+        let out = version_dir(&args.out, version);
+        std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+        let shared = package::Shared {
+            version,
+            binaries: match version {
+                FmiVersion::Fmi2 => &binaries.fmi2,
+                FmiVersion::Fmi3 => &binaries.fmi3,
+            },
+            icon: &icon,
+            generated: generated.as_deref(),
+        };
+        for f in FACTORIES {
+            let t = (f.table)();
+            let path = package::write_fmu(&out, &t, &shared)?;
+            println!("wrote {}", path.display());
+        }
     }
     if let Some(root) = &args.cross_check {
+        if !args.fmi_versions.contains(&FmiVersion::Fmi2) {
+            return Err("--cross-check packs the FMI 2.0 FMUs: keep 2 in --fmi-versions".into());
+        }
         for dir in cross_check::write_tree(root, &args.out)? {
             println!("wrote {}", dir.display());
         }

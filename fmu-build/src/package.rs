@@ -4,10 +4,10 @@
 
 use crate::documentation::documentation;
 use crate::platforms::Binary;
+use fmi_layer::{xml, Table};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tank_impedance::fmi::{model_description_generated_at, Table};
 use zip::write::SimpleFileOptions;
 
 /// When the sources were made: `SOURCE_DATE_EPOCH` if set (the reproducible-
@@ -41,8 +41,37 @@ pub fn source_time(root: &Path) -> Result<Option<String>, String> {
     when.format(&format).map(Some).map_err(|e| e.to_string())
 }
 
-/// What every FMU of one build shares: the library, the icon, the source time.
+/// The FMI versions an FMU can be written for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum FmiVersion {
+    #[value(name = "2")]
+    Fmi2,
+    #[value(name = "3")]
+    Fmi3,
+}
+
+impl FmiVersion {
+    /// `2.0`, `3.0`.
+    pub fn number(self) -> &'static str {
+        match self {
+            FmiVersion::Fmi2 => "2.0",
+            FmiVersion::Fmi3 => "3.0",
+        }
+    }
+
+    /// The committed / generated modelDescription.xml of `t` in this version.
+    pub fn model_description(self, t: &Table, generated: Option<&str>) -> String {
+        match self {
+            FmiVersion::Fmi2 => xml::fmi2::model_description_generated_at(t, generated),
+            FmiVersion::Fmi3 => xml::fmi3::model_description_generated_at(t, generated),
+        }
+    }
+}
+
+/// What every FMU of one build and version shares: the library, the icon,
+/// the source time.
 pub struct Shared<'a> {
+    pub version: FmiVersion,
     /// One library per `binaries/<folder>`, in the order they are zipped.
     pub binaries: &'a [Binary],
     pub icon: &'a [u8],
@@ -55,8 +84,8 @@ pub fn write_fmu(out: &Path, t: &Table, shared: &Shared) -> Result<PathBuf, Stri
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
     let (xml, doc) = (
-        model_description_generated_at(t, shared.generated),
-        documentation(t),
+        shared.version.model_description(t, shared.generated),
+        documentation(t, shared.version),
     );
     let mut entries: Vec<(String, &[u8])> = vec![
         ("modelDescription.xml".into(), xml.as_bytes()),

@@ -45,6 +45,26 @@ impl Target {
         }
     }
 
+    /// The FMI 3.0 platform tuple (`binaries/<tuple>/`): one architecture
+    /// per folder, so a universal macOS library is not used there.
+    pub fn fmi3_tuple(self) -> &'static str {
+        match self {
+            Target::X86_64Linux => "x86_64-linux",
+            Target::Aarch64Linux => "aarch64-linux",
+            Target::X86_64Windows => "x86_64-windows",
+            Target::X86_64Darwin => "x86_64-darwin",
+            Target::Aarch64Darwin => "aarch64-darwin",
+        }
+    }
+
+    fn extension(self) -> &'static str {
+        match self {
+            Target::X86_64Linux | Target::Aarch64Linux => "so",
+            Target::X86_64Windows => "dll",
+            Target::X86_64Darwin | Target::Aarch64Darwin => "dylib",
+        }
+    }
+
     fn file_name(self) -> &'static str {
         match self {
             Target::X86_64Linux | Target::Aarch64Linux => "libtank_impedance.so",
@@ -119,6 +139,26 @@ pub struct Binary {
     pub bytes: Vec<u8>,
 }
 
+/// The binaries of one build: the same libraries, in FMI 2.0's folders (a
+/// universal library in `darwin64`) and in FMI 3.0's (one per target).
+pub struct Binaries {
+    pub fmi2: Vec<Binary>,
+    pub fmi3: Vec<Binary>,
+}
+
+/// Every target the placed platforms need, each once, in table order.
+fn targets(placed: &[(&'static Platform, &'static str)]) -> Vec<Target> {
+    let mut targets: Vec<Target> = Vec::new();
+    for (p, _) in placed {
+        for t in p.targets {
+            if !targets.contains(t) {
+                targets.push(*t);
+            }
+        }
+    }
+    targets
+}
+
 /// Where built libraries are, and how to build them.
 pub struct Builder {
     pub root: PathBuf,
@@ -156,18 +196,22 @@ impl Builder {
     pub fn binaries(
         &self,
         placed: &[(&'static Platform, &'static str)],
-    ) -> Result<Vec<Binary>, String> {
-        let mut targets: Vec<Target> = Vec::new();
-        for (p, _) in placed {
-            for t in p.targets {
-                if !targets.contains(t) {
-                    targets.push(*t);
-                }
-            }
-        }
+    ) -> Result<Binaries, String> {
+        let targets = targets(placed);
         if !self.no_build {
             self.build(&targets)?;
         }
+        // FMI 3.0: one folder per target, named by its platform tuple
+        let fmi3 = targets
+            .iter()
+            .map(|&t| {
+                Ok(Binary {
+                    folder: t.fmi3_tuple(),
+                    extension: t.extension(),
+                    bytes: read(&self.library(t))?,
+                })
+            })
+            .collect::<Result<_, String>>()?;
         let mut out = Vec::new();
         for (p, folder) in placed {
             let bytes = match p.targets {
@@ -180,7 +224,7 @@ impl Builder {
                 bytes,
             });
         }
-        Ok(out)
+        Ok(Binaries { fmi2: out, fmi3 })
     }
 
     fn build(&self, targets: &[Target]) -> Result<(), String> {

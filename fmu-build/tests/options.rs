@@ -31,6 +31,9 @@ fn aarch64_in_linux64_puts_the_aarch64_library_where_old_importers_look() {
     let mut count = 0;
     for entry in std::fs::read_dir(&out).unwrap() {
         let path = entry.unwrap().path();
+        if path.is_dir() {
+            continue; // fmi3/, below
+        }
         let id = path.file_stem().unwrap().to_str().unwrap().to_string();
         let mut zip = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
         let mut binaries: Vec<String> = zip
@@ -56,6 +59,19 @@ fn aarch64_in_linux64_puts_the_aarch64_library_where_old_importers_look() {
         count += 1;
     }
     assert_eq!(count, 7);
+    // FMI 3.0 names platforms by tuple: the aarch64 library is aarch64-linux only
+    for entry in std::fs::read_dir(out.join("fmi3")).unwrap() {
+        let path = entry.unwrap().path();
+        let id = path.file_stem().unwrap().to_str().unwrap().to_string();
+        let zip = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();
+        let binaries: Vec<&str> = zip
+            .file_names()
+            .filter(|n| n.starts_with("binaries/"))
+            .collect();
+        assert_eq!(binaries, [format!("binaries/aarch64-linux/{id}.so")]);
+        count += 1;
+    }
+    assert_eq!(count, 14);
     let _ = std::fs::remove_dir_all(&out);
 }
 

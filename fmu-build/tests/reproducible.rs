@@ -49,12 +49,22 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
         .and_then(|f| f.set_modified(std::time::SystemTime::now()))
         .unwrap_or_else(|e| panic!("{}: {e}", lib_rs.display()));
     build(&b, None);
-    let mut names: Vec<_> = std::fs::read_dir(&a)
-        .unwrap()
-        .map(|e| e.unwrap().file_name())
-        .collect();
-    names.sort();
-    assert_eq!(names.len(), 7);
+    let fmus = |dir: &Path| -> Vec<std::path::PathBuf> {
+        let mut all = Vec::new();
+        for sub in [dir.to_path_buf(), dir.join("fmi3")] {
+            for e in std::fs::read_dir(&sub).unwrap() {
+                let path = e.unwrap().path();
+                if path.is_file() {
+                    all.push(path.strip_prefix(dir).unwrap().to_path_buf());
+                }
+            }
+        }
+        all.sort();
+        all
+    };
+    let names = fmus(&a);
+    assert_eq!(names.len(), 14, "7 FMI 2.0 and 7 FMI 3.0 FMUs: {names:?}");
+    assert_eq!(fmus(&b), names);
     for name in &names {
         let (x, y) = (
             std::fs::read(a.join(name)).unwrap(),
