@@ -9,6 +9,7 @@
 #![allow(clippy::missing_safety_doc, clippy::large_enum_variant)]
 
 pub mod description;
+pub mod fmi3;
 pub mod fmu;
 pub mod oracle;
 pub mod platform;

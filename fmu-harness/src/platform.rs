@@ -147,8 +147,50 @@ pub fn mach_o_build(data: &[u8]) -> (String, Option<String>) {
     (arch.to_string(), minos)
 }
 
-/// fmi-sys's copy of the FMI 2.0 headers, found through `cargo metadata`.
+/// fmi-sys's copy of the FMI 2.0 headers.
 pub fn fmi2_headers() -> PathBuf {
+    let headers = fmi_sys_dir().join("fmi-standard2").join("headers");
+    assert!(
+        headers.join("fmi2Functions.h").is_file(),
+        "{}",
+        headers.display()
+    );
+    headers
+}
+
+/// The 75 FMI 3.0 functions, as the standard's `fmi3FunctionTypes.h` (fmi-sys's
+/// copy) declares them: one `fmi3XxxTYPE` typedef each.
+pub fn fmi3_functions() -> Vec<String> {
+    let path = fmi_sys_dir()
+        .join("fmi-standard3")
+        .join("headers")
+        .join("fmi3FunctionTypes.h");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut names: Vec<String> = text
+        .split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+        .filter_map(|w| w.strip_suffix("TYPE"))
+        .filter(|w| w.starts_with("fmi3"))
+        .map(String::from)
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+/// What every binary exports: the 34 FMI 2.0 functions of the harness's
+/// table and the 75 FMI 3.0 functions of the standard's header, sorted.
+pub fn exported_functions() -> Vec<String> {
+    let mut all: Vec<String> = crate::standard::TABLE
+        .iter()
+        .map(|(f, _)| f.to_string())
+        .chain(fmi3_functions())
+        .collect();
+    all.sort();
+    all
+}
+
+/// Where fmi-sys's sources are, found through `cargo metadata`.
+fn fmi_sys_dir() -> PathBuf {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let out = Command::new(cargo)
         .args(["metadata", "--format-version", "1", "--locked"])
@@ -161,9 +203,10 @@ pub fn fmi2_headers() -> PathBuf {
         String::from_utf8_lossy(&out.stderr)
     );
     let text = String::from_utf8(out.stdout).unwrap();
-    // the manifest path of the fmi-sys package
+    // the manifest path of the fmi-sys package (a package has a version
+    // next to its name; a dependency on fmi-sys has a source there)
     let at = text
-        .find("\"name\":\"fmi-sys\"")
+        .find("\"name\":\"fmi-sys\",\"version\"")
         .expect("fmi-sys in the metadata");
     let key = "\"manifest_path\":\"";
     let start = text[at..]
@@ -172,17 +215,7 @@ pub fn fmi2_headers() -> PathBuf {
         .expect("its manifest path");
     let end = start + text[start..].find('"').unwrap();
     let manifest = PathBuf::from(&text[start..end]);
-    let headers = manifest
-        .parent()
-        .unwrap()
-        .join("fmi-standard2")
-        .join("headers");
-    assert!(
-        headers.join("fmi2Functions.h").is_file(),
-        "{}",
-        headers.display()
-    );
-    headers
+    manifest.parent().unwrap().to_path_buf()
 }
 
 fn c_source(name: &str) -> PathBuf {

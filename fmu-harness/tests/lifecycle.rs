@@ -159,16 +159,13 @@ fn foreign_memory_passed_as_an_instance_or_state_is_refused() {
 }
 
 /// Each FMU's linux64 binary exports the 34 FMI 2.0 functions of the
-/// standard's table and nothing else (its ELF dynamic symbols, read as
+/// standard's table and the 75 FMI 3.0 functions (one library serves both
+/// versions), and nothing else (its ELF dynamic symbols, read as
 /// tests/platforms.rs reads every platform's binary).
 #[test]
-fn the_binary_exports_exactly_the_34_fmi2_functions() {
-    let mut expected: Vec<String> = fmu_harness::standard::TABLE
-        .iter()
-        .map(|(f, _)| f.to_string())
-        .collect();
-    expected.sort();
-    assert_eq!(expected.len(), 34);
+fn the_binary_exports_exactly_the_fmi2_and_fmi3_functions() {
+    let expected = fmu_harness::platform::exported_functions();
+    assert_eq!(expected.len(), 34 + 75);
     let linux64 = fmu_harness::platform::platform("linux64");
     for id in fmu_harness::fmu::all_ids() {
         let so = fmu_harness::platform::binary(fmu(&id), linux64);

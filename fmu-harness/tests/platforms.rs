@@ -6,10 +6,10 @@
 //! library per target: run-tests.sh builds them into dist/ and runs
 //! `FMU_HARNESS_DIST=dist cargo test -p fmu-harness --test platforms -- --ignored`.
 
+use fmu_harness::fmu;
 use fmu_harness::platform::{
     binary, closed_loop, exports, fat_arches, mach_o_build, platform, PLATFORMS,
 };
-use fmu_harness::{fmu, standard};
 
 fn ids() -> Vec<String> {
     let ids = fmu_harness::fmu::all_ids();
@@ -19,10 +19,9 @@ fn ids() -> Vec<String> {
 
 #[test]
 #[ignore = "needs the multi-platform FMUs: run-tests.sh runs it with FMU_HARNESS_DIST=dist"]
-fn every_fmu_carries_every_platform_and_exports_only_the_fmi2_functions() {
-    let mut fmi2: Vec<String> = standard::TABLE.iter().map(|(f, _)| f.to_string()).collect();
-    fmi2.sort();
-    assert_eq!(fmi2.len(), 34);
+fn every_fmu_carries_every_platform_and_exports_only_the_fmi_functions() {
+    let fmi2 = fmu_harness::platform::exported_functions();
+    assert_eq!(fmi2.len(), 34 + 75);
     for id in ids() {
         let f = fmu(&id);
         for p in PLATFORMS {
