@@ -16,11 +16,18 @@ from dataclasses import dataclass, field
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi3 import FMU3Slave
 
 
 
-def dist_dir() -> str:
-    return os.environ.get("FMU_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "dist"))
+def dist_dir(fmi: int = 2) -> str:
+    """Where the FMUs are: dist/ for FMI 2.0, dist/fmi3/ for FMI 3.0."""
+    root = os.environ.get("FMU_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "dist"))
+    return root if fmi == 2 else os.path.join(root, "fmi3")
+
+
+def fmu_path(ident: str, fmi: int = 2) -> str:
+    return os.path.join(dist_dir(fmi), f"{ident}.fmu")
 
 
 def enumeration_codes(model: str, type_name: str) -> dict:
@@ -56,23 +63,38 @@ def step_length(k: int, steps: int, t_end: float, dt: float) -> float:
 
 
 class Fmu:
-    """One instance of an FMU, with variables by name."""
+    """One instance of an FMU, FMI 2.0 or 3.0, with variables by name.
 
-    def __init__(self, model: str, instance: str, n: int = 1, logger=None):
+    In FMI 2.0 an N-vector `x` is N scalars `x[1]`..`x[N]`; in FMI 3.0 it is
+    one array variable `x` with N values. `vrs`, `get` and `set` hide that:
+    both give and take the same flat lists of values.
+    """
+
+    def __init__(self, model: str, instance: str, n: int = 1, logger=None, fmi: int = 2):
         self.n = n
+        self.fmi = fmi
         ident = model if n == 1 else f"{model}{n}"
-        path = os.path.join(dist_dir(), f"{ident}.fmu")
+        path = fmu_path(ident, fmi)
         self.md = read_model_description(path)
         self.unzipped = extract(path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
-        self.slave = FMU2Slave(
+        # values per value reference (FMI 3.0 arrays hold several)
+        self.size = {
+            v.valueReference: math.prod(int(d.start) for d in getattr(v, "dimensions", []) or [])
+            for v in self.md.modelVariables
+        }
+        slave = FMU2Slave if fmi == 2 else FMU3Slave
+        self.slave = slave(
             guid=self.md.guid,
             unzipDirectory=self.unzipped,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=instance,
         )
-        self.slave.instantiate(loggingOn=False, callbacks=logger)
+        if fmi == 2:
+            self.slave.instantiate(loggingOn=False, callbacks=logger)
+        else:
+            self.slave.instantiate(loggingOn=False, logMessage=logger)
 
     def names(self, base: str) -> list[str]:
         if self.n == 1 or base in self.vr:
@@ -84,18 +106,41 @@ class Fmu:
     def vrs(self, *bases: str) -> list[int]:
         return [self.vr[name] for b in bases for name in self.names(b)]
 
+    def get(self, vrs: list[int]) -> list[float]:
+        """The Real / Float64 values behind `vrs`, flattened."""
+        if self.fmi == 2:
+            return self.slave.getReal(vrs)
+        return self.slave.getFloat64(vrs, nValues=sum(self.size[v] for v in vrs))
+
+    def set(self, vrs: list[int], values: list[float]):
+        if self.fmi == 2:
+            self.slave.setReal(vrs, values)
+        else:
+            self.slave.setFloat64(vrs, values)
+
     def set_start(self, values: dict):
         for name, value in values.items():
-            if self.types[name] in ("Integer", "Enumeration"):
-                self.slave.setInteger([self.vr[name]], [int(value)])
+            vr = [self.vr[name]]
+            kind = self.types[name]
+            if self.fmi == 2 and kind in ("Integer", "Enumeration"):
+                self.slave.setInteger(vr, [int(value)])
+            elif kind == "Enumeration":
+                self.slave.setInt64(vr, [int(value)])
+            elif kind == "Int32":
+                self.slave.setInt32(vr, [int(value)])
             else:
-                self.slave.setReal([self.vr[name]], [float(value)])
+                self.set(vr, list(value) if isinstance(value, (list, tuple)) else [float(value)])
 
     def initialize(self, values: dict | None = None):
-        self.slave.setupExperiment(startTime=0.0)
-        if values:
-            self.set_start(values)
-        self.slave.enterInitializationMode()
+        if self.fmi == 2:
+            self.slave.setupExperiment(startTime=0.0)
+            if values:
+                self.set_start(values)
+            self.slave.enterInitializationMode()
+        else:
+            if values:
+                self.set_start(values)
+            self.slave.enterInitializationMode(startTime=0.0)
         self.slave.exitInitializationMode()
 
     def free(self):
@@ -114,12 +159,13 @@ class Loop:
     controller_params: dict = field(default_factory=dict)
     scenario_params: dict = field(default_factory=dict)
     name: str = ""
+    fmi: int = 2
 
     def __post_init__(self):
         tag = self.name or f"{self.preset}-{self.controller}"
-        self.sc = Fmu("ImpedanceScenario", f"scenario-{tag}", self.n)
-        self.ctrl = Fmu("TankImpedanceController", f"controller-{tag}", self.n)
-        self.plant = Fmu("ImpedancePlant", f"plant-{tag}", self.n)
+        self.sc = Fmu("ImpedanceScenario", f"scenario-{tag}", self.n, fmi=self.fmi)
+        self.ctrl = Fmu("TankImpedanceController", f"controller-{tag}", self.n, fmi=self.fmi)
+        self.plant = Fmu("ImpedancePlant", f"plant-{tag}", self.n, fmi=self.fmi)
         self.sc.initialize({**PRESETS[self.preset], **self.scenario_params})
         self.ctrl.initialize(
             {"controller": CONTROLLERS[self.controller], "step_size_hint": self.dt, **self.controller_params}
@@ -137,12 +183,12 @@ class Loop:
     def sample(self):
         """Exchange values at the current communication point; returns one row."""
         n = self.n
-        s = self.sc.slave.getReal(self.sc_out)
-        xv = self.plant.slave.getReal(self.p_out)
-        self.ctrl.slave.setReal(self.c_in + self.c_state_in, s + xv)
-        out = self.ctrl.slave.getReal(self.c_out)
+        s = self.sc.get(self.sc_out)
+        xv = self.plant.get(self.p_out)
+        self.ctrl.set(self.c_in + self.c_state_in, s + xv)
+        out = self.ctrl.get(self.c_out)
         f_tau, f_ext = out[:n], s[-n:]
-        self.plant.slave.setReal(self.p_in, f_tau + f_ext)
+        self.plant.set(self.p_in, f_tau + f_ext)
         x, v = xv[:n], xv[n:]
         x_d, v_d = s[:n], s[n : 2 * n]
         e = out[n : 2 * n]
