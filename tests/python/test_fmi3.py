@@ -70,10 +70,12 @@ def test_vectors_and_matrices_are_arrays():
 
 
 def exact(a: np.ndarray, b: np.ndarray):
-    """Equal to the bit, nan where the other is nan (no tank: empty CSV fields)."""
+    """Equal to the bit. A column that is all nan in `b` is skipped: the native
+    CSV leaves T, x_t, sigma empty for the conventional controller, which has
+    no tank (the FMU outputs 0 there)."""
     assert a.shape == b.shape, (a.shape, b.shape)
-    both_nan = np.isnan(a) & np.isnan(b)
-    differ = (a != b) & ~both_nan
+    tankless = np.all(np.isnan(b), axis=0)
+    differ = (a != b) & ~(np.isnan(a) & np.isnan(b)) & ~tankless
     assert not differ.any(), f"{differ.sum()} values differ, first at {np.argwhere(differ)[0]}"
 
 
