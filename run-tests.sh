@@ -24,4 +24,7 @@ cargo test --workspace --release --locked
 FMU_HARNESS_DIST="$PWD/dist" cargo test -p fmu-harness --release --locked --test platforms -- --ignored
 # the FMUs under valgrind: lifecycles, co-simulations, states, threads, hostile calls
 ./scripts/memcheck.sh
+# both ABIs fuzzed in-process under AddressSanitizer for a fixed 60 s (a smoke
+# run: a crash, a sanitizer report or a caught panic fails it)
+./scripts/fuzz.sh 60
 .venv/bin/python -m pytest tests/python -q
