@@ -24,6 +24,18 @@ pub enum Variability {
     Continuous,
 }
 
+impl Variability {
+    /// The attribute value both FMI versions write: `fixed`, `tunable`, ...
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
 /// An enumeration type: its name and item names (values are 1, 2, ...).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct EnumType {

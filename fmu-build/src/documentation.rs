@@ -25,12 +25,7 @@ struct Row {
 }
 
 fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
+    v.name()
 }
 
 /// A scalar's unit and start as the table shows them.

@@ -284,16 +284,5 @@ impl Instance3 {
 
 /// Every `.fmu` in `<dist>/fmi3`.
 pub fn all_ids() -> Vec<String> {
-    let mut ids: Vec<String> = std::fs::read_dir(dist().join("fmi3"))
-        .expect("the FMI 3.0 FMU folder")
-        .filter_map(|e| e.ok())
-        .filter_map(|e| {
-            e.file_name()
-                .to_str()
-                .and_then(|n| n.strip_suffix(".fmu"))
-                .map(String::from)
-        })
-        .collect();
-    ids.sort();
-    ids
+    crate::fmu::ids_in(&dist().join("fmi3"))
 }

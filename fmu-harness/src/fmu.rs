@@ -121,8 +121,13 @@ pub fn fmu(id: &str) -> &'static Fmu {
 
 /// The model identifiers of every `.fmu` in [`dist`].
 pub fn all_ids() -> Vec<String> {
-    let mut ids: Vec<String> = std::fs::read_dir(dist())
-        .expect("the FMU folder")
+    ids_in(dist())
+}
+
+/// The model identifiers of every `.fmu` in `dir`, sorted.
+pub fn ids_in(dir: &Path) -> Vec<String> {
+    let mut ids: Vec<String> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .filter_map(|e| e.ok())
         .filter_map(|e| {
             e.file_name()

@@ -374,6 +374,15 @@ impl Subject {
     }
 }
 
+/// Calls per FMU: 5 000, or `FMI3_HOSTILE_CALLS` (scripts/memcheck.sh asks
+/// for fewer under valgrind).
+fn calls_per_fmu() -> usize {
+    std::env::var("FMI3_HOSTILE_CALLS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5000)
+}
+
 #[test]
 fn random_calls_in_every_state_on_every_fmi3_fmu_in_parallel() {
     let ids = all_ids();
@@ -387,7 +396,7 @@ fn random_calls_in_every_state_on_every_fmi3_fmu_in_parallel() {
             std::thread::spawn(move || {
                 let mut s = Subject::new(&id, 1000 + k as u64);
                 let mut visited = std::collections::BTreeSet::new();
-                for _ in 0..5000 {
+                for _ in 0..calls_per_fmu() {
                     visited.insert(format!("{:?}", s.state));
                     s.one();
                 }
@@ -399,7 +408,10 @@ fn random_calls_in_every_state_on_every_fmi3_fmu_in_parallel() {
         .collect();
     for t in threads {
         let (id, calls, visited) = t.join().expect("no panic");
-        assert!(calls > 3000, "{id}: {calls} checked calls");
+        assert!(
+            calls > calls_per_fmu() * 3 / 5,
+            "{id}: {calls} checked calls"
+        );
         assert_eq!(visited.len(), 5, "{id} visited only {visited:?}");
     }
 }

@@ -158,12 +158,7 @@ fn default_experiment(t: &Table) -> DefaultExperiment {
 }
 
 fn variability(v: Variability) -> &'static str {
-    match v {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Discrete => "discrete",
-        Variability::Continuous => "continuous",
-    }
+    v.name()
 }
 
 /// `<?xml ...?>` and the document under `fmiModelDescription`, indented by two.
