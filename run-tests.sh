@@ -27,4 +27,10 @@ FMU_HARNESS_DIST="$PWD/dist" cargo test -p fmu-harness --release --locked --test
 # both ABIs fuzzed in-process under AddressSanitizer for a fixed 60 s (a smoke
 # run: a crash, a sanitizer report or a caught panic fails it)
 ./scripts/fuzz.sh 60
+# a second FMI 3.0 importer for the Python tests (tests/python/test_fmi_sim.py):
+# rust-fmi's fmi-sim, built once (about 5 min on 2 cores) into target/fmi-sim
+if [ ! -x target/fmi-sim/bin/fmi-sim ]; then
+    cargo install fmi-sim --version 0.7.0 --root target/fmi-sim
+fi
+export FMI_SIM="$PWD/target/fmi-sim/bin/fmi-sim"
 .venv/bin/python -m pytest tests/python -q

@@ -85,6 +85,8 @@ fn fmi3_arrays_cover_every_scalar_once() {
     assert!(xml.contains(r#"<Float64 name="K_c" valueReference="#));
     let k_c = &xml[xml.find(r#"<Float64 name="K_c""#).unwrap()..];
     let k_c = &k_c[..k_c.find("</Float64>").unwrap()];
-    assert!(k_c.contains(r#"unit="N/m""#), "{k_c}");
+    // the unit comes with the declared type (docs/fmi3.md)
+    assert!(k_c.contains(r#"declaredType="Stiffness""#), "{k_c}");
+    assert!(xml.contains(r#"<Float64Type name="Stiffness" unit="N/m"/>"#));
     assert_eq!(k_c.matches(r#"<Dimension start="3"/>"#).count(), 2, "{k_c}");
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ImpedancePlant3" instantiationToken="{0d7798be-0d9a-5fe2-82eb-1fda18cea6bc}" description="Robot of eq. (11), 3 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ImpedancePlant3" instantiationToken="{7f5785ea-dd17-597b-821a-a41d7456f59a}" description="Robot of eq. (11), 3 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ImpedancePlant3" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -24,6 +24,15 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Position" unit="m"/>
+    <Float64Type name="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration" unit="m/s2"/>
+    <Float64Type name="Mass" unit="kg"/>
+    <Float64Type name="Force" unit="N"/>
+    <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Time" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi3Error or fmi3Fatal, and why"/>
     <Category name="logStatusWarning" description="Calls that return fmi3Warning or fmi3Discard, and why"/>
@@ -31,37 +40,37 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="Lambda" valueReference="1" description="Inertia, SPD" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0 0.0 0.0 0.0 10.0 0.0 0.0 0.0 10.0">
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="Lambda" valueReference="1" description="Inertia, SPD" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0 0.0 0.0 0.0 10.0 0.0 0.0 0.0 10.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="mu" valueReference="2" description="Damping / Coriolis matrix" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05 0.0 0.0 0.0 0.05 0.0 0.0 0.0 0.05">
+    <Float64 name="mu" valueReference="2" description="Damping / Coriolis matrix" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="0.05 0.0 0.0 0.0 0.05 0.0 0.0 0.0 0.05">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="x0" valueReference="3" description="Initial position" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="x0" valueReference="3" description="Initial position" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v0" valueReference="4" description="Initial velocity" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="v0" valueReference="4" description="Initial velocity" causality="parameter" variability="fixed" initial="exact" declaredType="Velocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_tau" valueReference="5" description="Actuator force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="F_tau" valueReference="5" description="Actuator force" causality="input" variability="continuous" declaredType="Force" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_ext" valueReference="6" description="External force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="F_ext" valueReference="6" description="External force" causality="input" variability="continuous" declaredType="Force" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_g" valueReference="7" description="Gravity force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="F_g" valueReference="7" description="Gravity force" causality="input" variability="continuous" declaredType="Force" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="x" valueReference="8" description="Position" causality="output" variability="continuous" unit="m">
+    <Float64 name="x" valueReference="8" description="Position" causality="output" variability="continuous" declaredType="Position">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v" valueReference="9" description="Velocity" causality="output" variability="continuous" unit="m/s">
+    <Float64 name="v" valueReference="9" description="Velocity" causality="output" variability="continuous" declaredType="Velocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="a" valueReference="10" description="Acceleration under the current inputs" causality="output" variability="continuous" unit="m/s2">
+    <Float64 name="a" valueReference="10" description="Acceleration under the current inputs" causality="output" variability="continuous" declaredType="Acceleration">
       <Dimension start="3"/>
     </Float64>
   </ModelVariables>

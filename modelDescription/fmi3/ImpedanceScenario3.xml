@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ImpedanceScenario3" instantiationToken="{4c128f98-7324-5ac7-9ab8-61887187bf58}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ImpedanceScenario3" instantiationToken="{fe9bd04a-dad5-5053-9029-9dee1b6d50d7}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ImpedanceScenario3" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -34,6 +34,16 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <Float64Type name="Position" unit="m"/>
+    <Float64Type name="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration" unit="m/s2"/>
+    <Float64Type name="Mass" unit="kg"/>
+    <Float64Type name="Force" unit="N"/>
+    <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
+    <Float64Type name="Time" unit="s"/>
+    <Float64Type name="Frequency" unit="Hz"/>
+    <Float64Type name="AngularVelocity" unit="rad/s"/>
     <EnumerationType name="ForceKind" description="External force profile">
       <Item name="none" value="1" description="No external force (free motion)"/>
       <Item name="step" value="2" description="force.magnitude from force.time on"/>
@@ -47,57 +57,57 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="trajectory.amplitude" valueReference="1" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
-    <Float64 name="trajectory.omega" valueReference="2" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
-    <Float64 name="impedance.Lambda.constant" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
-    <Float64 name="impedance.Lambda.amplitude" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
-    <Float64 name="impedance.Lambda.omega" valueReference="5" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
-    <Float64 name="impedance.D.constant" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
-    <Float64 name="impedance.D.amplitude" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
-    <Float64 name="impedance.D.omega" valueReference="8" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
-    <Float64 name="impedance.K.constant" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
-    <Float64 name="impedance.K.amplitude" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
-    <Float64 name="impedance.K.omega" valueReference="11" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="trajectory.amplitude" valueReference="1" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="trajectory.omega" valueReference="2" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
+    <Float64 name="impedance.Lambda.constant" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.Lambda.amplitude" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.Lambda.omega" valueReference="5" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
+    <Float64 name="impedance.D.constant" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="impedance.D.amplitude" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
+    <Float64 name="impedance.D.omega" valueReference="8" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="impedance.K.constant" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
+    <Float64 name="impedance.K.amplitude" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.K.omega" valueReference="11" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     <Enumeration name="force.kind" valueReference="12" description="External force profile: none, step or random" causality="parameter" variability="fixed" initial="exact" declaredType="ForceKind" start="2"/>
-    <Float64 name="force.magnitude" valueReference="13" description="Step height, or RMS of the random force" causality="parameter" variability="fixed" initial="exact" unit="N" min="0.0" max="1000000000000000.0" start="5.0"/>
-    <Float64 name="force.time" valueReference="14" description="Step time" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1000000000000000.0" start="20.0"/>
-    <Float64 name="force.bandwidth" valueReference="15" description="Upper band edge of the random force" causality="parameter" variability="fixed" initial="exact" unit="Hz" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="force.magnitude" valueReference="13" description="Step height, or RMS of the random force" causality="parameter" variability="fixed" initial="exact" declaredType="Force" min="0.0" max="1000000000000000.0" start="5.0"/>
+    <Float64 name="force.time" valueReference="14" description="Step time" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1000000000000000.0" start="20.0"/>
+    <Float64 name="force.bandwidth" valueReference="15" description="Upper band edge of the random force" causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     <Int32 name="force.seed" valueReference="16" description="Seed of the random force (reproducible bit for bit)" causality="parameter" variability="fixed" initial="exact" min="0" start="0"/>
     <Int32 name="force.components" valueReference="17" description="Number of sinusoids per axis in the random force" causality="parameter" variability="fixed" initial="exact" min="1" start="64"/>
-    <Float64 name="x_d" valueReference="18" description="Desired position" causality="output" variability="continuous" unit="m">
+    <Float64 name="x_d" valueReference="18" description="Desired position" causality="output" variability="continuous" declaredType="Position">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v_d" valueReference="19" description="Desired velocity" causality="output" variability="continuous" unit="m/s">
+    <Float64 name="v_d" valueReference="19" description="Desired velocity" causality="output" variability="continuous" declaredType="Velocity">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="a_d" valueReference="20" description="Desired acceleration" causality="output" variability="continuous" unit="m/s2">
+    <Float64 name="a_d" valueReference="20" description="Desired acceleration" causality="output" variability="continuous" declaredType="Acceleration">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Lambda_d" valueReference="21" description="Desired inertia Lambda_c + Lambda_v, for plots" causality="output" variability="continuous" unit="kg">
-      <Dimension start="3"/>
-      <Dimension start="3"/>
-    </Float64>
-    <Float64 name="D_d" valueReference="22" description="Desired damping D_c + D_v, for plots" causality="output" variability="continuous" unit="N.s/m">
+    <Float64 name="Lambda_d" valueReference="21" description="Desired inertia Lambda_c + Lambda_v, for plots" causality="output" variability="continuous" declaredType="Mass">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="K_d" valueReference="23" description="Desired stiffness K_c + K_v, for plots" causality="output" variability="continuous" unit="N/m">
+    <Float64 name="D_d" valueReference="22" description="Desired damping D_c + D_v, for plots" causality="output" variability="continuous" declaredType="Damping">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_ext" valueReference="24" description="External force" causality="output" variability="continuous" unit="N">
-      <Dimension start="3"/>
-    </Float64>
-    <Float64 name="Lambda_v" valueReference="25" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v)" causality="output" variability="continuous" unit="kg">
+    <Float64 name="K_d" valueReference="23" description="Desired stiffness K_c + K_v, for plots" causality="output" variability="continuous" declaredType="Stiffness">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="D_v" valueReference="26" description="Time-varying part of the desired damping (connect to the controller's D_v)" causality="output" variability="continuous" unit="N.s/m">
+    <Float64 name="F_ext" valueReference="24" description="External force" causality="output" variability="continuous" declaredType="Force">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="Lambda_v" valueReference="25" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v)" causality="output" variability="continuous" declaredType="Mass">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="K_v" valueReference="27" description="Time-varying part of the desired stiffness (connect to the controller's K_v)" causality="output" variability="continuous" unit="N/m">
+    <Float64 name="D_v" valueReference="26" description="Time-varying part of the desired damping (connect to the controller's D_v)" causality="output" variability="continuous" declaredType="Damping">
+      <Dimension start="3"/>
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="K_v" valueReference="27" description="Time-varying part of the desired stiffness (connect to the controller's K_v)" causality="output" variability="continuous" declaredType="Stiffness">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>

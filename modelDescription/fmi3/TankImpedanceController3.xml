@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TankImpedanceController3" instantiationToken="{8dc84bac-2265-534d-b8d2-433d63ec0678}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TankImpedanceController3" instantiationToken="{5039261f-8858-52ad-9ba7-26a87231b828}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TankImpedanceController3" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -34,6 +34,16 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <Float64Type name="Position" unit="m"/>
+    <Float64Type name="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration" unit="m/s2"/>
+    <Float64Type name="Mass" unit="kg"/>
+    <Float64Type name="Force" unit="N"/>
+    <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
+    <Float64Type name="Energy" unit="J"/>
+    <Float64Type name="Power" unit="W"/>
+    <Float64Type name="Time" unit="s"/>
     <EnumerationType name="ControllerKind" description="Which controller computes F_tau">
       <Item name="conventional" value="1" description="The desired impedance (18) applied directly, no tank (unprotected baseline)"/>
       <Item name="quadratic" value="2" description="Energy tank with T = x_t^2/2 (eqs. 36-37)"/>
@@ -51,80 +61,80 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
     <Enumeration name="controller" valueReference="1" description="Controller: conventional, quadratic or exponential tank" causality="parameter" variability="fixed" initial="exact" declaredType="ControllerKind" start="3"/>
     <Enumeration name="tank_update" valueReference="2" description="Tank update: exact bookkeeping or the paper's ODE" causality="parameter" variability="fixed" initial="exact" declaredType="TankUpdate" start="1"/>
-    <Float64 name="Lambda_c" valueReference="3" description="Constant part of the desired inertia (eq. 22), SPD" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0 0.0 0.0 0.0 10.0 0.0 0.0 0.0 10.0">
+    <Float64 name="Lambda_c" valueReference="3" description="Constant part of the desired inertia (eq. 22), SPD" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0 0.0 0.0 0.0 10.0 0.0 0.0 0.0 10.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="D_c" valueReference="4" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
+    <Float64 name="D_c" valueReference="4" description="Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="1.0 0.0 0.0 0.0 1.0 0.0 0.0 0.0 1.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="K_c" valueReference="5" description="Constant part of the desired stiffness (eq. 22), PSD" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0 0.0 0.0 0.0 12.0 0.0 0.0 0.0 12.0">
+    <Float64 name="K_c" valueReference="5" description="Constant part of the desired stiffness (eq. 22), PSD" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="12.0 0.0 0.0 0.0 12.0 0.0 0.0 0.0 12.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="T_max" valueReference="6" description="Tank capacity: energy beyond it is dissipated (eq. 8)" causality="parameter" variability="fixed" initial="exact" unit="J" min="0.0" max="1000000000000000.0" start="20.0"/>
-    <Float64 name="T_min" valueReference="7" description="Tank reserve (eq. 26): the valve plans each step to keep T &gt;= T_min; with an exact robot model T undershoots it by at most 25 % of T_min (docs/controller.md 6), and under model error or actuator saturation T can go lower, even negative" causality="parameter" variability="fixed" initial="exact" unit="J" min="0.0" max="1000000000000000.0" start="0.1"/>
-    <Float64 name="T_0" valueReference="8" description="Initial tank energy, in [0, T_max]; below T_min the valve stays closed until the damper has refilled the tank" causality="parameter" variability="fixed" initial="exact" unit="J" min="0.0" max="1000000000000000.0" start="1.0"/>
-    <Float64 name="Lambda" valueReference="9" description="Robot inertia used for compensation (eq. 29), SPD" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0 0.0 0.0 0.0 10.0 0.0 0.0 0.0 10.0">
+    <Float64 name="T_max" valueReference="6" description="Tank capacity: energy beyond it is dissipated (eq. 8)" causality="parameter" variability="fixed" initial="exact" declaredType="Energy" min="0.0" max="1000000000000000.0" start="20.0"/>
+    <Float64 name="T_min" valueReference="7" description="Tank reserve (eq. 26): the valve plans each step to keep T &gt;= T_min; with an exact robot model T undershoots it by at most 25 % of T_min (docs/controller.md 6), and under model error or actuator saturation T can go lower, even negative" causality="parameter" variability="fixed" initial="exact" declaredType="Energy" min="0.0" max="1000000000000000.0" start="0.1"/>
+    <Float64 name="T_0" valueReference="8" description="Initial tank energy, in [0, T_max]; below T_min the valve stays closed until the damper has refilled the tank" causality="parameter" variability="fixed" initial="exact" declaredType="Energy" min="0.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="Lambda" valueReference="9" description="Robot inertia used for compensation (eq. 29), SPD" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0 0.0 0.0 0.0 10.0 0.0 0.0 0.0 10.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="mu" valueReference="10" description="Robot damping/Coriolis matrix used for compensation (eq. 29)" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05 0.0 0.0 0.0 0.05 0.0 0.0 0.0 0.05">
+    <Float64 name="mu" valueReference="10" description="Robot damping/Coriolis matrix used for compensation (eq. 29)" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="0.05 0.0 0.0 0.0 0.05 0.0 0.0 0.0 0.05">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_max" valueReference="11" description="Actuator limit per component of F_tau (INF: unlimited)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0.0" start="INF"/>
+    <Float64 name="F_max" valueReference="11" description="Actuator limit per component of F_tau (INF: unlimited)" causality="parameter" variability="fixed" initial="exact" declaredType="Force" min="0.0" start="INF"/>
     <Float64 name="inertia_floor" valueReference="12" description="Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.1"/>
-    <Float64 name="step_size_hint" valueReference="13" description="Communication step the tank plans its first step for; later steps plan for the previous step's size" causality="parameter" variability="fixed" initial="exact" unit="s" min="0.0" max="1000000000000000.0" start="0.001"/>
-    <Float64 name="x" valueReference="14" description="Measured robot position" causality="input" variability="continuous" unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="step_size_hint" valueReference="13" description="Communication step the tank plans its first step for; later steps plan for the previous step's size" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1000000000000000.0" start="0.001"/>
+    <Float64 name="x" valueReference="14" description="Measured robot position" causality="input" variability="continuous" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v" valueReference="15" description="Measured robot velocity" causality="input" variability="continuous" unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="v" valueReference="15" description="Measured robot velocity" causality="input" variability="continuous" declaredType="Velocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_ext" valueReference="16" description="Measured external force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="F_ext" valueReference="16" description="Measured external force" causality="input" variability="continuous" declaredType="Force" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="x_d" valueReference="17" description="Desired position" causality="input" variability="continuous" unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="x_d" valueReference="17" description="Desired position" causality="input" variability="continuous" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="v_d" valueReference="18" description="Desired velocity" causality="input" variability="continuous" unit="m/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="v_d" valueReference="18" description="Desired velocity" causality="input" variability="continuous" declaredType="Velocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="a_d" valueReference="19" description="Desired acceleration" causality="input" variability="continuous" unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="a_d" valueReference="19" description="Desired acceleration" causality="input" variability="continuous" declaredType="Acceleration" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="Lambda_v" valueReference="20" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t)" causality="input" variability="continuous" unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
-      <Dimension start="3"/>
-      <Dimension start="3"/>
-    </Float64>
-    <Float64 name="D_v" valueReference="21" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t)" causality="input" variability="continuous" unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+    <Float64 name="Lambda_v" valueReference="20" description="Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t)" causality="input" variability="continuous" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="K_v" valueReference="22" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t)" causality="input" variability="continuous" unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+    <Float64 name="D_v" valueReference="21" description="Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t)" causality="input" variability="continuous" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_g" valueReference="23" description="Gravity compensation force" causality="input" variability="continuous" unit="N" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+    <Float64 name="K_v" valueReference="22" description="Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t)" causality="input" variability="continuous" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="3"/>
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="F_tau" valueReference="24" description="Control force, held over the next step" causality="output" variability="continuous" unit="N">
+    <Float64 name="F_g" valueReference="23" description="Gravity compensation force" causality="input" variability="continuous" declaredType="Force" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="e" valueReference="25" description="Tracking error x - x_d" causality="output" variability="continuous" unit="m">
+    <Float64 name="F_tau" valueReference="24" description="Control force, held over the next step" causality="output" variability="continuous" declaredType="Force">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="T" valueReference="26" description="Tank energy at this communication point (0 without a tank)" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="e" valueReference="25" description="Tracking error x - x_d" causality="output" variability="continuous" declaredType="Position">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="T" valueReference="26" description="Tank energy at this communication point (0 without a tank)" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="x_t" valueReference="27" description="Tank state: ln T or sqrt(2 T) (0 without a tank)" causality="output" variability="continuous"/>
     <Float64 name="sigma" valueReference="28" description="1 if the step that ended stored all its energy, 0 if the full tank refused some (paper update: eq. 8)" causality="output" variability="continuous"/>
     <Float64 name="valve" valueReference="29" description="Fraction of the time-varying impedance the tank lets through, in [0, 1]" causality="output" variability="continuous"/>
-    <Float64 name="P_tank" valueReference="30" description="Power drawn from the tank over the step that ended" causality="output" variability="continuous" unit="W"/>
-    <Float64 name="passivity_margin" valueReference="31" description="Integral of e'.F_ext minus the storage increase W(t) - W(0); &gt;= 0 while passive" causality="output" variability="continuous" unit="J"/>
+    <Float64 name="P_tank" valueReference="30" description="Power drawn from the tank over the step that ended" causality="output" variability="continuous" declaredType="Power"/>
+    <Float64 name="passivity_margin" valueReference="31" description="Integral of e'.F_ext minus the storage increase W(t) - W(0); &gt;= 0 while passive" causality="output" variability="continuous" declaredType="Energy"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="24" dependencies="14 15 16 17 18 19 20 21 22 23"/>

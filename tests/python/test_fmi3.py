@@ -59,7 +59,8 @@ def test_vectors_and_matrices_are_arrays():
     by_name = {v.name: v for v in md.modelVariables}
     assert [int(d.start) for d in by_name["x"].dimensions] == [3]
     assert [int(d.start) for d in by_name["K_c"].dimensions] == [3, 3]
-    assert by_name["K_c"].unit == "N/m"
+    assert by_name["K_c"].declaredType.name == "Stiffness"
+    assert by_name["K_c"].declaredType.unit == "N/m"
     assert by_name["time"].causality == "independent"
     assert not any("[" in name for name in by_name)
     # N = 1: scalars, no dimensions

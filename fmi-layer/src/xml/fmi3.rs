@@ -4,8 +4,8 @@
 //! independent variable `time` (value reference 0) that FMI 3.0 requires.
 
 use super::{
-    categories, default_experiment, enumeration_items, num, render, unit_definitions, uuid_of,
-    variability, DefaultExperiment, Item, LogCategories, UnitDefinitions,
+    categories, default_experiment, enumeration_items, num, render, unit_definitions, unit_type,
+    used_units, uuid_of, variability, DefaultExperiment, Item, LogCategories, UnitDefinitions,
 };
 use crate::table::{Causality, Group, Kind, Table, VarSpec, TIME_REFERENCE};
 use serde::Serialize;
@@ -91,8 +91,19 @@ struct CoSimulation {
 
 #[derive(Serialize)]
 struct TypeDefinitions {
+    #[serde(rename = "Float64Type")]
+    floats: Vec<Float64Type>,
     #[serde(rename = "EnumerationType")]
     types: Vec<EnumerationType>,
+}
+
+/// A unit's type: variables with that unit declare it as their type.
+#[derive(Serialize)]
+struct Float64Type {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@unit")]
+    unit: &'static str,
 }
 
 #[derive(Serialize)]
@@ -128,8 +139,6 @@ struct Attributes {
     initial: Option<&'static str>,
     #[serde(rename = "@declaredType", skip_serializing_if = "Option::is_none")]
     declared_type: Option<&'static str>,
-    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
-    unit: Option<&'static str>,
     #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
     min: Option<String>,
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
@@ -239,7 +248,6 @@ fn variable(t: &Table, k: usize, g: &Group) -> Variable {
         variability: variability(v.variability),
         initial,
         declared_type: None,
-        unit: None,
         min: None,
         max: None,
         start: None,
@@ -248,7 +256,9 @@ fn variable(t: &Table, k: usize, g: &Group) -> Variable {
     match &v.kind {
         Kind::Real { unit, .. } => {
             let bounds = v.bounds();
-            a.unit = *unit;
+            // the unit comes with the type (FMI 3.0 allows it on the variable
+            // too, but rust-fmi's fmi-sim 0.7 refuses that attribute)
+            a.declared_type = unit.map(unit_type);
             a.min = bounds.map(|b| num(b.0));
             a.max = bounds.map(|b| b.1).filter(|m| m.is_finite()).map(num);
             a.start = start(&|k| match k {
@@ -300,8 +310,7 @@ fn document(t: &Table, token: &str) -> ModelDescription {
         causality: "independent",
         variability: "continuous",
         initial: None,
-        declared_type: None,
-        unit: Some("s"),
+        declared_type: Some(unit_type("s")),
         min: None,
         max: None,
         start: None,
@@ -340,7 +349,15 @@ fn document(t: &Table, token: &str) -> ModelDescription {
             dependencies: references(t, direct(g).into_iter().chain(parameters.iter().copied())),
         })
         .collect();
-    let types = (!t.enums.is_empty()).then(|| TypeDefinitions {
+    let floats: Vec<Float64Type> = used_units(t, true)
+        .into_iter()
+        .map(|unit| Float64Type {
+            name: unit_type(unit),
+            unit,
+        })
+        .collect();
+    let types = Some(TypeDefinitions {
+        floats,
         types: t
             .enums
             .iter()

@@ -23,6 +23,52 @@ const UNITS: &[(&str, i32, i32, i32)] = &[
     ("rad/s", 0, 0, -1),
 ];
 
+/// The FMI 3.0 `Float64Type` that carries each unit (FMI 3.0 variables
+/// declare their unit through a type; see docs/fmi3.md).
+const UNIT_TYPES: &[(&str, &str)] = &[
+    ("m", "Position"),
+    ("m/s", "Velocity"),
+    ("m/s2", "Acceleration"),
+    ("kg", "Mass"),
+    ("N", "Force"),
+    ("N.s/m", "Damping"),
+    ("N/m", "Stiffness"),
+    ("J", "Energy"),
+    ("W", "Power"),
+    ("s", "Time"),
+    ("Hz", "Frequency"),
+    ("rad/s", "AngularVelocity"),
+];
+
+/// The name of the type that carries `unit`.
+fn unit_type(unit: &str) -> &'static str {
+    UNIT_TYPES
+        .iter()
+        .find(|(u, _)| *u == unit)
+        .map(|(_, t)| *t)
+        .unwrap_or_else(|| panic!("unit {unit} has no FMI 3.0 type in UNIT_TYPES"))
+}
+
+/// The units the table's Reals use, in [`UNITS`] order.
+fn used_units(t: &Table, with_seconds: bool) -> Vec<&'static str> {
+    let mut used: std::collections::BTreeSet<&str> = t
+        .variables
+        .iter()
+        .filter_map(|v| match v.kind {
+            Kind::Real { unit, .. } => unit,
+            _ => None,
+        })
+        .collect();
+    if with_seconds {
+        used.insert("s");
+    }
+    UNITS
+        .iter()
+        .map(|u| u.0)
+        .filter(|n| used.contains(n))
+        .collect()
+}
+
 /// A number as the XML writes it: the shortest form that reads back exactly.
 fn num(v: f64) -> String {
     if v == f64::INFINITY {
@@ -66,17 +112,7 @@ fn is_zero(v: &i32) -> bool {
 /// independent variable `time`), or none: an empty UnitDefinitions element is
 /// not valid.
 fn unit_definitions(t: &Table, with_seconds: bool) -> Option<UnitDefinitions> {
-    let mut used: std::collections::BTreeSet<&str> = t
-        .variables
-        .iter()
-        .filter_map(|v| match v.kind {
-            Kind::Real { unit, .. } => unit,
-            _ => None,
-        })
-        .collect();
-    if with_seconds {
-        used.insert("s");
-    }
+    let used = used_units(t, with_seconds);
     let units: Vec<Unit> = UNITS
         .iter()
         .filter(|(n, ..)| used.contains(n))
