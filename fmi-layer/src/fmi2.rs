@@ -13,7 +13,7 @@ use crate::instance::{Call, Instance, Interface};
 use crate::model::Described;
 use crate::status::{Logger, Outcome, Status};
 use fmi_sys::fmi2::*;
-use std::ffi::{c_char, CString};
+use std::ffi::CString;
 
 #[doc(hidden)]
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
@@ -137,30 +137,6 @@ pub unsafe fn instantiate(
     result.unwrap_or(std::ptr::null_mut())
 }
 
-/// The `n` category names behind `categories` (FMI 2.0 and 3.0 alike).
-pub unsafe fn category_names(
-    i: &Instance,
-    function: &str,
-    n: usize,
-    categories: *const *const c_char,
-) -> Outcome<Vec<String>> {
-    let Some(pointers) = (unsafe { slice(categories, n) }) else {
-        return Err(i.fail(
-            function,
-            format!("categories is null with nCategories = {n}"),
-        ));
-    };
-    pointers
-        .iter()
-        .enumerate()
-        .map(|(k, &p)| {
-            unsafe { c_str(p) }
-                .map(str::to_string)
-                .ok_or_else(|| i.fail(function, format!("category {k} is null or not UTF-8")))
-        })
-        .collect()
-}
-
 /// The value references and values of a get or set; an error if either
 /// array is null with nvr > 0.
 #[doc(hidden)]
@@ -273,7 +249,7 @@ macro_rules! fmi2_functions {
                 with(c, |i| {
                     const F: &str = "fmi2SetDebugLogging";
                     i.check_phase(F, Call::SetDebugLogging)?;
-                    let names = unsafe { category_names(i, F, nCategories, categories) }?;
+                    let names = unsafe { guard::category_names(i, F, nCategories, categories) }?;
                     i.set_debug_logging(F, loggingOn != 0, &names)
                 })
             }

@@ -474,7 +474,7 @@ macro_rules! fmi3_functions {
             with(c, |i| {
                 const F: &str = "fmi3SetDebugLogging";
                 i.check_phase(F, Call::SetDebugLogging)?;
-                let names = unsafe { $crate::fmi2::category_names(i, F, nCategories, categories) }?;
+                let names = unsafe { $crate::guard::category_names(i, F, nCategories, categories) }?;
                 i.set_debug_logging(F, loggingOn, &names)
             })
         }

@@ -6,7 +6,7 @@
 
 use crate::instance::{Instance, Phase, MAGIC};
 use crate::status::{Failure, Outcome, Status};
-use std::ffi::c_void;
+use std::ffi::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// Runs `f` on the instance behind `c`.
@@ -117,4 +117,31 @@ pub unsafe fn c_str<'a>(p: *const std::ffi::c_char) -> Option<&'a str> {
 /// A message as a C string, NULs replaced (a message is data, never truncated).
 pub fn c_string(s: &str) -> std::ffi::CString {
     std::ffi::CString::new(s.replace('\0', "\u{FFFD}")).expect("NULs replaced")
+}
+
+/// The `n` category names behind `categories` (FMI 2.0 and 3.0 alike).
+///
+/// # Safety
+/// A non-null `categories` points to `n` pointers, each null or NUL-terminated.
+pub unsafe fn category_names(
+    i: &Instance,
+    function: &str,
+    n: usize,
+    categories: *const *const c_char,
+) -> Outcome<Vec<String>> {
+    let Some(pointers) = (unsafe { slice(categories, n) }) else {
+        return Err(i.fail(
+            function,
+            format!("categories is null with nCategories = {n}"),
+        ));
+    };
+    pointers
+        .iter()
+        .enumerate()
+        .map(|(k, &p)| {
+            unsafe { c_str(p) }
+                .map(str::to_string)
+                .ok_or_else(|| i.fail(function, format!("category {k} is null or not UTF-8")))
+        })
+        .collect()
 }

@@ -2,7 +2,7 @@
 //! enumeration codes, an example.
 
 use crate::package::FmiVersion;
-use fmi_layer::{Causality, Kind, Table, VarSpec, Variability, TIME_REFERENCE};
+use fmi_layer::{Causality, Kind, Table, VarSpec, TIME_REFERENCE};
 
 fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -22,10 +22,6 @@ struct Row {
     unit: &'static str,
     start: String,
     description: String,
-}
-
-fn variability(v: Variability) -> &'static str {
-    v.name()
 }
 
 /// A scalar's unit and start as the table shows them.
@@ -66,7 +62,7 @@ fn fmi2_rows(t: &Table) -> Vec<Row> {
                 value_reference: vr as u32,
                 shape: String::new(),
                 causality: format!("{:?}", v.causality).to_lowercase(),
-                variability: variability(v.variability),
+                variability: v.variability.name(),
                 unit,
                 start,
                 description: v.description.clone(),
@@ -104,7 +100,7 @@ fn fmi3_rows(t: &Table) -> Vec<Row> {
                 .collect::<Vec<_>>()
                 .join("x"),
             causality: format!("{:?}", v.causality).to_lowercase(),
-            variability: variability(v.variability),
+            variability: v.variability.name(),
             unit,
             start: if starts.iter().all(String::is_empty) {
                 String::new()

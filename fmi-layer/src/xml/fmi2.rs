@@ -7,7 +7,7 @@
 
 use super::{
     categories, default_experiment, enumeration_items, num, render, unit_definitions, uuid_of,
-    variability, DefaultExperiment, Item, LogCategories, UnitDefinitions,
+    DefaultExperiment, Item, LogCategories, UnitDefinitions,
 };
 use crate::table::{Causality, Kind, Table};
 use serde::Serialize;
@@ -199,7 +199,7 @@ fn document(t: &Table, guid: &str) -> ModelDescription {
                 Causality::Input => ("input", None),
                 Causality::Output => ("output", None),
             };
-            let variability = variability(v.variability);
+            let variability = v.variability.name();
             let (mut real, mut integer, mut enumeration) = (None, None, None);
             let has_start = v.causality != Causality::Output;
             match &v.kind {

@@ -5,7 +5,7 @@
 
 use super::{
     categories, default_experiment, enumeration_items, num, render, unit_definitions, unit_type,
-    used_units, uuid_of, variability, DefaultExperiment, Item, LogCategories, UnitDefinitions,
+    used_units, uuid_of, DefaultExperiment, Item, LogCategories, UnitDefinitions,
 };
 use crate::table::{Causality, Group, Kind, Table, VarSpec, TIME_REFERENCE};
 use serde::Serialize;
@@ -245,7 +245,7 @@ fn variable(t: &Table, k: usize, g: &Group) -> Variable {
         value_reference: Table::group_reference(k),
         description: g.description.clone(),
         causality,
-        variability: variability(v.variability),
+        variability: v.variability.name(),
         initial,
         declared_type: None,
         min: None,

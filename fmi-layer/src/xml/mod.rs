@@ -4,7 +4,7 @@
 pub mod fmi2;
 pub mod fmi3;
 
-use crate::table::{EnumType, Kind, Table, Variability};
+use crate::table::{EnumType, Kind, Table};
 use serde::Serialize;
 
 /// Units used by the tables, as SI base-unit exponents (kg, m, s).
@@ -191,10 +191,6 @@ fn default_experiment(t: &Table) -> DefaultExperiment {
         stop: num(stop),
         step: num(step),
     }
-}
-
-fn variability(v: Variability) -> &'static str {
-    v.name()
 }
 
 /// `<?xml ...?>` and the document under `fmiModelDescription`, indented by two.
