@@ -570,6 +570,13 @@ impl Instance {
         if let Err(ModelError(m)) = self.model.do_step(&mut self.values, t, h) {
             return Err(self.fail(function, m));
         }
+        if let Some(warning) = self.model.take_warning() {
+            self.log(
+                Status::Warning,
+                "logStatusWarning",
+                &format!("{function}: {warning}"),
+            );
+        }
         self.time = t + h;
         self.mark_outputs_stale();
         Ok(())

@@ -86,6 +86,12 @@ pub trait Model: Send {
     /// model saved after initialization can rebuild itself from them first.
     fn restore(&mut self, values: &Values, start_time: f64, bytes: &[u8])
         -> Result<(), ModelError>;
+    /// A warning the last [`Model::do_step`] raised, taken once. The layer
+    /// logs it with status warning (category `logStatusWarning`); the call
+    /// itself still succeeds.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
 }
 
 /// A model the shared library can instantiate.
