@@ -19,6 +19,7 @@ pub mod elementary;
 pub mod models;
 pub mod scenario;
 pub mod sim;
+pub mod studies;
 
 fmi_layer::export_models!(models::FACTORIES);
 

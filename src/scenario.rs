@@ -4,7 +4,8 @@
 
 use crate::choice::Choice;
 use crate::control::{
-    ConfigError, ControllerConfig, Matrix, PlantParams, Sample, TankParams, Vector,
+    ConfigError, ControllerConfig, Environment, ForceSensing, Matrix, PlantParams, Sample,
+    TankParams, Vector, Wall,
 };
 use crate::elementary;
 use crate::numbers::Human;
@@ -23,6 +24,54 @@ pub struct Scenario {
     pub plant: Plant,
     pub force: Force,
     pub tank: Tank,
+    /// Optional: steps vary from one to the next, uniform in `[dt, dt_max]`
+    /// (a seeded stream, `dt_seed`); the controller is told `h_max = dt_max`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dt_max: Option<f64>,
+    #[serde(default, skip_serializing_if = "is_zero_u64")]
+    pub dt_seed: u64,
+    /// Optional: the controller's robot model, when it is not the plant.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub model: Option<Model>,
+    /// Optional: a wall the robot can touch; its force is sensed as `F_ext`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wall: Option<WallSpec>,
+}
+
+fn is_zero_u64(v: &u64) -> bool {
+    *v == 0
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}
+
+fn default_v_s() -> f64 {
+    1e-3
+}
+
+fn is_default_v_s(v: &f64) -> bool {
+    *v == default_v_s()
+}
+
+/// The robot model the controller compensates with (eq. 29).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Model {
+    #[serde(rename = "Lambda")]
+    pub lambda: f64,
+    pub mu: f64,
+}
+
+/// A one-sided wall at `x` on every axis (contact while `x_i > x`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WallSpec {
+    pub x: f64,
+    #[serde(rename = "K")]
+    pub k: f64,
+    #[serde(rename = "D", default)]
+    pub d: f64,
 }
 
 /// `x_d = amplitude sin(omega t)`.
@@ -73,6 +122,11 @@ pub struct Plant {
     pub x0: f64,
     #[serde(default)]
     pub v0: f64,
+    /// Optional Coulomb friction `F_c tanh(v / v_s)`, N.
+    #[serde(rename = "F_c", default, skip_serializing_if = "is_zero")]
+    pub f_c: f64,
+    #[serde(default = "default_v_s", skip_serializing_if = "is_default_v_s")]
+    pub v_s: f64,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -201,6 +255,8 @@ impl Preset {
                 f_g: 0.0,
                 x0: 0.0,
                 v0: 0.0,
+                f_c: 0.0,
+                v_s: default_v_s(),
             },
             force: Force {
                 kind,
@@ -215,6 +271,10 @@ impl Preset {
                 t_min: 0.1,
                 t_0: 1.0,
             },
+            dt_max: None,
+            dt_seed: 0,
+            model: None,
+            wall: None,
         }
     }
 }
@@ -348,6 +408,25 @@ impl Scenario {
         check("plant.F_g", true, p.f_g, "finite")?;
         check("plant.x0", true, p.x0, "finite")?;
         check("plant.v0", true, p.v0, "finite")?;
+        check("plant.F_c", p.f_c >= 0.0, p.f_c, ">= 0 N")?;
+        check("plant.v_s", p.v_s > 0.0, p.v_s, "> 0 m/s")?;
+        if let Some(m) = &self.model {
+            check("model.Lambda", m.lambda > 0.0, m.lambda, "> 0 kg")?;
+            check("model.mu", true, m.mu, "finite")?;
+        }
+        if let Some(w) = &self.wall {
+            check("wall.x", true, w.x, "finite")?;
+            check("wall.K", w.k > 0.0, w.k, "> 0 N/m")?;
+            check("wall.D", w.d >= 0.0, w.d, ">= 0 N s/m")?;
+        }
+        if let Some(dt_max) = self.dt_max {
+            check(
+                "dt_max",
+                dt_max >= self.dt && dt_max <= self.t_end,
+                dt_max,
+                &format!("in [dt = {}, t_end] s", Human(self.dt)),
+            )?;
+        }
         let f = &self.force;
         check("force.magnitude", f.magnitude >= 0.0, f.magnitude, ">= 0 N")?;
         check("force.time", f.time >= 0.0, f.time, ">= 0 s")?;
@@ -372,16 +451,21 @@ impl Scenario {
         Ok(())
     }
 
-    /// The controller of this scenario: constant parts of the schedule, a
-    /// perfect robot model, the tank. `storage` and `update` are the defaults.
+    /// The controller of this scenario: constant parts of the schedule, the
+    /// robot model (`[model]`, else the plant: a perfect model), the tank.
+    /// `storage` and `update` are the defaults.
     pub fn controller_config<const N: usize>(&self) -> ControllerConfig<N> {
         let imp = &self.impedance;
+        let model = self.model.unwrap_or(Model {
+            lambda: self.plant.lambda,
+            mu: self.plant.mu,
+        });
         let mut c = ControllerConfig::scalar(
             imp.lambda.constant,
             imp.damping.constant,
             imp.stiffness.constant,
-            self.plant.lambda,
-            self.plant.mu,
+            model.lambda,
+            model.mu,
             TankParams {
                 t_max: self.tank.t_max,
                 t_min: self.tank.t_min,
@@ -389,7 +473,25 @@ impl Scenario {
             },
         );
         c.inertia_floor = imp.inertia_floor;
+        c.h_max = self.dt_max.unwrap_or(0.0);
+        if self.wall.is_some() {
+            // the wall's force changes within a step: the controller is told so
+            c.force_sensing = ForceSensing::Continuous;
+        }
         c
+    }
+
+    /// Friction and the wall the plant meets.
+    pub fn environment(&self) -> Environment {
+        Environment {
+            coulomb: self.plant.f_c,
+            v_s: self.plant.v_s,
+            wall: self.wall.map(|w| Wall {
+                x: w.x,
+                k: w.k,
+                d: w.d,
+            }),
+        }
     }
 
     pub fn plant_params<const N: usize>(&self) -> PlantParams<N> {

@@ -5,9 +5,12 @@
 
 use crate::choice::Choice;
 use crate::control::{
-    build_controller, ConfigError, ControllerKind, Output, Plant, Sample, TankUpdate, Vector,
+    build_controller, ConfigError, ControllerConfig, ControllerKind, ForceSensing, Output, Plant,
+    Sample, TankUpdate, Vector,
 };
 use crate::scenario::{ForceProfile, Scenario};
+use rand_chacha::rand_core::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use serde::Serialize;
 use std::io::Write;
 
@@ -31,6 +34,15 @@ pub struct Summary {
     pub passivity_margin_min: f64,
     /// Why the run diverged (null when it did not).
     pub reason: Option<String>,
+    /// Tank energy the plant took beyond what the valve predicted, J, at the end.
+    pub model_error_energy: Option<f64>,
+    /// Times `T` fell below `T_min` (each one warned once by the FMU).
+    pub tank_low_episodes: Option<u64>,
+    /// The smallest tank a perfect observer of the port would have booked:
+    /// `T` with the port's work taken from the plant's own continuous states
+    /// instead of the sampled, held force (they differ only when a wall
+    /// changes the force within a step), J.
+    pub true_tank_min: Option<f64>,
 }
 
 /// A run's summary (with why it stopped early, if it did: `summary.reason`),
@@ -53,6 +65,15 @@ pub struct RunSpec {
     pub kind: ControllerKind,
     pub update: TankUpdate,
     pub f_max: f64,
+    /// The controllers' `model_error_gain` (1: cancel the measured model error).
+    pub model_error_gain: f64,
+    /// Override of the `h_max` the controller is told (default: the
+    /// scenario's `dt_max`, else 0).
+    pub h_max: Option<f64>,
+    /// The controllers' `overdraw_recovery`.
+    pub recovery: bool,
+    /// Override of the scenario's force sensing (held; continuous with a wall).
+    pub sensing: Option<ForceSensing>,
 }
 
 impl RunSpec {
@@ -61,6 +82,61 @@ impl RunSpec {
             kind,
             update: TankUpdate::Exact,
             f_max: f64::INFINITY,
+            model_error_gain: ControllerConfig::<1>::DEFAULT_MODEL_ERROR_GAIN,
+            h_max: None,
+            recovery: true,
+            sensing: None,
+        }
+    }
+
+    /// The controller as it was before it measured model error: trusts its
+    /// robot model, plans each step for the previous one, books the force as
+    /// held and only closes the valve when the tank is overdrawn.
+    pub fn trusting(self) -> Self {
+        Self {
+            model_error_gain: 0.0,
+            h_max: Some(0.0),
+            recovery: false,
+            sensing: Some(ForceSensing::Held),
+            ..self
+        }
+    }
+}
+
+/// Step lengths of a run: `dt` (the last one shortened to end at `t_end`),
+/// or, with `dt_max`, uniform in `[dt, dt_max]` from a seeded stream.
+struct Steps {
+    dt: f64,
+    dt_max: Option<f64>,
+    rng: ChaCha8Rng,
+    t_end: f64,
+    steps: usize,
+}
+
+impl Steps {
+    fn new(scenario: &Scenario) -> Self {
+        Self {
+            dt: scenario.dt,
+            dt_max: scenario.dt_max.filter(|&m| m > scenario.dt),
+            rng: ChaCha8Rng::seed_from_u64(scenario.dt_seed),
+            t_end: scenario.t_end,
+            steps: step_count(scenario.t_end, scenario.dt),
+        }
+    }
+
+    /// Length of step `k` starting at `t`, or `None` when the run is over.
+    fn next(&mut self, k: usize, t: f64) -> Option<f64> {
+        match self.dt_max {
+            None => (k < self.steps).then(|| step_length(k, self.steps, self.t_end, self.dt)),
+            Some(max) => {
+                let left = self.t_end - t;
+                if left <= 1e-9 * self.dt {
+                    return None;
+                }
+                let unit = (self.rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+                let h = self.dt + (max - self.dt) * unit;
+                Some(if h >= left * (1.0 - 1e-9) { left } else { h })
+            }
         }
     }
 }
@@ -102,15 +178,25 @@ pub fn run<const N: usize>(
     let mut cfg = scenario.controller_config::<N>();
     cfg.update = spec.update;
     cfg.f_max = spec.f_max;
+    cfg.model_error_gain = spec.model_error_gain;
+    cfg.overdraw_recovery = spec.recovery;
+    if let Some(sensing) = spec.sensing {
+        cfg.force_sensing = sensing;
+    }
+    if let Some(h_max) = spec.h_max {
+        cfg.h_max = h_max;
+    }
     let mut controller = build_controller(spec.kind, &cfg)?;
     let mut plant = Plant::new(
         scenario.plant_params::<N>(),
         Vector::<N>::repeat(scenario.plant.x0),
         Vector::<N>::repeat(scenario.plant.v0),
-    )?;
+    )?
+    .with_environment(scenario.environment())?;
+    let sensed_contact = scenario.wall.is_some();
     let force = ForceProfile::new(&scenario.force, N);
     let (dt, t_end) = (scenario.dt, scenario.t_end);
-    let steps = step_count(t_end, dt);
+    let mut steps = Steps::new(scenario);
 
     let has_tank = spec.kind.tank_function().is_some();
     let mut sum_sq = 0.0;
@@ -129,6 +215,9 @@ pub fn run<const N: usize>(
             tank_energy_final: None,
             passivity_margin_min: f64::INFINITY,
             reason: None,
+            model_error_energy: None,
+            tank_low_episodes: has_tank.then_some(0),
+            true_tank_min: None,
         },
         samples: 0,
         valve_min: 1.0,
@@ -138,10 +227,29 @@ pub fn run<const N: usize>(
     let summary = &mut result.summary;
     // time is the running sum of the steps, as in a co-simulation master
     let mut t = 0.0;
-    for k in 0..=steps {
-        let h = step_length(k, steps, t_end, dt);
-        let sample = scenario.sample::<N>(t, plant.x, plant.v, &force);
-        let step = match controller.evaluate(&sample, h) {
+    // what the port did according to the plant's states, less what the
+    // controller booked from the held force (the true tank's correction)
+    let mut port_correction = 0.0;
+    // the port's true work over the step that ended, and the sensed force and
+    // error at its start
+    let mut last_step: Option<(f64, Vector<N>, Vector<N>)> = None;
+    let sensing = cfg.force_sensing;
+    let mut previous_step = dt;
+    for k in 0.. {
+        let h = steps.next(k, t);
+        let mut sample = scenario.sample::<N>(t, plant.x, plant.v, &force);
+        let applied = sample.f_ext;
+        if sensed_contact {
+            sample.f_ext += plant.contact_force();
+        }
+        // a master that varies its steps cannot tell the FMU the next one:
+        // the controller plans for the previous step (and h_max)
+        let horizon = if scenario.dt_max.is_some() {
+            previous_step
+        } else {
+            h.unwrap_or(previous_step)
+        };
+        let step = match controller.evaluate(&sample, horizon) {
             Ok(step) => step,
             Err(err) => {
                 summary.diverged = true;
@@ -151,6 +259,12 @@ pub fn run<const N: usize>(
             }
         };
         let out = &step.output;
+        if let Some((true_port, f_before, e_before)) = last_step.take() {
+            let booked = sensing
+                .mean(&f_before, &sample.f_ext)
+                .dot(&(out.e - e_before));
+            port_correction += true_port - booked;
+        }
         observe(&sample, out);
         result.samples += 1;
         sum_sq += out.e.norm_squared();
@@ -163,6 +277,16 @@ pub fn run<const N: usize>(
             summary.tank_energy_min = Some(summary.tank_energy_min.map_or(tank, |m| m.min(tank)));
             summary.tank_energy_max = Some(summary.tank_energy_max.map_or(tank, |m| m.max(tank)));
             summary.tank_energy_final = Some(tank);
+            summary.model_error_energy = Some(out.model_error_energy);
+            let true_tank = tank + port_correction;
+            summary.true_tank_min = Some(
+                summary
+                    .true_tank_min
+                    .map_or(true_tank, |m| m.min(true_tank)),
+            );
+            if out.tank_low_started {
+                *summary.tank_low_episodes.get_or_insert(0) += 1;
+            }
         }
         let all_finite = finite(&out.e)
             && finite(&out.f_tau)
@@ -183,11 +307,22 @@ pub fn run<const N: usize>(
             });
             break;
         }
-        if k == steps {
-            break;
-        }
-        plant.step(&out.f_tau, &sample.f_ext, h);
+        let Some(h) = h else { break };
+        let port_before = plant.work.external + plant.work.contact;
+        let (xd_before, vd_before, _) = scenario.trajectory.at(t);
+        plant.step(&out.f_tau, &applied, h);
         controller.commit(&step);
+        if has_tank {
+            let (xd_after, vd_after, _) = scenario.trajectory.at(t + h);
+            let dx_d = Vector::<N>::repeat(xd_after - xd_before);
+            let v_d_mean = Vector::<N>::repeat(0.5 * (vd_before + vd_after));
+            let true_port = plant.work.external + plant.work.contact
+                - port_before
+                - applied.dot(&dx_d)
+                - plant.work.contact_impulse.dot(&v_d_mean);
+            last_step = Some((true_port, sample.f_ext, out.e));
+        }
+        previous_step = h;
         t += h;
     }
     summary.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();

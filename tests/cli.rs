@@ -74,6 +74,9 @@ fn simulate_writes_csv_and_json_with_the_documented_schema() {
         "tank_energy_final",
         "passivity_margin_min",
         "reason",
+        "model_error_energy",
+        "tank_low_episodes",
+        "true_tank_min",
     ];
     expected.sort();
     assert_eq!(keys, expected);

@@ -219,6 +219,18 @@ fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
         ] {
             same(name, k, &ctrl.get(name, 1, false), &[want]);
         }
+        same(
+            "model_error_energy",
+            k,
+            &ctrl.get("model_error_energy", 1, false),
+            &[o.model_error_energy],
+        );
+        same(
+            "F_model_error",
+            k,
+            &ctrl.get("F_model_error", N, false),
+            o.model_error_force.as_slice(),
+        );
         closed += (o.valve < 1.0) as usize;
         // the plant's acceleration under the force it is given
         let (f_tau, f_ext) = (ctrl.get("F_tau", N, false), scen.get("F_ext", N, false));
@@ -231,6 +243,19 @@ fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
             k,
             &plant.get("a", N, false),
             a.as_slice(),
+        );
+        // no wall here: nothing touches the robot, the sensor reads F_ext
+        same(
+            "ImpedancePlant.F_env",
+            k,
+            &plant.get("F_env", N, false),
+            &vec![0.0; N],
+        );
+        same(
+            "ImpedancePlant.F_sensed",
+            k,
+            &plant.get("F_sensed", N, false),
+            &f_ext,
         );
         if k + 1 == native.len() {
             break;
@@ -254,7 +279,7 @@ fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
                 "x_d", "v_d", "a_d", "Lambda_d", "D_d", "K_d", "F_ext", "Lambda_v", "D_v", "K_v",
             ],
         ),
-        (&plant, vec!["x", "v", "a"]),
+        (&plant, vec!["x", "v", "a", "F_env", "F_sensed"]),
     ] {
         assert_eq!(
             strip(f.output_names()),
@@ -271,7 +296,9 @@ fn closed_loop<const N: usize>(suffix: &str, kind: ControllerKind, t_end: f64) {
             "sigma",
             "valve",
             "P_tank",
-            "passivity_margin"
+            "passivity_margin",
+            "model_error_energy",
+            "F_model_error"
         ]
     );
 }

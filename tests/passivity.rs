@@ -96,6 +96,8 @@ fn case() -> impl Strategy<Value = Case> {
                     f_g: 1.0,
                     x0,
                     v0,
+                    f_c: 0.0,
+                    v_s: 1e-3,
                 },
                 force: Force {
                     kind: [ForceKind::None, ForceKind::Step, ForceKind::Random][fk as usize],
@@ -110,6 +112,10 @@ fn case() -> impl Strategy<Value = Case> {
                     t_min: tmin,
                     t_0: tmin + t0_f * (t_max - tmin),
                 },
+                dt_max: None,
+                dt_seed: 0,
+                model: None,
+                wall: None,
             };
             let kind = if quad {
                 ControllerKind::Quadratic

@@ -496,3 +496,59 @@ fn the_actuator_limit_numbers_are_the_documented_ones() {
         }
     }
 }
+
+/// The README's model-error table (docs/controller.md §13): every named case,
+/// the controller as it was (`trusting`) and as it is, digit for digit.
+#[test]
+fn the_model_error_table_matches_the_readme() {
+    let rows = table("| case | min T before (J) |");
+    let cases = tank_impedance::studies::cases();
+    assert_eq!(rows.len(), cases.len(), "one row per named case");
+    for (row, case) in rows.iter().zip(&cases) {
+        let [name, before_t, after_t, true_t, before_e, after_e, error_energy] = row.as_slice()
+        else {
+            panic!("row {row:?} has not 7 cells");
+        };
+        assert_eq!(name, case.name, "rows in the order of studies::cases");
+        let s = case.scenario();
+        let kind = ControllerKind::Exponential;
+        let after = sim::run::<1>(&s, "step", RunSpec::new(kind), |_, _| {}).unwrap();
+        let before = sim::run::<1>(&s, "step", RunSpec::new(kind).trusting(), |_, _| {}).unwrap();
+        let what = |col: &str| format!("{name}: {col}");
+        assert!(
+            !before.summary.diverged && !after.summary.diverged,
+            "{name}"
+        );
+        assert_printed_opt(
+            &what("min T before"),
+            before_t,
+            before.summary.tank_energy_min,
+        );
+        assert_printed_opt(&what("min T after"), after_t, after.summary.tank_energy_min);
+        assert_printed_opt(&what("true min T"), true_t, after.summary.true_tank_min);
+        assert_printed(
+            &what("max e before"),
+            before_e,
+            before.summary.max_abs_error,
+        );
+        assert_printed(&what("max e after"), after_e, after.summary.max_abs_error);
+        assert_printed_opt(
+            &what("model error energy"),
+            error_energy,
+            after.summary.model_error_energy,
+        );
+        // the conventional controller diverges where the README says
+        let conventional = sim::run::<1>(
+            &s,
+            "step",
+            RunSpec::new(ControllerKind::Conventional),
+            |_, _| {},
+        )
+        .unwrap();
+        let t = conventional.summary.t_diverged.expect("diverges");
+        assert!(
+            (46.9..47.15).contains(&t),
+            "{name}: conventional diverged at {t}"
+        );
+    }
+}

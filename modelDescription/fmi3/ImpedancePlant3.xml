@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ImpedancePlant3" instantiationToken="{7f5785ea-dd17-597b-821a-a41d7456f59a}" description="Robot of eq. (11), 3 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ImpedancePlant3" instantiationToken="{285ffdd5-5178-5db8-8644-b26f651d98c6}" description="Robot of eq. (11), 3 DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; inputs held over each communication step and integrated exactly (matrix exponential); optionally with Coulomb friction and a wall whose contact force F_env is an output (then RK4 sub-steps)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ImpedancePlant3" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -20,6 +20,9 @@
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
     </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -31,6 +34,7 @@
     <Float64Type name="Mass" unit="kg"/>
     <Float64Type name="Force" unit="N"/>
     <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
     <Float64Type name="Time" unit="s"/>
   </TypeDefinitions>
   <LogCategories>
@@ -73,13 +77,28 @@
     <Float64 name="a" valueReference="10" description="Acceleration under the current inputs" causality="output" variability="continuous" declaredType="Acceleration">
       <Dimension start="3"/>
     </Float64>
+    <Float64 name="F_c" valueReference="11" description="Coulomb friction F_c tanh(v / v_s) on every axis (0: none); with it or a wall the plant is integrated by RK4 sub-steps of at most 0.1 ms" causality="parameter" variability="fixed" initial="exact" declaredType="Force" min="0.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="v_s" valueReference="12" description="Velocity below which the Coulomb friction is smoothed" causality="parameter" variability="fixed" initial="exact" declaredType="Velocity" min="1e-9" max="1000000000000000.0" start="0.001"/>
+    <Float64 name="wall_x" valueReference="13" description="Position of a one-sided wall on every axis: in contact while x &gt; wall_x" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="wall_K" valueReference="14" description="Wall stiffness (0: no wall); the wall pushes with max(0, wall_K (x - wall_x) + wall_D v) and never pulls" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="0.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="wall_D" valueReference="15" description="Wall damping" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="0.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="F_env" valueReference="16" description="Contact force of the wall on the robot" causality="output" variability="continuous" declaredType="Force">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="F_sensed" valueReference="17" description="What a force sensor measures, F_ext + F_env: connect it to the controller's F_ext (with force_sensing = continuous when there is a wall)" causality="output" variability="continuous" declaredType="Force">
+      <Dimension start="3"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies=""/>
     <Output valueReference="9" dependencies=""/>
     <Output valueReference="10" dependencies="5 6 7"/>
-    <InitialUnknown valueReference="8" dependencies="1 2 3 4"/>
-    <InitialUnknown valueReference="9" dependencies="1 2 3 4"/>
-    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 6 7"/>
+    <Output valueReference="16" dependencies=""/>
+    <Output valueReference="17" dependencies="6"/>
+    <InitialUnknown valueReference="8" dependencies="1 2 3 4 11 12 13 14 15"/>
+    <InitialUnknown valueReference="9" dependencies="1 2 3 4 11 12 13 14 15"/>
+    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 6 7 11 12 13 14 15"/>
+    <InitialUnknown valueReference="16" dependencies="1 2 3 4 11 12 13 14 15"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 6 11 12 13 14 15"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -68,6 +68,15 @@ struct SimulateArgs {
     /// Actuator limit per component, N.
     #[arg(long, allow_negative_numbers = true)]
     f_max: Option<f64>,
+    /// Rate at which the tank controllers' model-error estimate follows each
+    /// step's measurement (docs/controller.md §13); 0 trusts the robot model.
+    #[arg(long)]
+    model_error_gain: Option<f64>,
+    /// The controller as it was before it measured model error: trusting its
+    /// model, planning for the previous step, booking the force as held, no
+    /// recovery damping (for comparisons).
+    #[arg(long)]
+    trusting: bool,
     /// Degrees of freedom (every scalar of the scenario on every axis).
     #[arg(long, value_enum, default_value = "1")]
     dof: Dof,
@@ -172,6 +181,8 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         t0,
         tank_update,
         f_max,
+        model_error_gain,
+        trusting,
         dof,
         csv,
         json,
@@ -205,6 +216,12 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
     spec.update = tank_update;
     if let Some(f) = f_max {
         spec.f_max = f;
+    }
+    if trusting {
+        spec = spec.trusting();
+    }
+    if let Some(g) = model_error_gain {
+        spec.model_error_gain = g;
     }
     let (csv, json) = (csv.as_deref(), json.as_deref());
     let r = match dof {

@@ -55,10 +55,79 @@ pub struct ControllerConfig<const N: usize> {
     /// Smallest realised desired inertia as a fraction of the smallest
     /// eigenvalue of `Lambda_c` (tank controllers only; see docs/controller.md).
     pub inertia_floor: f64,
+    /// Longest communication step the master will take, s (tank controllers
+    /// only). The tank plans each step for `max(previous step, h_max)`; 0
+    /// plans for the previous step, which is exact only for constant steps.
+    pub h_max: f64,
+    /// Fraction of the measured model error the tank controllers cancel, in
+    /// [0, 1] (docs/controller.md, "Model error"). 0: the robot model is
+    /// trusted as in the paper.
+    pub model_error_gain: f64,
+    /// Inject damping when the plant overdrew the tank below `T_min`
+    /// (docs/controller.md, "Model error"). Off: the valve only closes.
+    pub overdraw_recovery: bool,
+
+    /// Whether `F_ext` is held by the plant over each step or a contact force
+    /// that changes within it (docs/controller.md, "Model error").
+    pub force_sensing: ForceSensing,
+}
+
+/// What the measured external force is over a step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ForceSensing {
+    /// Sampled and held by the plant over the step, as in the paper's
+    /// experiment: its work is exactly `F_ext,k . de`.
+    #[default]
+    Held,
+    /// A contact force a sensor samples while it changes (a wall): its work
+    /// is booked by the trapezoid `(F_ext,k + F_ext,k+1)/2 . de`, exact for a
+    /// linear spring, and its change is not mistaken for model error.
+    Continuous,
+}
+
+impl crate::choice::Choice for ForceSensing {
+    const SET_NAME: &'static str = "ForceSensing";
+    const SET_DESCRIPTION: &'static str = "What the measured external force does within a step";
+    const CHOICES: &'static [Self] = &[ForceSensing::Held, ForceSensing::Continuous];
+
+    fn name(self) -> &'static str {
+        match self {
+            ForceSensing::Held => "held",
+            ForceSensing::Continuous => "continuous",
+        }
+    }
+
+    fn description(self) -> &'static str {
+        match self {
+            ForceSensing::Held => "F_ext is held by the plant over each step (the paper's experiment)",
+            ForceSensing::Continuous => {
+                "F_ext is a contact force sampled while it changes: its work is booked by the trapezoid"
+            }
+        }
+    }
+}
+
+impl ForceSensing {
+    /// The force whose work over the step from `f_k` to `f_next` is booked.
+    pub fn mean<const N: usize>(
+        self,
+        f_k: &super::Vector<N>,
+        f_next: &super::Vector<N>,
+    ) -> super::Vector<N> {
+        match self {
+            ForceSensing::Held => *f_k,
+            ForceSensing::Continuous => (f_k + f_next) * 0.5,
+        }
+    }
 }
 
 impl<const N: usize> ControllerConfig<N> {
     pub const DEFAULT_INERTIA_FLOOR: f64 = 0.1;
+    /// Off: cancelling needs a robot in the loop (docs/controller.md §13).
+    pub const DEFAULT_MODEL_ERROR_GAIN: f64 = 0.0;
+    /// What a loop with a real or simulated robot should use.
+    pub const RECOMMENDED_MODEL_ERROR_GAIN: f64 = 0.5;
 
     /// The paper's section 5 controller for constant parts `lambda_c, d_c, k_c`
     /// and a robot model `lambda, mu`, all scalar (times identity).
@@ -83,6 +152,10 @@ impl<const N: usize> ControllerConfig<N> {
             update: TankUpdate::Exact,
             f_max: f64::INFINITY,
             inertia_floor: Self::DEFAULT_INERTIA_FLOOR,
+            h_max: 0.0,
+            model_error_gain: Self::DEFAULT_MODEL_ERROR_GAIN,
+            overdraw_recovery: true,
+            force_sensing: ForceSensing::Held,
         }
     }
 
@@ -143,6 +216,21 @@ impl<const N: usize> ControllerConfig<N> {
                     "must be in (0, 1] (a fraction of Lambda_c), got {}",
                     Human(self.inertia_floor)
                 ),
+            ));
+        }
+        if !(self.h_max.is_finite() && self.h_max >= 0.0) {
+            return Err(ConfigError::new(
+                "h_max",
+                format!(
+                    "must be >= 0 s (0: constant steps), got {}",
+                    Human(self.h_max)
+                ),
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.model_error_gain) {
+            return Err(ConfigError::new(
+                "model_error_gain",
+                format!("must be in [0, 1], got {}", Human(self.model_error_gain)),
             ));
         }
         Ok(())

@@ -7,7 +7,7 @@
 //! force is now held over the next step). An importer may evaluate many times
 //! for the same t_k; only a commit changes the controller.
 
-use super::config::{ConfigError, ControllerConfig, RobotModel, TankParams};
+use super::config::{ConfigError, ControllerConfig, ForceSensing, RobotModel, TankParams};
 use super::impedance::{impedance_rhs, solve_unprotected, ConstantImpedance, InertiaFloor};
 use super::tank::{TankFunction, TankUpdate};
 use super::{Matrix, Vector};
@@ -101,6 +101,26 @@ pub struct Sample<const N: usize> {
 impl<const N: usize> Sample<N> {
     /// The first input that is NaN or infinite, by its user-facing name.
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        // fast path: every input finite (the common case), over the raw
+        // slices (nalgebra's element iterators cost about 13 instructions
+        // per element)
+        fn finite(s: &[f64]) -> bool {
+            s.iter().all(|x| x.is_finite())
+        }
+        if self.t.is_finite()
+            && finite(self.x.as_slice())
+            && finite(self.v.as_slice())
+            && finite(self.f_ext.as_slice())
+            && finite(self.x_d.as_slice())
+            && finite(self.v_d.as_slice())
+            && finite(self.a_d.as_slice())
+            && finite(self.f_g.as_slice())
+            && finite(self.lambda_d.as_slice())
+            && finite(self.d_d.as_slice())
+            && finite(self.k_d.as_slice())
+        {
+            return None;
+        }
         let vectors = [
             ("x", &self.x),
             ("v", &self.v),
@@ -158,6 +178,21 @@ pub struct Output<const N: usize> {
     pub passivity_margin: f64,
     /// The desired inertia was raised to the floor at this sample.
     pub inertia_limited: bool,
+    /// Tank energy the plant took (< 0) or gave (> 0) beyond what the valve
+    /// predicted, summed since the start, J: the cost of model error (and of
+    /// steps longer than planned). About 1e-12 J with an exact model.
+    pub model_error_energy: f64,
+    /// The force by which the robot model was measured wrong over the step
+    /// that ended, `Lambda (x''_measured - x''_model)`, N; the tank controllers
+    /// cancel `model_error_gain` of it over the next step. Zero while the model
+    /// is exact to 1e-6 of the force.
+    pub model_error_force: Vector<N>,
+    /// `T` fell below `T_min` at this sample, after being at or above it: a
+    /// new episode the importer is warned of once.
+    pub tank_low_started: bool,
+    /// Damping injected to refill a tank the plant overdrew, as the fraction
+    /// `b` of the most one step can dissipate (`beta = 2 b / h`), in [0, 1].
+    pub recovery: f64,
 }
 
 /// What a controller remembers between samples. Serializable, so that an
@@ -180,6 +215,30 @@ pub struct Memory<const N: usize> {
     pub port_work: f64,
     /// `W(0)`.
     pub w0: f64,
+    /// Robot velocity at t.
+    pub v: Vector<N>,
+    /// The robot's acceleration at t that the model expects under the held
+    /// force, `Lambda^{-1} (F_tau - mu v - F_g + F_ext)`.
+    pub accel: Vector<N>,
+    /// The model error cancelled over the step from t (`x''` units).
+    pub disturbance: Vector<N>,
+    /// `T` predicted for the next sample (exact bookkeeping).
+    pub predicted_tank: f64,
+    /// [`Output::model_error_energy`] at t.
+    pub error_energy: f64,
+    /// `T < T_min` at t.
+    pub tank_low: bool,
+    /// `T` is below `T_min` because the plant took more than planned: the
+    /// tank is recovering with injected damping.
+    pub recovering: bool,
+    /// Energy the valve keeps above `T_min` for what the plant may take
+    /// beyond the prediction over the next step, J.
+    pub reserve: f64,
+    /// The model error measured over the step that ended at t (`x''` units,
+    /// zero while the model was exact), and the largest change of it from one
+    /// step to the next seen so far.
+    pub measured: Vector<N>,
+    pub jump: f64,
 }
 
 /// `None` before the first commit.
@@ -293,11 +352,27 @@ fn check_inputs<const N: usize>(s: &Sample<N>) -> Result<(), ControlError> {
 }
 
 /// Port work and `W(0)` carried from the previous sample.
-fn carried<const N: usize>(prev: Option<&Memory<N>>, e: &Vector<N>, w_now: f64) -> (f64, f64) {
+fn carried<const N: usize>(
+    prev: Option<&Memory<N>>,
+    sensing: ForceSensing,
+    s: &Sample<N>,
+    e: &Vector<N>,
+    w_now: f64,
+) -> (f64, f64) {
     match prev {
         None => (0.0, w_now),
-        Some(m) => (m.port_work + m.f_ext.dot(&(e - m.e)), m.w0),
+        Some(m) => (m.port_work + port_work(sensing, m, s, e), m.w0),
     }
+}
+
+/// Work of the external force over the step from `m` to `s`.
+fn port_work<const N: usize>(
+    sensing: ForceSensing,
+    m: &Memory<N>,
+    s: &Sample<N>,
+    e: &Vector<N>,
+) -> f64 {
+    sensing.mean(&m.f_ext, &s.f_ext).dot(&(e - m.e))
 }
 
 // ---------------------------------------------------------------- conventional
@@ -307,6 +382,7 @@ fn carried<const N: usize>(prev: Option<&Memory<N>>, e: &Vector<N>, w_now: f64) 
 pub struct Conventional<const N: usize> {
     robot: RobotModel<N>,
     f_max: f64,
+    sensing: ForceSensing,
     memory: ControllerState<N>,
 }
 
@@ -316,6 +392,7 @@ impl<const N: usize> Conventional<N> {
         Ok(Self {
             robot: cfg.robot,
             f_max: cfg.f_max,
+            sensing: cfg.force_sensing,
             memory: None,
         })
     }
@@ -346,7 +423,7 @@ impl<const N: usize> Controller<N> for Conventional<N> {
         }
         // (19)
         let w = 0.5 * e_dot.dot(&(s.lambda_d * e_dot)) + 0.5 * e.dot(&(s.k_d * e));
-        let (port_work, w0) = carried(self.memory.as_ref(), &e, w);
+        let (port_work, w0) = carried(self.memory.as_ref(), self.sensing, s, &e, w);
         Ok(Step {
             output: Output {
                 f_tau,
@@ -360,6 +437,10 @@ impl<const N: usize> Controller<N> for Conventional<N> {
                 storage: w,
                 passivity_margin: port_work - (w - w0),
                 inertia_limited: false,
+                model_error_energy: 0.0,
+                model_error_force: Vector::<N>::zeros(),
+                tank_low_started: false,
+                recovery: 0.0,
             },
             memory: Memory {
                 t: s.t,
@@ -372,6 +453,16 @@ impl<const N: usize> Controller<N> for Conventional<N> {
                 x_t_rate: 0.0,
                 port_work,
                 w0,
+                v: s.v,
+                accel: Vector::<N>::zeros(),
+                disturbance: Vector::<N>::zeros(),
+                predicted_tank: 0.0,
+                error_energy: 0.0,
+                tank_low: false,
+                recovering: false,
+                reserve: 0.0,
+                measured: Vector::<N>::zeros(),
+                jump: 0.0,
             },
         })
     }
@@ -400,6 +491,12 @@ pub struct TankController<const N: usize, L: TankLaw> {
     tank: TankParams,
     tank_fn: TankFunction,
     f_max: f64,
+    /// `Lambda^{-1} mu`: how fast the acceleration drifts as the velocity changes.
+    robot_drift: Matrix<N>,
+    h_max: f64,
+    model_error_gain: f64,
+    recovery: bool,
+    sensing: ForceSensing,
     memory: ControllerState<N>,
     law: std::marker::PhantomData<L>,
 }
@@ -414,6 +511,8 @@ pub struct Booked {
     /// Exact: 1 if the step stored all its energy, 0 if a full tank refused
     /// some. Paper: eq. (8) at `T(t_k)`.
     pub sigma: f64,
+    /// Exact: `T` before the cap at `T_max`. Paper: `T`.
+    pub uncapped: f64,
 }
 
 /// The tank's update rule, the one place where the exact bookkeeping and the
@@ -427,8 +526,14 @@ pub trait TankLaw: Clone + std::fmt::Debug + Send + Sync + 'static {
         e: &Vector<N>,
         v_c: f64,
     ) -> Result<Booked, ControlError>;
-    /// Step 2: how much of the time-varying part the tank lets through next.
-    fn valve<const N: usize>(c: &TankController<N, Self>, plan: &Plan<N>, booked: &Booked) -> f64;
+    /// Step 2: how much of the time-varying part the tank lets through next,
+    /// and the `T` predicted for the next sample with it (NaN: not predicted).
+    fn valve<const N: usize>(
+        c: &TankController<N, Self>,
+        plan: &Plan<N>,
+        booked: &Booked,
+        reserve: f64,
+    ) -> (f64, f64);
     /// Step 3: what the memory keeps of the tank (`Memory::tank`) and the
     /// rate it integrates over the next step (`Memory::x_t_rate`).
     fn remember<const N: usize>(
@@ -455,7 +560,7 @@ impl TankLaw for ExactBookkeeping {
     fn book<const N: usize>(
         c: &TankController<N, Self>,
         prev: Option<&Memory<N>>,
-        _s: &Sample<N>,
+        s: &Sample<N>,
         e: &Vector<N>,
         v_c: f64,
     ) -> Result<Booked, ControlError> {
@@ -465,7 +570,7 @@ impl TankLaw for ExactBookkeeping {
         // would overfill the tank is dissipated.
         let booked = match prev {
             None => c.tank.t_0,
-            Some(m) => m.tank + m.f_ext.dot(&(e - m.e)) - (v_c - m.impedance_energy),
+            Some(m) => m.tank + port_work(c.sensing, m, s, e) - (v_c - m.impedance_energy),
         };
         let (tank, sigma) = if booked > c.tank.t_max {
             (c.tank.t_max, 0.0)
@@ -476,11 +581,17 @@ impl TankLaw for ExactBookkeeping {
             tank,
             x_t: c.tank_fn.state(tank),
             sigma,
+            uncapped: booked,
         })
     }
 
-    fn valve<const N: usize>(c: &TankController<N, Self>, plan: &Plan<N>, _booked: &Booked) -> f64 {
-        c.choose_valve(plan)
+    fn valve<const N: usize>(
+        c: &TankController<N, Self>,
+        plan: &Plan<N>,
+        _booked: &Booked,
+        reserve: f64,
+    ) -> (f64, f64) {
+        c.choose_valve(plan, c.tank.t_min + reserve)
     }
 
     fn remember<const N: usize>(
@@ -531,16 +642,23 @@ impl TankLaw for PaperOde {
             tank,
             x_t,
             sigma: if tank <= c.tank.t_max { 1.0 } else { 0.0 },
+            uncapped: tank,
         })
     }
 
     /// The gate of (26).
-    fn valve<const N: usize>(c: &TankController<N, Self>, _plan: &Plan<N>, booked: &Booked) -> f64 {
-        if booked.tank >= c.tank.t_min {
+    fn valve<const N: usize>(
+        c: &TankController<N, Self>,
+        _plan: &Plan<N>,
+        booked: &Booked,
+        _reserve: f64,
+    ) -> (f64, f64) {
+        let gate = if booked.tank >= c.tank.t_min {
             1.0
         } else {
             0.0
-        }
+        };
+        (gate, f64::NAN)
     }
 
     /// (25)/(36): the tank pays F_w^T e' while open and stores e'^T D_c e'
@@ -577,6 +695,16 @@ impl TankLaw for PaperOde {
     }
 }
 
+/// How long an overdraw is remembered in the valve's reserve, s.
+pub const RESERVE_MEMORY: f64 = 2.0;
+/// The reserve kept per joule of the largest recent overdraw.
+pub const RESERVE_FACTOR: f64 = 1.5;
+/// The reserve kept per joule that the largest jump of the model error seen
+/// so far would cost over the next step, `h |Lambda_c e'| jump`. Chosen from
+/// the family search of docs/controller.md §13: 1 left 1.3 T_min undershoot
+/// at 20 ms, 2 left 0.63, 3 left 0.14.
+pub const JUMP_FACTOR: f64 = 3.0;
+
 /// What the valve search needs to predict the tank over the next step.
 pub struct Plan<'a, const N: usize> {
     s: &'a Sample<N>,
@@ -590,6 +718,9 @@ pub struct Plan<'a, const N: usize> {
     jerk: (Vector<N>, f64),
     /// Feedforward acceleration held over the step.
     a_ff: Vector<N>,
+    /// What the force law asks the model for besides `e''`: `a_ff` less the
+    /// model error it cancels.
+    a_cmd: Vector<N>,
     e_dd_closed: Vector<N>,
     e_dd_open: Vector<N>,
 }
@@ -619,9 +750,42 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             tank: cfg.tank,
             tank_fn,
             f_max: cfg.f_max,
+            robot_drift: robot_lambda_inv * cfg.robot.mu,
+            h_max: cfg.h_max,
+            model_error_gain: cfg.model_error_gain,
+            recovery: cfg.overdraw_recovery,
+            sensing: cfg.force_sensing,
             memory: None,
             law: std::marker::PhantomData,
         })
+    }
+
+    /// The tank was overdrawn and a closed valve cannot refill it to `need`
+    /// in one step: inject the least damping `beta Lambda_c` that can, at
+    /// most `beta = 2/h` (docs/controller.md, "Model error"). Returns `b =
+    /// beta h / 2`, the commanded error acceleration and the predicted `T`.
+    fn recover(&self, p: &Plan<N>, need: f64) -> (f64, Vector<N>, f64) {
+        let at = |b: f64| {
+            let e_dd = self
+                .imp
+                .acceleration_damped(&p.e, &p.e_dot, &p.s.f_ext, p.h, 2.0 * b / p.h);
+            (e_dd, self.predict_with(p, e_dd))
+        };
+        let (e_dd, t) = at(1.0);
+        if t < need || t.is_nan() {
+            return (1.0, e_dd, t);
+        }
+        let (mut lo, mut hi, mut best) = (0.0, 1.0, (e_dd, t));
+        for _ in 0..30 {
+            let mid = 0.5 * (lo + hi);
+            let (e_dd, t) = at(mid);
+            if t >= need {
+                (hi, best) = (mid, (e_dd, t));
+            } else {
+                lo = mid;
+            }
+        }
+        (hi, best.0, best.1)
     }
 
     /// Tank energy predicted at the end of the next step if the valve is `v`:
@@ -633,9 +797,13 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// What this leaves out (the reference's snap, model errors) is the
     /// undershoot bound of docs/controller.md.
     fn predict_tank(&self, p: &Plan<N>, v: f64) -> f64 {
-        let mut e_dd = blend(&p.e_dd_closed, &p.e_dd_open, v);
+        self.predict_with(p, blend(&p.e_dd_closed, &p.e_dd_open, v))
+    }
+
+    /// [`Self::predict_tank`] for a commanded error acceleration `e_dd`.
+    fn predict_with(&self, p: &Plan<N>, mut e_dd: Vector<N>) -> f64 {
         if self.f_max.is_finite() {
-            let commanded = robot_force(&self.robot, f64::INFINITY, p.s, &p.a_ff, &e_dd);
+            let commanded = robot_force(&self.robot, f64::INFINITY, p.s, &p.a_cmd, &e_dd);
             let limited = commanded.map(|c| c.clamp(-self.f_max, self.f_max));
             e_dd += self.robot_lambda_inv * (limited - commanded);
         }
@@ -649,28 +817,70 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     }
 
     /// The largest valve in [0, 1] that keeps the predicted tank at or above
-    /// `T_min` (0 when even a closed valve cannot).
-    fn choose_valve(&self, p: &Plan<N>) -> f64 {
-        let need = self.tank.t_min;
-        if self.predict_tank(p, 1.0) >= need {
-            return 1.0;
+    /// `T_min` (0 when even a closed valve cannot), and the prediction for it.
+    fn choose_valve(&self, p: &Plan<N>, need: f64) -> (f64, f64) {
+        let open = self.predict_tank(p, 1.0);
+        if open >= need {
+            return (1.0, open);
         }
         // closed when even a closed valve cannot keep T_min, and when the
         // prediction is not a number (an absurd horizon)
-        match self.predict_tank(p, 0.0).partial_cmp(&need) {
-            Some(std::cmp::Ordering::Less) | None => return 0.0,
+        let closed = self.predict_tank(p, 0.0);
+        match closed.partial_cmp(&need) {
+            Some(std::cmp::Ordering::Less) | None => return (0.0, closed),
             _ => {}
         }
-        let (mut lo, mut hi) = (0.0, 1.0);
+        let (mut lo, mut hi, mut at_lo) = (0.0, 1.0, closed);
         for _ in 0..48 {
             let mid = 0.5 * (lo + hi);
-            if self.predict_tank(p, mid) >= need {
-                lo = mid;
+            let t = self.predict_tank(p, mid);
+            if t >= need {
+                (lo, at_lo) = (mid, t);
             } else {
                 hi = mid;
             }
         }
-        lo
+        (lo, at_lo)
+    }
+
+    /// What the valve keeps above `T_min` for the next step: the largest
+    /// overdraw of the recent steps (`unplanned < 0`), decaying with a time
+    /// constant of [`RESERVE_MEMORY`] s. Zero while the plant takes no more
+    /// than `1e-6 T_min` beyond the prediction, as with an exact model.
+    fn reserve(&self, prev: Option<&Memory<N>>, unplanned: f64, dt: f64) -> f64 {
+        if !self.recovery {
+            return 0.0;
+        }
+        let kept = match prev {
+            Some(m) if m.reserve > 0.0 => m.reserve * (-dt / RESERVE_MEMORY).exp(),
+            _ => 0.0,
+        };
+        let overdraw = -unplanned;
+        if overdraw > 1e-6 * self.tank.t_min {
+            kept.max(RESERVE_FACTOR * overdraw)
+        } else {
+            kept
+        }
+    }
+
+    /// The model error measured over the step of `dt` that ended at `s`: the
+    /// robot's mean acceleration (from the measured velocities) less the one
+    /// the model expected. `None` while it is within 1e-6 of the force, the
+    /// rounding and the neglected higher-order terms of an exact model.
+    fn measured_model_error(&self, m: &Memory<N>, s: &Sample<N>, dt: f64) -> Option<Vector<N>> {
+        if dt <= 0.0 {
+            return None;
+        }
+        // the model's x'' drifts at Lambda^{-1} mu x'' as the velocity changes
+        let mut expected = m.accel - self.robot_drift * m.accel * (0.5 * dt);
+        if self.sensing == ForceSensing::Continuous {
+            // the force changed within the step: that is not model error
+            expected += self.robot_lambda_inv * ((s.f_ext - m.f_ext) * 0.5);
+        }
+        let error = (s.v - m.v) / dt - expected;
+        let force = self.robot.lambda * error;
+        let scale = 1.0 + (self.robot.lambda * m.accel).amax();
+        (force.amax() > 1e-6 * scale && force.iter().all(|f| f.is_finite())).then_some(error)
     }
 }
 
@@ -690,17 +900,50 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         let v_c = self.imp.energy(&e, &e_dot);
         let dt = prev.map_or(0.0, |m| s.t - m.t);
 
-        // 1. Book the step that just ended.
+        // 1. Book the step that just ended, and measure how wrong the robot
+        // model was over it.
         let booked = L::book(self, prev, s, &e, v_c)?;
         let tank = booked.tank;
+        let model_error = prev.and_then(|m| self.measured_model_error(m, s, dt));
+        // the estimate follows the measurement at the rate model_error_gain:
+        // with a plant ρ times lighter than the model the estimate converges
+        // by 1 - gain ρ per step, without alternating for gain ρ < 1
+        let disturbance = match (prev, model_error) {
+            (_, _) if self.model_error_gain == 0.0 => Vector::<N>::zeros(),
+            (Some(m), Some(d)) => m.disturbance + (d - m.disturbance) * self.model_error_gain,
+            (Some(m), None) => m.disturbance * (1.0 - self.model_error_gain),
+            (None, _) => Vector::<N>::zeros(),
+        };
+        let unplanned = match prev {
+            Some(m) if m.predicted_tank.is_finite() && dt > 0.0 => {
+                booked.uncapped - m.predicted_tank
+            }
+            _ => 0.0,
+        };
+        let error_energy = prev.map_or(0.0, |m| m.error_energy) + unplanned;
+        let reserve = self.reserve(prev, unplanned, dt);
+        let measured = model_error.unwrap_or_else(Vector::<N>::zeros);
+        let jump = match (prev, model_error) {
+            (Some(m), Some(d)) => m.jump.max((d - m.measured).norm()),
+            (Some(m), None) => m.jump,
+            (None, _) => 0.0,
+        };
+        let tank_low = tank < self.tank.t_min * (1.0 - 1e-6);
+        let tank_low_started = tank_low && !prev.is_some_and(|m| m.tank_low);
+        // below T_min though the last step planned to stay above it: the
+        // plant overdrew the tank (a tank that starts low is not recovering)
+        let recovering =
+            tank_low && prev.is_some_and(|m| m.recovering || m.predicted_tank >= self.tank.t_min);
 
-        // 2. The force for the next step.
-        let h = horizon_or_zero(horizon);
+        // 2. The force for the next step, planned for the longest step the
+        // master may take.
+        let h = horizon_or_zero(horizon).max(self.h_max);
         let e_dd_closed = self.imp.acceleration(&e, &e_dot, &s.f_ext, h);
         let rhs = impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext);
         let (e_dd_open, inertia_limited) = self.floor.solve(&s.lambda_d, &rhs);
         let jerk = reference_jerk(prev, s);
         let a_ff = feedforward(s, &jerk, h);
+        let a_cmd = a_ff - disturbance;
         let plan = Plan {
             s,
             e,
@@ -710,20 +953,42 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
             h,
             jerk,
             a_ff,
+            a_cmd,
             e_dd_closed,
             e_dd_open,
         };
-        let valve = L::valve(self, &plan, &booked);
-        let e_dd = blend(&e_dd_closed, &e_dd_open, valve);
-        let f_tau = robot_force(&self.robot, self.f_max, s, &a_ff, &e_dd);
+        // an error that jumps by `jump` within the next step costs about
+        // h e'^T Lambda_c jump before it can be measured: keep a multiple
+        let kept = if jump > 0.0 && self.recovery {
+            reserve.max(JUMP_FACTOR * h * (self.imp.lambda * e_dot).norm() * jump)
+        } else {
+            reserve
+        };
+        let (valve, mut predicted_tank) = L::valve(self, &plan, &booked, kept);
+        let mut e_dd = blend(&e_dd_closed, &e_dd_open, valve);
+        let mut recovery = 0.0;
+        let need = self.tank.t_min + kept;
+        // inject damping when a closed valve cannot keep what it should: the
+        // tank was overdrawn, or the model is measured wrong and the reserve
+        // for it is short
+        if self.recovery
+            && (recovering || kept > 0.0)
+            && valve == 0.0
+            && (predicted_tank < need || predicted_tank.is_nan())
+            && h > 0.0
+        {
+            (recovery, e_dd, predicted_tank) = self.recover(&plan, need);
+        }
+        let f_tau = robot_force(&self.robot, self.f_max, s, &a_cmd, &e_dd);
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }
 
         // 3. What the next sample books from.
         let (remembered, x_t_rate) = L::remember(self, &plan, &booked, valve)?;
+        let accel = self.robot_lambda_inv * (f_tau - self.robot.mu * s.v - s.f_g + s.f_ext);
         let w = v_c + tank; // (27)
-        let (port_work, w0) = carried(prev, &e, w);
+        let (port_work, w0) = carried(prev, self.sensing, s, &e, w);
         let p_tank = match prev {
             Some(m) if dt > 0.0 => (L::energy_of(self, m) - tank) / dt,
             _ => 0.0,
@@ -741,6 +1006,11 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
                 storage: w,
                 passivity_margin: port_work - (w - w0),
                 inertia_limited,
+                model_error_energy: error_energy,
+                model_error_force: model_error
+                    .map_or(Vector::<N>::zeros(), |d| self.robot.lambda * d),
+                tank_low_started,
+                recovery,
             },
             memory: Memory {
                 t: s.t,
@@ -753,6 +1023,16 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
                 x_t_rate,
                 port_work,
                 w0,
+                v: s.v,
+                accel,
+                disturbance,
+                predicted_tank,
+                error_energy,
+                tank_low,
+                recovering,
+                reserve,
+                measured,
+                jump,
             },
         })
     }

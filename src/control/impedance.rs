@@ -3,6 +3,7 @@
 
 use super::{Matrix, Vector};
 use nalgebra::{Cholesky, Const, DMatrix, DVector};
+use std::cell::RefCell;
 
 /// The constant parts `Lambda_c, D_c, K_c` of eq. (22), with the Cholesky
 /// factor of `Lambda_c` kept so that the hot path never inverts a matrix.
@@ -12,6 +13,9 @@ pub struct ConstantImpedance<const N: usize> {
     pub damping: Matrix<N>,
     pub stiffness: Matrix<N>,
     lambda_chol: Cholesky<f64, Const<N>>,
+    /// The factor of `Lambda_c + h/2 D_c + h^2/4 K_c` for the last `h`: steps
+    /// rarely change length, so the closed valve's solve reuses it.
+    newmark: RefCell<Option<(f64, Cholesky<f64, Const<N>>)>>,
 }
 
 impl<const N: usize> ConstantImpedance<N> {
@@ -23,6 +27,7 @@ impl<const N: usize> ConstantImpedance<N> {
             damping,
             stiffness,
             lambda_chol,
+            newmark: RefCell::new(None),
         })
     }
 
@@ -55,12 +60,49 @@ impl<const N: usize> ConstantImpedance<N> {
         if h == 0.0 {
             return self.lambda_chol.solve(&rhs);
         }
-        let m = self.lambda + self.damping * (0.5 * h) + self.stiffness * (0.25 * h * h);
-        // D_c, K_c are validated PSD, so m is SPD; an absurd h (overflow) falls
-        // back to the continuous-time law rather than to a non-finite force
-        match Cholesky::new(m).map(|chol| chol.solve(&rhs)) {
+        // D_c, K_c are validated PSD, so the matrix is SPD; an absurd h
+        // (overflow) falls back to the continuous-time law rather than to a
+        // non-finite force
+        let solved = {
+            let mut cache = self.newmark.borrow_mut();
+            match cache.as_ref() {
+                Some((cached, chol)) if *cached == h => Some(chol.solve(&rhs)),
+                _ => {
+                    let m =
+                        self.lambda + self.damping * (0.5 * h) + self.stiffness * (0.25 * h * h);
+                    Cholesky::new(m).map(|chol| {
+                        let a = chol.solve(&rhs);
+                        *cache = Some((h, chol));
+                        a
+                    })
+                }
+            }
+        };
+        match solved {
             Some(a) if a.iter().all(|v| v.is_finite()) => a,
             _ => self.acceleration(e, e_dot, f_ext, 0.0),
+        }
+    }
+
+    /// [`Self::acceleration`] with the extra damping `beta Lambda_c` (`beta` in
+    /// 1/s) that a tank in deficit injects: the step then dissipates
+    /// `h e'_mid^T (D_c + beta Lambda_c) e'_mid`. Over one step of `h` that is
+    /// largest at `beta = 2/h`, where it removes about the error's whole
+    /// kinetic energy.
+    pub fn acceleration_damped(
+        &self,
+        e: &Vector<N>,
+        e_dot: &Vector<N>,
+        f_ext: &Vector<N>,
+        h: f64,
+        beta: f64,
+    ) -> Vector<N> {
+        let damping = self.damping + self.lambda * beta;
+        let rhs = f_ext - damping * e_dot - self.stiffness * (e + e_dot * (0.5 * h));
+        let m = self.lambda + damping * (0.5 * h) + self.stiffness * (0.25 * h * h);
+        match Cholesky::new(m).map(|chol| chol.solve(&rhs)) {
+            Some(a) if a.iter().all(|v| v.is_finite()) => a,
+            _ => self.acceleration(e, e_dot, f_ext, h),
         }
     }
 
@@ -119,7 +161,14 @@ impl<const N: usize> InertiaFloor<N> {
     pub fn solve(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> (Vector<N>, bool) {
         let sym = (lambda_d + lambda_d.transpose()) * 0.5;
         let eye = Matrix::<N>::identity();
-        if Cholesky::new(sym - eye * self.floor).is_some() {
+        // Gershgorin: a strictly dominant diagonal above the floor proves
+        // lambda_min > floor without a second factorisation (exact for the
+        // diagonal schedules of the paper)
+        let dominant = (0..N).all(|i| {
+            let off: f64 = (0..N).filter(|&j| j != i).map(|j| sym[(i, j)].abs()).sum();
+            sym[(i, i)] - off > self.floor
+        });
+        if dominant || Cholesky::new(sym - eye * self.floor).is_some() {
             if let Some(chol) = Cholesky::new(sym) {
                 return (chol.solve(rhs), false);
             }

@@ -6,14 +6,14 @@ mod impedance;
 mod plant;
 mod tank;
 
-pub use config::{ConfigError, ControllerConfig, RobotModel, TankParams};
+pub use config::{ConfigError, ControllerConfig, ForceSensing, RobotModel, TankParams};
 pub use controller::{
     build_controller, Booked, ControlError, Controller, ControllerKind, ControllerState,
     Conventional, ExactBookkeeping, Memory, Output, PaperOde, Plan, Sample, Step, TankController,
     TankLaw,
 };
 pub use impedance::{ConstantImpedance, InertiaFloor};
-pub use plant::{Plant, PlantParams};
+pub use plant::{Environment, Plant, PlantParams, Wall, Work, MAX_SUBSTEP};
 pub use tank::{TankFunction, TankUpdate};
 
 /// An `N`-vector of `f64` (positions, velocities, forces).

@@ -5,8 +5,8 @@ use super::{
     save_state, Adapter,
 };
 use crate::control::{
-    build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, RobotModel,
-    Sample, Step, TankParams, TankUpdate,
+    build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, ForceSensing,
+    RobotModel, Sample, Step, TankParams, TankUpdate,
 };
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use serde::{Deserialize, Serialize};
@@ -45,6 +45,11 @@ pub(super) struct Vars<const N: usize> {
     valve: Var,
     p_tank: Var,
     margin: Var,
+    h_max: Var,
+    model_error_gain: Var,
+    model_error_energy: Var,
+    model_error_force: VecVar<N>,
+    force_sensing: Var,
 }
 
 /// The paper's section 5 values are the start values.
@@ -251,6 +256,38 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         "Integral of e'.F_ext minus the storage increase W(t) - W(0); >= 0 while passive",
         &kinematic,
     );
+    // appended, so that the value references above stay what they were
+    let h_max = t.scalar(
+        "h_max",
+        param(Some("s"), 0.0, "Longest communication step the master will take (tank controllers): each step is planned for max(previous step, h_max). A master that varies its step must set it; 0 plans for the previous step, exact only for constant steps").min(0.0),
+    );
+    let model_error_gain = t.scalar(
+        "model_error_gain",
+        param(None, 0.0, "Rate at which the tank controllers' estimate of the robot-model error follows each step's measurement; the estimate is cancelled over the next step. 0 (default) trusts the model, as the paper does; 0.5 is recommended when a robot (real or simulated) is in the loop, never when x and v are signals the force does not move (the estimate would wind up)").min(0.0).max(1.0),
+    );
+    let model_error_energy = out(
+        &mut t,
+        "model_error_energy",
+        Some("J"),
+        "Tank energy the plant took (< 0) or gave beyond what the valve predicted, summed since the start: the cost of model error and of steps longer than planned (about 1e-12 J with an exact model)",
+        &kinematic,
+    );
+    let model_error_force = t.vector::<N>("F_model_error", |i| {
+        output(
+            Some("N"),
+            &axis("Force by which the robot model was wrong over the step that ended, Lambda (x''_measured - x''_model); 0 while exact to 1e-6", N, i),
+        )
+        .depends_on(kinematic.clone())
+    });
+    let sensings = t.enum_type(enum_type::<ForceSensing>());
+    let force_sensing = t.scalar(
+        "force_sensing",
+        VarSpec::enumeration(
+            sensings,
+            1,
+            "F_ext: held by the plant over each step (the paper's experiment), or a contact force sampled while it changes (its work booked by the trapezoid)",
+        ),
+    );
     let vars = Vars {
         controller,
         tank_update,
@@ -283,6 +320,11 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         valve,
         p_tank,
         margin,
+        h_max,
+        model_error_gain,
+        model_error_energy,
+        model_error_force,
+        force_sensing,
     };
     (t, vars)
 }
@@ -294,6 +336,7 @@ pub struct ControllerFmu<const N: usize> {
     hint: f64,
     last_step: Option<f64>,
     pending: Option<Step<N>>,
+    warning: Option<String>,
 }
 
 /// What an initialized controller remembers beyond its parameters.
@@ -315,6 +358,7 @@ impl<const N: usize> Adapter for ControllerFmu<N> {
             hint: 1e-3,
             last_step: None,
             pending: None,
+            warning: None,
         }
     }
 }
@@ -339,6 +383,10 @@ impl<const N: usize> ControllerFmu<N> {
             update: decode::<TankUpdate>(v.int(w.tank_update), "tank_update")?,
             f_max: v.real(w.f_max),
             inertia_floor: v.real(w.inertia_floor),
+            h_max: v.real(w.h_max),
+            model_error_gain: v.real(w.model_error_gain),
+            overdraw_recovery: true,
+            force_sensing: decode::<ForceSensing>(v.int(w.force_sensing), "force_sensing")?,
         };
         Ok((kind, cfg))
     }
@@ -389,6 +437,8 @@ impl<const N: usize> Model for ControllerFmu<N> {
         values.set_real(w.valve, o.valve);
         values.set_real(w.p_tank, o.p_tank);
         values.set_real(w.margin, o.passivity_margin);
+        values.set_real(w.model_error_energy, o.model_error_energy);
+        values.set_vector(w.model_error_force, &o.model_error_force);
         self.pending = Some(step);
         Ok(())
     }
@@ -398,6 +448,15 @@ impl<const N: usize> Model for ControllerFmu<N> {
             self.update_outputs(values, t)?;
         }
         let step = self.pending.take().expect("evaluated above");
+        let o = &step.output;
+        if o.tank_low_started {
+            let t_min = values.real(self.vars.t_min);
+            self.warning = Some(format!(
+                "at t = {t} s the tank fell below T_min = {t_min} J (T = {} J); the model error has cost {} J of tank energy so far (model_error_energy) and the loop may no longer be passive. Warned once until T is back at T_min",
+                o.tank_energy.unwrap_or(f64::NAN),
+                o.model_error_energy,
+            ));
+        }
         self.controller.as_mut().expect("initialized").commit(&step);
         self.last_step = Some(h);
         Ok(())
@@ -411,7 +470,12 @@ impl<const N: usize> Model for ControllerFmu<N> {
             hint: 1e-3,
             last_step: None,
             pending: None,
+            warning: None,
         };
+    }
+
+    fn take_warning(&mut self) -> Option<String> {
+        self.warning.take()
     }
 
     fn save(&self) -> Vec<u8> {

@@ -3,8 +3,8 @@
 use super::{
     axis, diagonal, entry, identifier, input, output, param, restore_state, save_state, Adapter,
 };
-use crate::control::{Plant, PlantParams, Vector};
-use fmi_layer::{MatVar, Model, ModelError, Table, Values, VecVar};
+use crate::control::{Environment, Plant, PlantParams, Vector, Wall};
+use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Vars<const N: usize> {
@@ -18,6 +18,13 @@ pub(super) struct Vars<const N: usize> {
     x: VecVar<N>,
     v: VecVar<N>,
     a: VecVar<N>,
+    f_c: Var,
+    v_s: Var,
+    wall_x: Var,
+    wall_k: Var,
+    wall_d: Var,
+    f_env: VecVar<N>,
+    f_sensed: VecVar<N>,
 }
 
 fn table<const N: usize>() -> (Table, Vars<N>) {
@@ -26,7 +33,8 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         &identifier("ImpedancePlant", N),
         &format!(
             "Robot of eq. (11), {N} DOF: Lambda x'' + mu x' + F_g = F_tau + F_ext with constant Lambda, mu; \
-             inputs held over each communication step and integrated exactly (matrix exponential)"
+             inputs held over each communication step and integrated exactly (matrix exponential); \
+             optionally with Coulomb friction and a wall whose contact force F_env is an output (then RK4 sub-steps)"
         ),
     );
     t.default_experiment = (0.0, 100.0, 1e-3);
@@ -69,6 +77,46 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         )
         .depends_on(forces.clone())
     });
+    // appended, so that the value references above stay what they were
+    let f_c = t.scalar(
+        "F_c",
+        param(Some("N"), 0.0, "Coulomb friction F_c tanh(v / v_s) on every axis (0: none); with it or a wall the plant is integrated by RK4 sub-steps of at most 0.1 ms").min(0.0),
+    );
+    let v_s = t.scalar(
+        "v_s",
+        param(
+            Some("m/s"),
+            1e-3,
+            "Velocity below which the Coulomb friction is smoothed",
+        )
+        .min(1e-9),
+    );
+    let wall_x = t.scalar(
+        "wall_x",
+        param(
+            Some("m"),
+            0.0,
+            "Position of a one-sided wall on every axis: in contact while x > wall_x",
+        ),
+    );
+    let wall_k = t.scalar(
+        "wall_K",
+        param(Some("N/m"), 0.0, "Wall stiffness (0: no wall); the wall pushes with max(0, wall_K (x - wall_x) + wall_D v) and never pulls").min(0.0),
+    );
+    let wall_d = t.scalar("wall_D", param(Some("N.s/m"), 0.0, "Wall damping").min(0.0));
+    let f_env = t.vector::<N>("F_env", |i| {
+        output(
+            Some("N"),
+            &axis("Contact force of the wall on the robot", N, i),
+        )
+    });
+    let f_sensed = t.vector::<N>("F_sensed", |i| {
+        output(
+            Some("N"),
+            &axis("What a force sensor measures, F_ext + F_env: connect it to the controller's F_ext (with force_sensing = continuous when there is a wall)", N, i),
+        )
+        .depends_on(f_ext.vrs())
+    });
     (
         t,
         Vars {
@@ -82,6 +130,13 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             x,
             v,
             a,
+            f_c,
+            v_s,
+            wall_x,
+            wall_k,
+            wall_d,
+            f_env,
+            f_sensed,
         },
     )
 }
@@ -109,7 +164,18 @@ impl<const N: usize> Model for PlantFmu<N> {
             mu: v.matrix(w.mu),
             f_g: v.vector(w.f_g),
         };
-        self.plant = Some(Plant::new(params, v.vector(w.x0), v.vector(w.v0))?);
+        let k = v.real(w.wall_k);
+        let env = Environment {
+            coulomb: v.real(w.f_c),
+            v_s: v.real(w.v_s),
+            wall: (k > 0.0).then(|| Wall {
+                x: v.real(w.wall_x),
+                k,
+                d: v.real(w.wall_d),
+            }),
+        };
+        self.plant =
+            Some(Plant::new(params, v.vector(w.x0), v.vector(w.v0))?.with_environment(env)?);
         Ok(())
     }
 
@@ -121,10 +187,12 @@ impl<const N: usize> Model for PlantFmu<N> {
             .ok_or_else(|| ModelError("not initialized".into()))?;
         p.set_gravity(v.vector(w.f_g));
         let a = p.acceleration(&v.vector(w.f_tau), &v.vector(w.f_ext));
-        let (x, vel) = (p.x, p.v);
+        let (x, vel, f_env) = (p.x, p.v, p.contact_force());
         v.set_vector(w.x, &x);
         v.set_vector(w.v, &vel);
         v.set_vector(w.a, &a);
+        v.set_vector(w.f_env, &f_env);
+        v.set_vector(w.f_sensed, &(v.vector(w.f_ext) + f_env));
         Ok(())
     }
 

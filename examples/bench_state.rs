@@ -1,0 +1,31 @@
+//! Profiling aid: the `step` bench's state (N = 1, exponential), evaluated
+//! repeatedly, e.g. `valgrind --tool=callgrind target/release/examples/bench_state 200000`.
+use tank_impedance::control::{build_controller, ControllerKind, Plant, Vector};
+use tank_impedance::scenario::{ForceProfile, Preset};
+
+fn main() {
+    let sc = Preset::Step.scenario();
+    let force = ForceProfile::new(&sc.force, 1);
+    let mut ctrl =
+        build_controller(ControllerKind::Exponential, &sc.controller_config::<1>()).unwrap();
+    let mut plant = Plant::new(sc.plant_params::<1>(), Vector::zeros(), Vector::zeros()).unwrap();
+    let mut last = None;
+    for k in 0..=10_000 {
+        let s = sc.sample::<1>(k as f64 * sc.dt, plant.x, plant.v, &force);
+        let step = ctrl.evaluate(&s, sc.dt).unwrap();
+        plant.step(&step.output.f_tau, &s.f_ext, sc.dt);
+        ctrl.commit(&step);
+        last = Some(s);
+    }
+    let s = last.unwrap();
+    let state = ctrl.state();
+    let n: usize = std::env::args().nth(1).map_or(1, |v| v.parse().unwrap());
+    for _ in 0..n {
+        ctrl.set_state(state);
+        let step = ctrl.evaluate(std::hint::black_box(&s), sc.dt).unwrap();
+        ctrl.commit(&step);
+        std::hint::black_box(step.output.f_tau);
+    }
+    let step = ctrl.evaluate(&s, sc.dt).unwrap();
+    println!("{:?}\n{:?}", step.output, state);
+}

@@ -1,0 +1,59 @@
+//! Model error, friction, a wall and varying steps: the tank controllers
+//! before (trusting the robot model, planning for the previous step) and after
+//! (measuring and cancelling the model error, planning for `h_max`), and the
+//! conventional controller. `cargo run --release --example model_error`
+//! prints the README's table; `-- --all` every preset and controller.
+
+use tank_impedance::choice::Choice;
+use tank_impedance::control::ControllerKind;
+use tank_impedance::scenario::Preset;
+use tank_impedance::sim::{run, RunResult, RunSpec};
+use tank_impedance::studies::cases;
+
+fn main() {
+    let all = std::env::args().any(|a| a == "--all");
+    let presets: &[Preset] = if all { &Preset::ALL } else { &[Preset::Step] };
+    let kinds: &[ControllerKind] = if all {
+        &ControllerKind::ALL
+    } else {
+        &[ControllerKind::Conventional, ControllerKind::Exponential]
+    };
+    println!("| preset | case | controller | min T before (J) | min T after (J) | true min T after (J) | max abs(e) before (m) | max abs(e) after (m) | model_error_energy after (J) |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for &preset in presets {
+        for case in cases() {
+            let mut sc = case.scenario();
+            if preset != Preset::Step {
+                sc.force = preset.scenario().force;
+            }
+            for &kind in kinds {
+                let after = run::<1>(&sc, preset.name(), RunSpec::new(kind), |_, _| {}).unwrap();
+                let before =
+                    run::<1>(&sc, preset.name(), RunSpec::new(kind).trusting(), |_, _| {}).unwrap();
+                let f = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.4}"));
+                let e = |r: &RunResult| {
+                    if r.summary.diverged {
+                        format!(
+                            "diverged at {:.2} s",
+                            r.summary.t_diverged.unwrap_or(f64::NAN)
+                        )
+                    } else {
+                        format!("{:.3}", r.summary.max_abs_error)
+                    }
+                };
+                println!(
+                    "| {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                    preset.name(),
+                    case.name,
+                    kind.name(),
+                    f(before.summary.tank_energy_min),
+                    f(after.summary.tank_energy_min),
+                    f(after.summary.true_tank_min),
+                    e(&before),
+                    e(&after),
+                    f(after.summary.model_error_energy),
+                );
+            }
+        }
+    }
+}
