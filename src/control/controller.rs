@@ -104,6 +104,7 @@ impl<const N: usize> Sample<N> {
         // fast path: every input finite (the common case), over the raw
         // slices (nalgebra's element iterators cost about 13 instructions
         // per element)
+        #[inline(always)]
         fn finite(s: &[f64]) -> bool {
             s.iter().all(|x| x.is_finite())
         }
