@@ -452,7 +452,7 @@ impl<const N: usize> Model for ControllerFmu<N> {
         if o.tank_low_started {
             let t_min = values.real(self.vars.t_min);
             self.warning = Some(format!(
-                "at t = {t} s the tank fell below T_min = {t_min} J (T = {} J); the model error has cost {} J of tank energy so far (model_error_energy) and the loop may no longer be passive. Warned once until T is back at T_min",
+                "at t = {t} s the tank fell below T_min = {t_min} J (T = {} J): the plant took more than the valve planned, and the loop may no longer be passive. model_error_energy = {} J so far (tank energy taken, < 0, or given beyond the prediction). Warned once until T is back at T_min",
                 o.tank_energy.unwrap_or(f64::NAN),
                 o.model_error_energy,
             ));

@@ -93,12 +93,14 @@ def run_fmus(dt, t_end, plant_params, controller_params, logger=None):
 def test_a_wrong_model_friction_and_a_wall_equal_the_native_runner_bit_for_bit(tmp_path):
     dt, t_end = 0.005, 30.0
     text = SCENARIO.format(t_end=t_end, dt=dt, lam=13.0, f_c=1.0) + "[wall]\nx = 5.0\nK = 1000.0\nD = 5.0\n"
-    ref, summary = native(tmp_path, text)
+    # a robot is in the loop: cancel the measured model error at the
+    # recommended rate, in both
+    ref, summary = native(tmp_path, text, "--model-error-gain", "0.5")
     rows = run_fmus(
         dt,
         t_end,
         {"Lambda": 13.0, "mu": 0.5, "F_c": 1.0, "wall_x": 5.0, "wall_K": 1000.0, "wall_D": 5.0},
-        {"force_sensing": SENSING["continuous"]},
+        {"force_sensing": SENSING["continuous"], "model_error_gain": 0.5},
     )
     assert rows.shape[0] == ref.shape[0]
     # native CSV: time,x,v,x_d,v_d,e,F_tau,F_ext,T,x_t,sigma,valve
