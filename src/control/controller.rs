@@ -971,11 +971,12 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         let need = self.tank.t_min + kept;
         // inject damping when a closed valve cannot keep what it should: the
         // tank was overdrawn, or the model is measured wrong and the reserve
-        // for it is short
+        // for it is short (only where the valve predicts: not the paper's
+        // ODE, whose gates stay the paper's, and not an absurd horizon)
         if self.recovery
             && (recovering || kept > 0.0)
             && valve == 0.0
-            && (predicted_tank < need || predicted_tank.is_nan())
+            && predicted_tank < need
             && h > 0.0
         {
             (recovery, e_dd, predicted_tank) = self.recover(&plan, need);
