@@ -56,7 +56,7 @@ impl<const N: usize> ConstantImpedance<N> {
         f_ext: &Vector<N>,
         h: f64,
     ) -> Vector<N> {
-        let rhs = f_ext - self.damping * e_dot - self.stiffness * (e + e_dot * (0.5 * h));
+        let rhs = self.midpoint_rhs(&self.damping, e, e_dot, f_ext, h);
         if h == 0.0 {
             return self.lambda_chol.solve(&rhs);
         }
@@ -67,15 +67,11 @@ impl<const N: usize> ConstantImpedance<N> {
             let mut cache = self.newmark.borrow_mut();
             match cache.as_ref() {
                 Some((cached, chol)) if *cached == h => Some(chol.solve(&rhs)),
-                _ => {
-                    let m =
-                        self.lambda + self.damping * (0.5 * h) + self.stiffness * (0.25 * h * h);
-                    Cholesky::new(m).map(|chol| {
-                        let a = chol.solve(&rhs);
-                        *cache = Some((h, chol));
-                        a
-                    })
-                }
+                _ => Cholesky::new(self.midpoint_matrix(&self.damping, h)).map(|chol| {
+                    let a = chol.solve(&rhs);
+                    *cache = Some((h, chol));
+                    a
+                }),
             }
         };
         match solved {
@@ -98,12 +94,29 @@ impl<const N: usize> ConstantImpedance<N> {
         beta: f64,
     ) -> Vector<N> {
         let damping = self.damping + self.lambda * beta;
-        let rhs = f_ext - damping * e_dot - self.stiffness * (e + e_dot * (0.5 * h));
-        let m = self.lambda + damping * (0.5 * h) + self.stiffness * (0.25 * h * h);
-        match Cholesky::new(m).map(|chol| chol.solve(&rhs)) {
+        let rhs = self.midpoint_rhs(&damping, e, e_dot, f_ext, h);
+        match Cholesky::new(self.midpoint_matrix(&damping, h)).map(|chol| chol.solve(&rhs)) {
             Some(a) if a.iter().all(|v| v.is_finite()) => a,
             _ => self.acceleration(e, e_dot, f_ext, h),
         }
+    }
+
+    /// The midpoint law's right-hand side for a damping `damping`:
+    /// `F_ext - D e' - K_c (e + h/2 e')`.
+    fn midpoint_rhs(
+        &self,
+        damping: &Matrix<N>,
+        e: &Vector<N>,
+        e_dot: &Vector<N>,
+        f_ext: &Vector<N>,
+        h: f64,
+    ) -> Vector<N> {
+        f_ext - damping * e_dot - self.stiffness * (e + e_dot * (0.5 * h))
+    }
+
+    /// The midpoint law's matrix `Lambda_c + h/2 D + h^2/4 K_c`.
+    fn midpoint_matrix(&self, damping: &Matrix<N>, h: f64) -> Matrix<N> {
+        self.lambda + damping * (0.5 * h) + self.stiffness * (0.25 * h * h)
     }
 
     /// The virtual force that accelerates the constant inertia by `e_dd`.
