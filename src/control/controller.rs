@@ -227,8 +227,6 @@ pub struct Memory<const N: usize> {
     pub predicted_tank: f64,
     /// [`Output::model_error_energy`] at t.
     pub error_energy: f64,
-    /// `T < T_min` at t.
-    pub tank_low: bool,
     /// `T` is below `T_min` because the plant took more than planned: the
     /// tank is recovering with injected damping.
     pub recovering: bool,
@@ -459,7 +457,6 @@ impl<const N: usize> Controller<N> for Conventional<N> {
                 disturbance: Vector::<N>::zeros(),
                 predicted_tank: 0.0,
                 error_energy: 0.0,
-                tank_low: false,
                 recovering: false,
                 reserve: 0.0,
                 measured: Vector::<N>::zeros(),
@@ -496,7 +493,7 @@ pub struct TankController<const N: usize, L: TankLaw> {
     robot_drift: Matrix<N>,
     h_max: f64,
     model_error_gain: f64,
-    recovery: bool,
+    overdraw_recovery: bool,
     sensing: ForceSensing,
     memory: ControllerState<N>,
     law: std::marker::PhantomData<L>,
@@ -754,7 +751,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             robot_drift: robot_lambda_inv * cfg.robot.mu,
             h_max: cfg.h_max,
             model_error_gain: cfg.model_error_gain,
-            recovery: cfg.overdraw_recovery,
+            overdraw_recovery: cfg.overdraw_recovery,
             sensing: cfg.force_sensing,
             memory: None,
             law: std::marker::PhantomData,
@@ -849,7 +846,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// constant of [`RESERVE_MEMORY`] s. Zero while the plant takes no more
     /// than `1e-6 T_min` beyond the prediction, as with an exact model.
     fn reserve(&self, prev: Option<&Memory<N>>, unplanned: f64, dt: f64) -> f64 {
-        if !self.recovery {
+        if !self.overdraw_recovery {
             return 0.0;
         }
         let kept = match prev {
@@ -929,8 +926,9 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
             (Some(m), None) => m.jump,
             (None, _) => 0.0,
         };
-        let tank_low = tank < self.tank.t_min * (1.0 - 1e-6);
-        let tank_low_started = tank_low && !prev.is_some_and(|m| m.tank_low);
+        let low = |t: f64| t < self.tank.t_min * (1.0 - 1e-6);
+        let tank_low = low(tank);
+        let tank_low_started = tank_low && !prev.is_some_and(|m| low(L::energy_of(self, m)));
         // below T_min though the last step planned to stay above it: the
         // plant overdrew the tank (a tank that starts low is not recovering)
         let recovering =
@@ -960,7 +958,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         };
         // an error that jumps by `jump` within the next step costs about
         // h e'^T Lambda_c jump before it can be measured: keep a multiple
-        let kept = if jump > 0.0 && self.recovery {
+        let kept = if jump > 0.0 && self.overdraw_recovery {
             reserve.max(JUMP_FACTOR * h * (self.imp.lambda * e_dot).norm() * jump)
         } else {
             reserve
@@ -973,7 +971,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         // tank was overdrawn, or the model is measured wrong and the reserve
         // for it is short (only where the valve predicts: not the paper's
         // ODE, whose gates stay the paper's, and not an absurd horizon)
-        if self.recovery
+        if self.overdraw_recovery
             && (recovering || kept > 0.0)
             && valve == 0.0
             && predicted_tank < need
@@ -1030,7 +1028,6 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
                 disturbance,
                 predicted_tank,
                 error_energy,
-                tank_low,
                 recovering,
                 reserve,
                 measured,
