@@ -385,6 +385,14 @@ impl VarSpec {
         }
     }
 
+    /// The largest value an Integer variable accepts.
+    pub fn max_integer(mut self, m: i32) -> Self {
+        if let Kind::Integer { max, .. } = &mut self.kind {
+            *max = Some(m);
+        }
+        self
+    }
+
     pub fn min(mut self, m: f64) -> Self {
         if let Kind::Real { min, .. } = &mut self.kind {
             *min = Some(m);

@@ -1,8 +1,8 @@
 //! `TankImpedanceController`: the controller core as an FMU.
 
 use super::{
-    axis, decode, diagonal, entry, enum_type, identifier, input, output, param, restore_state,
-    save_state, Adapter,
+    axis, choice_code, choose, diagonal, entry, enum_type, identifier, input, output, param,
+    restore_state, save_state, Adapter,
 };
 use crate::control::{
     build_controller, Controller, ControllerConfig, ControllerKind, ControllerState, ForceSensing,
@@ -50,6 +50,9 @@ pub(super) struct Vars<const N: usize> {
     model_error_energy: Var,
     model_error_force: VecVar<N>,
     force_sensing: Var,
+    controller_code: Var,
+    tank_update_code: Var,
+    force_sensing_code: Var,
 }
 
 /// The paper's section 5 values are the start values.
@@ -288,6 +291,9 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             "F_ext: held by the plant over each step (the paper's experiment), or a contact force sampled while it changes (its work booked by the trapezoid)",
         ),
     );
+    let controller_code = choice_code::<ControllerKind>(&mut t, "controller");
+    let tank_update_code = choice_code::<TankUpdate>(&mut t, "tank_update");
+    let force_sensing_code = choice_code::<ForceSensing>(&mut t, "force_sensing");
     let vars = Vars {
         controller,
         tank_update,
@@ -325,6 +331,9 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         model_error_energy,
         model_error_force,
         force_sensing,
+        controller_code,
+        tank_update_code,
+        force_sensing_code,
     };
     (t, vars)
 }
@@ -366,7 +375,7 @@ impl<const N: usize> Adapter for ControllerFmu<N> {
 impl<const N: usize> ControllerFmu<N> {
     fn config(&self, v: &Values) -> Result<(ControllerKind, ControllerConfig<N>), ModelError> {
         let w = &self.vars;
-        let kind = decode::<ControllerKind>(v.int(w.controller), "controller")?;
+        let kind = choose::<ControllerKind>(v, w.controller, w.controller_code, "controller")?;
         let cfg = ControllerConfig {
             lambda_c: v.matrix(w.lambda_c),
             d_c: v.matrix(w.d_c),
@@ -380,13 +389,18 @@ impl<const N: usize> ControllerFmu<N> {
                 t_min: v.real(w.t_min),
                 t_0: v.real(w.t_0),
             },
-            update: decode::<TankUpdate>(v.int(w.tank_update), "tank_update")?,
+            update: choose::<TankUpdate>(v, w.tank_update, w.tank_update_code, "tank_update")?,
             f_max: v.real(w.f_max),
             inertia_floor: v.real(w.inertia_floor),
             h_max: v.real(w.h_max),
             model_error_gain: v.real(w.model_error_gain),
             overdraw_recovery: true,
-            force_sensing: decode::<ForceSensing>(v.int(w.force_sensing), "force_sensing")?,
+            force_sensing: choose::<ForceSensing>(
+                v,
+                w.force_sensing,
+                w.force_sensing_code,
+                "force_sensing",
+            )?,
         };
         Ok((kind, cfg))
     }

@@ -123,6 +123,41 @@ fn enum_type<C: Choice>() -> EnumType {
     }
 }
 
+/// The Integer twin `<name>_code` of a choice's enumeration variable `name`,
+/// for importers that drop Enumerations (libcosim does in FMI 2.0) and for
+/// SSP parameter sets: 0, its start value, defers to the enumeration; 1..n
+/// choose as the enumeration's codes do, whatever the enumeration says.
+fn choice_code<C: Choice>(t: &mut Table, name: &str) -> fmi_layer::Var {
+    t.scalar(
+        &format!("{name}_code"),
+        VarSpec::integer(
+            Causality::Parameter,
+            0,
+            Some(0),
+            &format!(
+                "{} as an Integer, for importers without Enumerations: {}; 0 uses {name}",
+                C::SET_DESCRIPTION,
+                C::listing()
+            ),
+        )
+        .max_integer(C::CHOICES.len() as i32),
+    )
+}
+
+/// The choice of an enumeration variable and its [`choice_code`] twin: the
+/// twin when it is set (not 0), else the enumeration.
+fn choose<C: Choice>(
+    v: &fmi_layer::Values,
+    enumeration: fmi_layer::Var,
+    code: fmi_layer::Var,
+    name: &str,
+) -> Result<C, ModelError> {
+    match v.int(code) {
+        0 => decode::<C>(v.int(enumeration), name),
+        c => decode::<C>(c, &format!("{name}_code")),
+    }
+}
+
 /// The choice an enumeration variable's code stands for; an unknown code is
 /// an error, never a default.
 fn decode<C: Choice>(code: i32, variable: &str) -> Result<C, ModelError> {

@@ -2,7 +2,8 @@
 //! parameters are the scenario file's keys, with the same names and meanings.
 
 use super::{
-    axis, decode, entry, enum_type, identifier, output, param, restore_state, save_state, Adapter,
+    axis, choice_code, choose, entry, enum_type, identifier, output, param, restore_state,
+    save_state, Adapter,
 };
 use crate::control::Vector;
 use crate::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
@@ -14,6 +15,7 @@ pub(super) struct Vars<const N: usize> {
     omega: Var,
     schedules: [[Var; 3]; 3],
     kind: Var,
+    kind_code: Var,
     magnitude: Var,
     time: Var,
     bandwidth: Var,
@@ -192,6 +194,8 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             ),
         )
     });
+    // appended, so that the value references above stay what they were
+    let kind_code = choice_code::<ForceKind>(&mut t, "force.kind");
     (
         t,
         Vars {
@@ -199,6 +203,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             omega,
             schedules,
             kind,
+            kind_code,
             magnitude,
             time,
             bandwidth,
@@ -248,7 +253,7 @@ impl<const N: usize> Model for ScenarioFmu<N> {
         sc.impedance.damping = sched(1);
         sc.impedance.stiffness = sched(2);
         sc.force = Force {
-            kind: decode::<ForceKind>(v.int(w.kind), "force.kind")?,
+            kind: choose::<ForceKind>(v, w.kind, w.kind_code, "force.kind")?,
             magnitude: v.real(w.magnitude),
             time: v.real(w.time),
             bandwidth: v.real(w.bandwidth),
