@@ -702,6 +702,14 @@ pub const RESERVE_FACTOR: f64 = 1.5;
 /// the family search of docs/controller.md §13: 1 left 1.3 T_min undershoot
 /// at 20 ms, 2 left 0.63, 3 left 0.14.
 pub const JUMP_FACTOR: f64 = 3.0;
+/// The most recovery damping one step injects, as `b = beta h / 2`. With the
+/// force applied as computed, the damped midpoint law multiplies `e'` by
+/// `(1 - b)/(1 + b)` per step; a master that applies each force one step late
+/// (a Jacobi master: fmpy's SSP loop, libcosim) gives
+/// `e'_{k+1} = e'_k - 2b/(1 + b) e'_{k-1}`, which oscillates without decay
+/// at `b = 1` and decays by `sqrt(2b/(1 + b))` per step below it: 0.82 at
+/// 1/2 (docs/controller.md §13).
+pub const RECOVERY_B_MAX: f64 = 0.5;
 
 /// What the valve search needs to predict the tank over the next step.
 pub struct Plan<'a, const N: usize> {
@@ -760,7 +768,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
 
     /// The tank was overdrawn and a closed valve cannot refill it to `need`
     /// in one step: inject the least damping `beta Lambda_c` that can, at
-    /// most `beta = 2/h` (docs/controller.md, "Model error"). Returns `b =
+    /// most `beta = 2 RECOVERY_B_MAX / h` (docs/controller.md, "Model error"). Returns `b =
     /// beta h / 2`, the commanded error acceleration and the predicted `T`.
     fn recover(&self, p: &Plan<N>, need: f64) -> (f64, Vector<N>, f64) {
         let at = |b: f64| {
@@ -769,11 +777,11 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
                 .acceleration_damped(&p.e, &p.e_dot, &p.s.f_ext, p.h, 2.0 * b / p.h);
             (e_dd, self.predict_with(p, e_dd))
         };
-        let (e_dd, t) = at(1.0);
+        let (e_dd, t) = at(RECOVERY_B_MAX);
         if t < need || t.is_nan() {
-            return (1.0, e_dd, t);
+            return (RECOVERY_B_MAX, e_dd, t);
         }
-        let (mut lo, mut hi, mut best) = (0.0, 1.0, (e_dd, t));
+        let (mut lo, mut hi, mut best) = (0.0, RECOVERY_B_MAX, (e_dd, t));
         for _ in 0..30 {
             let mid = 0.5 * (lo + hi);
             let (e_dd, t) = at(mid);
