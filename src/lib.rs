@@ -20,6 +20,7 @@ pub mod models;
 pub mod scenario;
 pub mod sim;
 pub mod studies;
+pub mod study;
 
 fmi_layer::export_models!(models::FACTORIES);
 

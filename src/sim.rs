@@ -5,8 +5,8 @@
 
 use crate::choice::Choice;
 use crate::control::{
-    build_controller, ConfigError, ControllerConfig, ControllerKind, ForceSensing, Output, Plant,
-    Sample, TankUpdate, Vector,
+    build_controller, ConfigError, Controller, ControllerConfig, ControllerKind, ForceSensing,
+    Output, Plant, Sample, TankUpdate, Vector,
 };
 use crate::scenario::{ForceProfile, Scenario};
 use rand_chacha::rand_core::{Rng, SeedableRng};
@@ -166,14 +166,12 @@ fn finite<const N: usize>(v: &Vector<N>) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
-/// Runs `scenario` with `spec` on `N` identical axes; `observe` sees every
-/// sample and the controller's output for it.
-pub fn run<const N: usize>(
+/// The controller's configuration, the controller and the plant of a run:
+/// every check a run makes before its first step.
+fn configure<const N: usize>(
     scenario: &Scenario,
-    scenario_name: &str,
     spec: RunSpec,
-    mut observe: impl FnMut(&Sample<N>, &Output<N>),
-) -> Result<RunResult, ConfigError> {
+) -> Result<(ControllerConfig<N>, Box<dyn Controller<N>>, Plant<N>), ConfigError> {
     scenario.validate()?;
     let mut cfg = scenario.controller_config::<N>();
     cfg.update = spec.update;
@@ -186,13 +184,31 @@ pub fn run<const N: usize>(
     if let Some(h_max) = spec.h_max {
         cfg.h_max = h_max;
     }
-    let mut controller = build_controller(spec.kind, &cfg)?;
-    let mut plant = Plant::new(
+    let controller = build_controller(spec.kind, &cfg)?;
+    let plant = Plant::new(
         scenario.plant_params::<N>(),
         Vector::<N>::repeat(scenario.plant.x0),
         Vector::<N>::repeat(scenario.plant.v0),
     )?
     .with_environment(scenario.environment())?;
+    Ok((cfg, controller, plant))
+}
+
+/// Whether [`run`] would start: the scenario and `spec` pass every check,
+/// with `N` axes (the error names the key).
+pub fn check<const N: usize>(scenario: &Scenario, spec: RunSpec) -> Result<(), ConfigError> {
+    configure::<N>(scenario, spec).map(|_| ())
+}
+
+/// Runs `scenario` with `spec` on `N` identical axes; `observe` sees every
+/// sample and the controller's output for it.
+pub fn run<const N: usize>(
+    scenario: &Scenario,
+    scenario_name: &str,
+    spec: RunSpec,
+    mut observe: impl FnMut(&Sample<N>, &Output<N>),
+) -> Result<RunResult, ConfigError> {
+    let (cfg, mut controller, mut plant) = configure::<N>(scenario, spec)?;
     let sensed_contact = scenario.wall.is_some();
     let force = ForceProfile::new(&scenario.force, N);
     let (dt, t_end) = (scenario.dt, scenario.t_end);

@@ -9,6 +9,7 @@ use tank_impedance::choice::Choice;
 use tank_impedance::control::{ControllerKind, TankUpdate};
 use tank_impedance::scenario::{Preset, Scenario};
 use tank_impedance::sim::{self, CsvSink, RunResult, RunSpec};
+use tank_impedance::study;
 
 #[derive(Parser)]
 #[command(
@@ -25,6 +26,12 @@ enum PresetArg {
     Free,
     Step,
     Random,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum EngineArg {
+    Fmu,
+    Native,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -96,6 +103,14 @@ enum Command {
     Scenario {
         #[arg(long, value_enum)]
         print: PresetArg,
+    },
+    /// Expand a parameter study file into its runs, each checked, as JSON
+    /// (what `tank-impedance-study` distributes; see src/study.rs).
+    Plan {
+        study: PathBuf,
+        /// fmu: every run also as the FMUs' parameters and wiring.
+        #[arg(long, value_enum, default_value = "fmu")]
+        engine: EngineArg,
     },
     /// Run the paper's nine scenarios and the paper-mode tank runs; print the tables.
     Paper {
@@ -319,6 +334,21 @@ fn paper(out: &Path, csv_every: usize) -> Result<(), Failure> {
     Ok(())
 }
 
+fn plan(path: &Path, engine: EngineArg) -> Result<(), Failure> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let engine = match engine {
+        EngineArg::Fmu => study::Engine::Fmu,
+        EngineArg::Native => study::Engine::Native,
+    };
+    let plan = study::plan(&text, dir, engine).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!(
+        "{}",
+        serde_json::to_string(&plan).expect("a plan serializes")
+    );
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -327,6 +357,7 @@ fn main() -> ExitCode {
             print!("{}", preset(print).scenario().to_toml());
             Ok(())
         }
+        Command::Plan { study, engine } => plan(&study, engine),
         Command::Paper { out, csv_every } => paper(&out, csv_every),
     };
     match result {

@@ -3,6 +3,7 @@
 //! [`Model`](fmi_layer::Model) trait.
 
 mod controller;
+pub mod experiment;
 mod null;
 mod plant;
 mod scenario;
