@@ -1,6 +1,7 @@
 //! Packaging: builds the shared library for every platform, writes every
 //! model's modelDescription.xml from its variable table, and zips
-//! `dist/<id>.fmu` (FMI 2.0) and `dist/fmi3/<id>.fmu` (FMI 3.0). One library
+//! `dist/<id>.fmu` (FMI 2.0) and `dist/fmi3/<id>.fmu` (FMI 3.0), and packs the
+//! paper experiment as `dist/PaperExperiment.ssp` (SSP 1.0). One library
 //! serves both versions: it exports the fmi2 and the fmi3 functions.
 //!
 //! `cargo run -p fmu-build --release -- --out dist` (every platform)
@@ -17,6 +18,7 @@ mod icon;
 mod macos_sdk;
 mod package;
 mod platforms;
+mod ssp;
 
 use clap::Parser;
 use package::FmiVersion;
@@ -136,6 +138,10 @@ fn run(args: Args) -> Result<(), String> {
             let path = package::write_fmu(&out, &t, &shared)?;
             println!("wrote {}", path.display());
         }
+    }
+    // the paper's experiment as an SSP package of the FMI 2.0 FMUs just written
+    if args.fmi_versions.contains(&FmiVersion::Fmi2) {
+        println!("wrote {}", ssp::write(&args.out)?.display());
     }
     if let Some(root) = &args.cross_check {
         if !args.fmi_versions.contains(&FmiVersion::Fmi2) {

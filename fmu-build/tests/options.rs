@@ -31,8 +31,8 @@ fn aarch64_in_linux64_puts_the_aarch64_library_where_old_importers_look() {
     let mut count = 0;
     for entry in std::fs::read_dir(&out).unwrap() {
         let path = entry.unwrap().path();
-        if path.is_dir() {
-            continue; // fmi3/, below
+        if path.is_dir() || path.extension().is_some_and(|e| e == "ssp") {
+            continue; // fmi3/, below; the SSP package holds these FMUs
         }
         let id = path.file_stem().unwrap().to_str().unwrap().to_string();
         let mut zip = zip::ZipArchive::new(std::fs::File::open(&path).unwrap()).unwrap();

@@ -23,6 +23,15 @@ const UNITS: &[(&str, i32, i32, i32)] = &[
     ("rad/s", 0, 0, -1),
 ];
 
+/// A unit's SI base-unit exponents `(kg, m, s)`, for other formats that
+/// define units the same way (SSP).
+pub fn si_exponents(unit: &str) -> Option<(i32, i32, i32)> {
+    UNITS
+        .iter()
+        .find(|(u, ..)| *u == unit)
+        .map(|&(_, kg, m, s)| (kg, m, s))
+}
+
 /// The FMI 3.0 `Float64Type` that carries each unit (FMI 3.0 variables
 /// declare their unit through a type; see docs/fmi3.md).
 const UNIT_TYPES: &[(&str, &str)] = &[
