@@ -1,0 +1,227 @@
+"""dist/PaperExperiment.ssp in two SSP engines, each against a master of ours
+that reads the same package and steps the FMUs in that engine's order.
+
+* fmpy's `simulate_ssp`: every connector starts at 0; each step sets every
+  component's inputs from the connectors, steps it and reads its outputs
+  (scenario, controller, plant), and then copies every connection.
+* OSP libcosim (`CosimExecution.from_ssp_file`): outputs are copied to inputs
+  during initialization and after every step, all FMUs stepping first. A
+  preset other than the SSD's own is applied as initial values, through the
+  choices' Integer twins (libcosim drops Enumerations).
+"""
+
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy.ssp.ssd import read_ssd, read_ssv
+from fmpy.ssp.simulation import simulate_ssp
+
+from cosim import Fmu, dist_dir
+
+SSP = os.path.join(dist_dir(), "PaperExperiment.ssp")
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
+PRESETS = ["free", "step", "random"]
+DT, T_END = 1e-3, 25.0  # the step preset's force comes at 20 s
+
+
+class Package:
+    """The SSP as our masters read it (ElementTree, not fmpy.ssp)."""
+
+    def __init__(self):
+        self.dir = tempfile.mkdtemp()
+        zipfile.ZipFile(SSP).extractall(self.dir)
+        root = ET.parse(os.path.join(self.dir, "SystemStructure.ssd")).getroot()
+        self.components = []  # (name, FMU path, [(connector, kind)])
+        for c in root.find("ssd:System/ssd:Elements", NS):
+            connectors = [(k.get("name"), k.get("kind")) for k in c.find("ssd:Connectors", NS)]
+            self.components.append((c.get("name"), os.path.join(self.dir, c.get("source")), connectors))
+        self.wires = [
+            (w.get("startElement"), w.get("startConnector"), w.get("endElement"), w.get("endConnector"))
+            for w in root.find("ssd:System/ssd:Connections", NS)
+        ]
+        experiment = root.find("ssd:DefaultExperiment", NS)
+        self.stop = float(experiment.get("stopTime"))
+
+    def parameters(self, preset):
+        """{component: {variable: value}} of resources/<preset>.ssv."""
+        root = ET.parse(os.path.join(self.dir, "resources", f"{preset}.ssv")).getroot()
+        out = {}
+        for p in root.find("ssv:Parameters", NS):
+            component, variable = p.get("name").split(".", 1)
+            real, integer = p.find("ssv:Real", NS), p.find("ssv:Integer", NS)
+            out.setdefault(component, {})[variable] = float(real.get("value")) if real is not None else int(integer.get("value"))
+        return out
+
+    def instances(self, preset, tag):
+        params = self.parameters(preset)
+        made = {}
+        for name, path, _ in self.components:
+            ident = os.path.splitext(os.path.basename(path))[0]
+            f = Fmu(ident, f"{tag}-{name}")
+            made[name] = f
+            f.slave.setupExperiment(startTime=0.0)
+            f.set_start(params.get(name, {}))
+        return made
+
+
+@pytest.fixture(scope="module")
+def package():
+    return Package()
+
+
+def test_the_package_validates_and_holds_what_the_experiment_needs(package):
+    ssd = read_ssd(SSP)  # fmpy validates it against the SSP 1.0 schema
+    assert [e.name for e in ssd.system.elements] == ["scenario", "controller", "plant"]
+    assert package.stop == 100.0
+    assert len(package.wires) == 11
+    units = {c.get("unit") for c in ET.parse(os.path.join(package.dir, "SystemStructure.ssd")).getroot().iter(f"{{{NS['ssc']}}}Real")}
+    assert {"m", "m/s", "N", "kg", "J"} <= units
+    for preset in PRESETS:
+        read_ssv(os.path.join(package.dir, "resources", f"{preset}.ssv"))  # validates too
+        params = package.parameters(preset)
+        assert params["controller"]["controller_code"] == 3
+        assert params["scenario"]["force.kind_code"] == {"free": 1, "step": 2, "random": 3}[preset]
+
+
+def fmpy_like_ssp(package, preset):
+    """fmpy's SSP loop, ours: connectors at 0, each component sets, steps and
+    reads in turn, then every connection is copied."""
+    f = package.instances(preset, "ssp-like")
+    for m in f.values():
+        m.slave.enterInitializationMode()
+        m.slave.exitInitializationMode()
+    value = {(name, c): 0.0 for name, _, cs in package.components for c, _ in cs}
+    rows, t = [], 0.0
+    while t < T_END:
+        for name, _, connectors in package.components:
+            m = f[name]
+            ins = [c for c, kind in connectors if kind == "input"]
+            outs = [c for c, kind in connectors if kind == "output"]
+            m.slave.setReal([m.vr[c] for c in ins], [value[(name, c)] for c in ins])
+            m.slave.doStep(currentCommunicationPoint=t, communicationStepSize=DT)
+            for c, v in zip(outs, m.slave.getReal([m.vr[c] for c in outs])):
+                value[(name, c)] = v
+        for a, va, b, vb in package.wires:
+            value[(b, vb)] = value[(a, va)]
+        rows.append([t] + [value[(name, c)] for name, _, cs in package.components for c, _ in cs])
+        t += DT
+    for m in f.values():
+        m.free()
+    return np.array(rows)
+
+
+@pytest.mark.parametrize("preset", PRESETS)
+def test_fmpy_simulate_ssp_equals_our_master_and_stays_passive(package, preset):
+    ours = fmpy_like_ssp(package, preset)
+    theirs = simulate_ssp(SSP, stop_time=T_END, step_size=DT, parameter_set=read_ssv(os.path.join(package.dir, "resources", f"{preset}.ssv")))
+    names = ["time"] + [f"{name}.{c}" for name, _, cs in package.components for c, _ in cs]
+    assert list(theirs.dtype.names) == names
+    assert ours.shape == (len(theirs), len(names))
+    for col, name in enumerate(names):
+        scale = max(1.0, np.max(np.abs(ours[:, col])))
+        worst = np.max(np.abs(theirs[name] - ours[:, col]))
+        assert worst <= 1e-12 * scale, f"{preset}: {name} differs by {worst:.3e}"
+    assert theirs["controller.passivity_margin"].min() >= -1e-9
+    assert np.abs(theirs["controller.e"]).max() < 5.0
+    # fmpy's inputs start at 0, so v_d jumps by 1 m/s at the first step and
+    # the tank books that jump's 5 J; the recovery refills it within steps
+    late = theirs["time"] > 0.1
+    assert theirs["controller.T"][late].min() >= 0.65 * 0.1, preset
+
+
+def libcosim_run(preset, record, apply=True):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    pkg = Package()
+    ex = CosimExecution.from_ssp_file(SSP, step_size=int(round(DT * 1e9)))
+    index = {name: ex.slave_index_from_instance_name(name) for name, _, _ in pkg.components}
+    vrs = {}
+    for name, path, _ in pkg.components:
+        from fmpy import read_model_description
+
+        md = read_model_description(path)
+        vrs[name] = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
+    for component, values in (pkg.parameters(preset) if apply else {}).items():
+        for variable, value in values.items():
+            vr, kind = vrs[component][variable]
+            if kind == "Real":
+                assert ex.real_initial_value(index[component], vr, float(value))
+            else:
+                assert ex.integer_initial_value(index[component], vr, int(value))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    rows = []
+    for _ in range(int(round(T_END / DT))):
+        ex.step()
+        rows.append([obs.last_real_values(index[m], [vrs[m][n][0]])[0] for m, n in record])
+    return np.array(rows)
+
+
+def fmpy_like_libcosim(package, preset, record):
+    f = package.instances(preset, "cosim-like")
+
+    def transfer():
+        values = [f[a].slave.getReal([f[a].vr[va]])[0] for a, va, _, _ in package.wires]
+        for (_, _, b, vb), v in zip(package.wires, values):
+            f[b].slave.setReal([f[b].vr[vb]], [v])
+
+    for m in f.values():
+        m.slave.enterInitializationMode()
+    for _ in range(3):  # until the initial values have propagated through the loop
+        transfer()
+    for m in f.values():
+        m.slave.exitInitializationMode()
+    rows, t = [], 0.0
+    step_ns = int(round(DT * 1e9))
+    for k in range(int(round(T_END / DT))):
+        # libcosim keeps time in integer nanoseconds: a time is their count
+        # over 1e9, and a step the difference of two such times
+        t_next = (k + 1) * step_ns / 1e9
+        for m in f.values():
+            m.slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+        t = t_next
+        rows.append([f[m].slave.getReal([f[m].vr[n]])[0] for m, n in record])
+        transfer()
+    for m in f.values():
+        m.free()
+    return np.array(rows)
+
+
+RECORD = [("plant", "x"), ("plant", "v"), ("controller", "F_tau"), ("controller", "e"), ("controller", "T"), ("controller", "passivity_margin"), ("scenario", "F_ext")]
+
+
+@pytest.mark.parametrize("preset", ["free", "random"])  # step: the SSD's own, tested in test_importers too
+def test_libcosim_runs_the_package_with_every_preset(package, preset):
+    cosim = libcosim_run(preset, RECORD)
+    ours = fmpy_like_libcosim(package, preset, RECORD)
+    assert cosim.shape == ours.shape
+    for col, (m, n) in enumerate(RECORD):
+        scale = max(1.0, np.max(np.abs(ours[:, col])))
+        worst = np.max(np.abs(cosim[:, col] - ours[:, col]))
+        assert worst <= 1e-12 * scale, f"{preset}: {m}.{n} differs by {worst:.3e}"
+    assert cosim[:, 5].min() >= -1e-9
+    assert np.abs(cosim[:, 3]).max() < 5.0
+    assert cosim[:, 4].min() >= 0.65 * 0.1
+    # the preset reached the scenario FMU through force.kind_code
+    f_ext = cosim[:, 6]
+    assert (np.all(f_ext == 0.0)) == (preset == "free")
+
+
+def test_libcosim_runs_the_package_as_it_is(package):
+    """No initial values: the SSD's parameter set is the FMUs' start values (step)."""
+    cosim = libcosim_run("step", RECORD, apply=False)
+    f = package.parameters("step")
+    assert f["scenario"]["force.time"] == 20.0
+    assert cosim[:, 5].min() >= -1e-9
+    assert cosim[int(21.0 / DT), 6] == 5.0  # the step force
