@@ -45,9 +45,9 @@ fi
 if [ -n "${missing_cross:-}" ]; then
     apt_install "$missing_cross" "fmu-build cross-builds the FMUs for win64, aarch64-linux and macOS"
 fi
-if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox" 2>/dev/null \
-    || [ ! -x .venv/bin/cargo-zigbuild ]; then
-    echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib, libcosimpy, fmu-manipulation-toolbox, cargo-zigbuild"
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox, distributed, pyarrow, tqdm, tank_impedance_study" 2>/dev/null \
+    || [ ! -x .venv/bin/cargo-zigbuild ] || [ ! -x .venv/bin/tank-impedance-study ]; then
+    echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib, libcosimpy, fmu-manipulation-toolbox, dask.distributed, pyarrow, cargo-zigbuild and tank-impedance-study"
     if ! python3 -m venv .venv; then
         apt_install python3-venv "Debian's python3 has no ensurepip without it"
         rm -rf .venv
@@ -55,4 +55,6 @@ if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytes
     fi
     .venv/bin/pip install --disable-pip-version-check --progress-bar off -r tests/python/requirements.txt \
         -r scripts/build-requirements.txt
+    # the study command (python/), editable: it finds target/release and dist/ from here
+    .venv/bin/pip install --disable-pip-version-check --progress-bar off -e python
 fi
