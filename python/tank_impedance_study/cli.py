@@ -99,7 +99,8 @@ def distribute(client, todo: list[dict], plan: dict, engine: str, payload: dict,
 
     # the workers get this package's code with each task, not from an install
     cloudpickle.register_pickle_by_value(tank_impedance_study)
-    (shared,) = client.scatter([payload], broadcast=True)
+    # a key of its own (hash=False): a same-content scatter being released cannot take it along
+    (shared,) = client.scatter([payload], broadcast=True, hash=False)
     futures = [
         client.submit(engines.execute, run, plan["name"], engine, shared, key=f"tank-impedance-{run['key']}", pure=False)
         for run in todo
