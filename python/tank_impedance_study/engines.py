@@ -12,26 +12,10 @@ import os
 import subprocess
 import tempfile
 
-from . import master
+from . import master, results
 
-SUMMARY_KEYS = [
-    "controller",
-    "scenario",
-    "dt",
-    "t_end",
-    "diverged",
-    "t_diverged",
-    "rms_error",
-    "max_abs_error",
-    "tank_energy_min",
-    "tank_energy_max",
-    "tank_energy_final",
-    "passivity_margin_min",
-    "reason",
-    "model_error_energy",
-    "tank_low_episodes",
-    "true_tank_min",
-]
+# the native runner's JSON summary keys, in its order
+SUMMARY_KEYS = list(results.SUMMARY_TYPES)
 
 
 def _cache_dir() -> str:

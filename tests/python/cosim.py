@@ -18,6 +18,9 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 from fmpy.fmi3 import FMU3Slave
 
+# the native runner's step rule (src/sim.rs), shared with the study's master
+from tank_impedance_study.master import step_count, step_length  # noqa: F401
+
 
 
 def dist_dir(fmi: int = 2) -> str:
@@ -49,17 +52,6 @@ PRESETS = {
 }
 DIVERGENCE_LIMIT = 1000.0
 COLUMNS = ["time", "x", "v", "x_d", "v_d", "e", "F_tau", "F_ext", "T", "x_t", "sigma", "valve"]
-
-
-def step_count(t_end: float, dt: float) -> int:
-    return math.ceil((t_end / dt) * (1.0 - 1e-12))
-
-
-def step_length(k: int, steps: int, t_end: float, dt: float) -> float:
-    if k + 1 < steps:
-        return dt
-    last = t_end - (steps - 1) * dt
-    return dt if abs(last - dt) <= 1e-9 * dt else last
 
 
 class Fmu:

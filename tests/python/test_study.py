@@ -6,6 +6,7 @@ bad study files are refused before any run; and the FMU engine's rows are the
 native runner's.
 """
 
+import json
 import os
 import signal
 import socket
@@ -199,6 +200,10 @@ dt = [0.001, 0.01]
     native = study(tmp_path, tmp_path / "native.parquet", "--workers", "2", "--engine", "native", text=text)
     assert fmu.returncode == 0 and native.returncode == 0, fmu.stderr + native.stderr
     a, b = rows(tmp_path / "fmu.parquet"), rows(tmp_path / "native.parquet")
+    # the rows hold exactly the native summary's keys (the runner's JSON is their source)
+    summary = subprocess.run([NATIVE, "simulate", "--controller", "exponential", "--scenario", "step", "--t-end", "0.01", "--json", "/dev/stdout"], capture_output=True, text=True, check=True)
+    keys = list(json.loads(summary.stdout))
+    assert list(a[0])[-len(keys):] == keys
     assert any(r["diverged"] for r in a), "the conventional controller diverges (Lambda_d crosses 0 at 47 s)"
     for x, y in zip(a, b):
         for k in x:
