@@ -57,7 +57,7 @@ def draw(rows: list[dict], plan: dict, x: str, y: str | None, metric: str, path:
             if diverged[i, j]:
                 ax.plot(j, i, marker="x", color="red", markersize=14, markeredgewidth=2.5)
             elif np.isfinite(value[i, j]):
-                ax.text(j, i, f"{value[i, j]:.3g}", ha="center", va="center", fontsize=8, color="white")
+                ax.text(j, i, f"{value[i, j]:.3g}", ha="center", va="center", fontsize=8, bbox={"facecolor": "white", "alpha": 0.7, "linewidth": 0})
     ax.set_xticks(range(len(xs)), [str(v) for v in xs])
     ax.set_xlabel(x)
     if y:

@@ -4,7 +4,7 @@
 //! `tank-impedance experiment` prints it for the study client, and an FMU
 //! master that follows it reproduces the native runner (`sim::run`).
 
-use super::{identifier, ControllerFmu, PlantFmu, ScenarioFmu};
+use super::{ControllerFmu, PlantFmu, ScenarioFmu};
 use crate::choice::Choice;
 use crate::control::ConfigError;
 use crate::scenario::Scenario;
@@ -308,16 +308,6 @@ impl Values {
             parameters: set,
         }
     }
-}
-
-/// The model identifier of a component for `dof` axes.
-pub fn model_identifier(component: &str, dof: usize) -> String {
-    let base = match component {
-        SCENARIO => "ImpedanceScenario",
-        CONTROLLER => "TankImpedanceController",
-        _ => "ImpedancePlant",
-    };
-    identifier(base, dof)
 }
 
 #[cfg(test)]
