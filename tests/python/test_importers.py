@@ -78,10 +78,14 @@ def run_fmpy_like_libcosim():
     for m in f.values():
         m.slave.exitInitializationMode()
     rows, t = [], 0.0
+    step_ns = int(round(DT * 1e9))
     for k in range(STEPS):
+        # libcosim's time is integer nanoseconds: a time is their count over
+        # 1e9, a step the difference of two such times
+        t_next = (k + 1) * step_ns / 1e9
         for m in f.values():
-            m.slave.doStep(currentCommunicationPoint=t, communicationStepSize=DT)
-        t = (k + 1) * DT
+            m.slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+        t = t_next
         rows.append([f[m].slave.getReal([f[m].vr[n]])[0] for m, n in RECORD])
         transfer()
     for m in f.values():
@@ -96,7 +100,7 @@ def test_libcosim_gives_the_same_results_as_fmpy():
     for col, (m, n) in enumerate(RECORD):
         scale = max(1.0, np.max(np.abs(fmpy_rows[:, col])))
         worst = np.max(np.abs(cosim[:, col] - fmpy_rows[:, col]))
-        assert worst <= 1e-9 * scale, f"{m}.{n}: libcosim and fmpy differ by {worst:.3e}"
+        assert worst <= 1e-12 * scale, f"{m}.{n}: libcosim and fmpy differ by {worst:.3e}"
     # and the loop did what the step scenario does: bounded, passive
     assert np.max(np.abs(cosim[:, 3])) < 5.0
     assert cosim[:, 6].min() >= -1e-9

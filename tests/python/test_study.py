@@ -210,3 +210,20 @@ dt = [0.001, 0.01]
             if k in ("run_key", "engine", "true_tank_min"):  # the plant FMU has no port work output
                 continue
             assert x[k] == y[k], (x["run"], k, x[k], y[k])
+
+
+def test_a_three_axis_study_runs_the_n3_fmus_as_the_native_runner(tmp_path):
+    text = """
+base = "random"
+t_end = 2.0
+dof = 3
+[axes]
+controller = ["quadratic", "exponential"]
+"""
+    fmu = study(tmp_path, tmp_path / "fmu3.parquet", "--workers", "1", text=text)
+    native = study(tmp_path, tmp_path / "native3.parquet", "--workers", "1", "--engine", "native", text=text)
+    assert fmu.returncode == 0 and native.returncode == 0, fmu.stderr + native.stderr
+    for x, y in zip(rows(tmp_path / "fmu3.parquet"), rows(tmp_path / "native3.parquet")):
+        for k in x:
+            if k not in ("run_key", "engine", "true_tank_min"):
+                assert x[k] == y[k], (x["run"], k, x[k], y[k])
