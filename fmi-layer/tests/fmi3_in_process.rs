@@ -10,7 +10,6 @@ use fmi_layer::fmi_sys::fmi3::*;
 use fmi_layer::{xml, Table};
 use proptest::prelude::*;
 use std::ffi::{c_char, CStr, CString};
-use std::sync::Mutex;
 
 fmi_layer::export_models!(common::FACTORIES);
 use fmi3_abi::*;
@@ -18,7 +17,11 @@ use fmi3_abi::*;
 const OK: fmi3Status = fmi3Status_fmi3OK;
 const ERROR: fmi3Status = fmi3Status_fmi3Error;
 
-static MESSAGES: Mutex<Vec<String>> = Mutex::new(Vec::new());
+// per thread: the FMU logs on the caller's thread, and the tests run in
+// parallel (a shared list let one test read another's message)
+thread_local! {
+    static MESSAGES: std::cell::RefCell<Vec<String>> = const { std::cell::RefCell::new(Vec::new()) };
+}
 
 unsafe extern "C" fn log_message(
     _env: fmi3InstanceEnvironment,
@@ -29,11 +32,11 @@ unsafe extern "C" fn log_message(
     let m = unsafe { CStr::from_ptr(message) }
         .to_string_lossy()
         .into_owned();
-    MESSAGES.lock().unwrap().push(m);
+    MESSAGES.with(|ms| ms.borrow_mut().push(m));
 }
 
 fn last_message() -> String {
-    MESSAGES.lock().unwrap().last().cloned().unwrap_or_default()
+    MESSAGES.with(|ms| ms.borrow().last().cloned().unwrap_or_default())
 }
 
 fn token() -> CString {
