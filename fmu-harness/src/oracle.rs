@@ -137,10 +137,18 @@ fn parameter_choices(name: &str) -> &'static [f64] {
 fn risky(v: &ScalarVariable, md: &ModelDescription, real: Option<f64>, int: Option<i32>) -> bool {
     match (real, int) {
         (Some(x), _) => v.name == "T_0" && x < 1e-3,
-        (_, Some(k)) => md
-            .items(v)
-            .iter()
-            .any(|i| i.value == k && i.name == "paper"),
+        // the paper update, through its enumeration or the Integer twin
+        // `tank_update_code` (same codes)
+        (_, Some(k)) => {
+            let choice = v
+                .name
+                .strip_suffix("_code")
+                .and_then(|base| md.by_name(base))
+                .unwrap_or(v);
+            md.items(choice)
+                .iter()
+                .any(|i| i.value == k && i.name == "paper")
+        }
         _ => false,
     }
 }
@@ -480,9 +488,12 @@ impl Driver {
                             let values: Vec<i32> = md.items(v).iter().map(|i| i.value).collect();
                             self.pick(&values)
                         }
+                        // within the declared range (every code of a choice's twin)
                         Some(v) if polite => {
-                            v.integer.as_ref().and_then(|i| i.min).unwrap_or(0)
-                                + (self.rng.next_u64() % 2) as i32
+                            let int = v.integer.as_ref();
+                            let min = int.and_then(|i| i.min).unwrap_or(0);
+                            let span = int.and_then(|i| i.max).map_or(2, |max| max - min + 1);
+                            min + (self.rng.next_u64() % span as u64) as i32
                         }
                         _ => self.pick(&[0, 1, 2, 3, 4, -7]),
                     };
