@@ -22,10 +22,38 @@ from fmpy.fmi2 import (
     fmi2CallbackFunctions,
     fmi2CallbackLoggerTYPE,
 )
+from fmpy.fmi1 import printLogMessage
 from fmpy.logging import addLoggerProxy
 
 DIVERGENCE_LIMIT = 1000.0  # m, as sim::DIVERGENCE_LIMIT
 LOW_TANK = "fell below T_min"  # the controller FMU's warning, once per episode
+
+# fmpy formats an FMI 2.0 log message (the text is a vararg behind "%s") in a
+# native proxy that has ONE slot for the Python logger, for the whole
+# process: every addLoggerProxy call retargets every proxied callback
+# struct, fmpy's defaults included. A logger made per run would be freed
+# while the slot still points at it, and the next message from any FMU in the
+# process would crash it (it did: a test's logger, then another test's
+# warning). So there is one logger per process, never freed, that hands each
+# message to the list registered for its instance name, and prints the rest
+# as fmpy's default logger does.
+SINKS: dict[str, list] = {}
+
+
+def _log(env, instance, status, category, message):
+    name = instance.decode(errors="replace") if instance else ""
+    sink = SINKS.get(name)
+    if sink is None:
+        printLogMessage(env, instance, status, category, message)
+    else:
+        sink.append((status, category.decode(errors="replace"), message.decode(errors="replace")))
+
+
+CALLBACKS = fmi2CallbackFunctions()
+CALLBACKS.logger = fmi2CallbackLoggerTYPE(_log)
+CALLBACKS.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+CALLBACKS.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+addLoggerProxy(byref(CALLBACKS))
 
 
 def step_count(t_end: float, dt: float) -> int:
@@ -51,30 +79,20 @@ def rust_exp4(x: float) -> str:
 
 
 class _Component:
-    def __init__(self, spec: dict, unzipped: str, fmu_path: str, tag: str, warnings: list):
+    def __init__(self, spec: dict, unzipped: str, fmu_path: str, tag: str, messages: list):
         md = read_model_description(fmu_path, validate=False)
         self.name = spec["name"]
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
         self.types = {v.name: v.type for v in md.modelVariables}
+        self.instance = f"{self.name}-{tag}-{id(messages):x}"
         self.slave = FMU2Slave(
             guid=md.guid,
             unzipDirectory=unzipped,
             modelIdentifier=md.coSimulation.modelIdentifier,
-            instanceName=f"{self.name}-{tag}",
+            instanceName=self.instance,
         )
-
-        def logger(env, instance, status, category, message):
-            if status == 1 and LOW_TANK in message.decode(errors="replace"):
-                warnings.append(message.decode(errors="replace"))
-
-        # kept alive as long as the instance: the FMU calls back through them
-        self.callbacks = fmi2CallbackFunctions()
-        self._logger = fmi2CallbackLoggerTYPE(logger)
-        self.callbacks.logger = self._logger
-        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        addLoggerProxy(byref(self.callbacks))
-        self.slave.instantiate(loggingOn=False, callbacks=self.callbacks)
+        SINKS[self.instance] = messages
+        self.slave.instantiate(loggingOn=False, callbacks=CALLBACKS)
         self.slave.setupExperiment(startTime=0.0)
         for p in spec["parameters"]:
             vr = [self.vr[p["name"]]]
@@ -89,8 +107,11 @@ class _Component:
         return [self.vr[n] for n in names]
 
     def free(self):
-        self.slave.terminate()
-        self.slave.freeInstance()
+        try:
+            self.slave.terminate()
+            self.slave.freeInstance()
+        finally:
+            SINKS.pop(self.instance, None)
 
 
 def _names(component: _Component, base: str, n: int) -> list[str]:
@@ -105,12 +126,12 @@ def run(experiment: dict, fmus: dict[str, tuple[str, str]], controller: str, sce
     needs the plant's own port work, which the plant FMU does not output: it
     is None here (the native engine has it)."""
     n, dt, t_end = experiment["dof"], experiment["dt"], experiment["t_end"]
-    warnings: list[str] = []
+    messages: list[tuple] = []
     comps = {}
     try:
         for spec in experiment["components"]:
             path, unzipped = fmus[spec["model_identifier"]]
-            comps[spec["name"]] = _Component(spec, unzipped, path, tag, warnings)
+            comps[spec["name"]] = _Component(spec, unzipped, path, tag, messages)
         sc, ctrl, plant = comps["scenario"], comps["controller"], comps["plant"]
         # each destination's inputs, grouped by source: (source, source vrs, destination vrs)
         feeds = {}
@@ -196,7 +217,7 @@ def run(experiment: dict, fmus: dict[str, tuple[str, str]], controller: str, sce
         if not math.isfinite(summary["passivity_margin_min"]):
             summary["passivity_margin_min"] = 0.0
         if has_tank:
-            summary["tank_low_episodes"] = len(warnings)
+            summary["tank_low_episodes"] = sum(1 for st, _, text in messages if st == 1 and LOW_TANK in text)
         return summary
     finally:
         for c in comps.values():

@@ -126,30 +126,16 @@ def test_the_controller_warns_once_per_episode_below_t_min(tmp_path):
     _, summary = native(tmp_path, text, "--model-error-gain", "0")
     episodes = summary["tank_low_episodes"]
     assert episodes >= 1
-    messages = []
+    # the study package's process-wide logger: fmpy's native log proxy has one
+    # slot per process, so a logger of this test's own would dangle after it
+    from tank_impedance_study import master
 
-    def logger(env, name, status, category, message):
-        messages.append((status, category.decode(), message.decode()))
-
-    from fmpy import calloc, free
-    from fmpy.fmi2 import (
-        fmi2CallbackAllocateMemoryTYPE,
-        fmi2CallbackFreeMemoryTYPE,
-        fmi2CallbackFunctions,
-        fmi2CallbackLoggerTYPE,
-    )
-
-    callbacks = fmi2CallbackFunctions()
-    callbacks.logger = fmi2CallbackLoggerTYPE(logger)
-    callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    # the FMU logs "%s" and the text as a vararg: fmpy's C proxy formats it
-    from ctypes import byref
-
-    from fmpy.logging import addLoggerProxy
-
-    addLoggerProxy(byref(callbacks))
-    rows = run_fmus(dt, t_end, {"Lambda": 15.0, "mu": 0.5}, {"model_error_gain": 0.0}, logger=callbacks)
+    messages = master.SINKS.setdefault("controller", [])
+    messages.clear()
+    try:
+        rows = run_fmus(dt, t_end, {"Lambda": 15.0, "mu": 0.5}, {"model_error_gain": 0.0}, logger=master.CALLBACKS)
+    finally:
+        master.SINKS.pop("controller", None)
     warnings = [m for m in messages if m[0] == 1 and m[1] == "logStatusWarning" and "fell below T_min" in m[2]]
     assert len(warnings) == episodes, (len(warnings), episodes, messages[:3])
     assert rows[:, 5].min() < 0.1 * (1 - 1e-6)
