@@ -211,3 +211,36 @@ class Loop:
     def free(self):
         for f in (self.sc, self.ctrl, self.plant):
             f.free()
+
+
+def run_like_libcosim(f: dict, wires: list, record: list, steps: int, dt: float) -> np.ndarray:
+    """libcosim's fixed-step algorithm in fmpy, on instances `f` ({name: Fmu},
+    after setupExperiment and their start values): outputs are transferred to
+    inputs during initialization and after every step (all FMUs step first,
+    then all transfers happen), with libcosim's time in integer nanoseconds.
+    Frees the instances; returns the `record`ed (name, variable) per step."""
+
+    def transfer():
+        values = [f[a].slave.getReal([f[a].vr[va]])[0] for a, va, _, _ in wires]
+        for (_, _, b, vb), v in zip(wires, values):
+            f[b].slave.setReal([f[b].vr[vb]], [v])
+
+    for m in f.values():
+        m.slave.enterInitializationMode()
+    for _ in range(3):  # until the initial values have propagated through the loop
+        transfer()
+    for m in f.values():
+        m.slave.exitInitializationMode()
+    rows, t = [], 0.0
+    step_ns = int(round(dt * 1e9))
+    for k in range(steps):
+        # a time is a count of nanoseconds over 1e9, a step the difference of two such times
+        t_next = (k + 1) * step_ns / 1e9
+        for m in f.values():
+            m.slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
+        t = t_next
+        rows.append([f[m].slave.getReal([f[m].vr[n]])[0] for m, n in record])
+        transfer()
+    for m in f.values():
+        m.free()
+    return np.array(rows)

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from cosim import Fmu, dist_dir
+from cosim import Fmu, dist_dir, run_like_libcosim
 
 FMUS = sorted(glob.glob(os.path.join(dist_dir(), "*.fmu")))
 STEPS, DT = 30_000, 1e-3
@@ -60,37 +60,11 @@ def run_libcosim():
 
 
 def run_fmpy_like_libcosim():
-    """The same FMUs in fmpy, with libcosim's fixed-step algorithm: outputs are
-    transferred to inputs during initialization and after every step (all
-    FMUs step first, then all transfers happen)."""
+    """The same FMUs in fmpy, with libcosim's fixed-step algorithm."""
     f = {m: Fmu(m, f"jacobi-{m}") for m in (SCENARIO, CONTROLLER, PLANT)}
-
-    def transfer():
-        values = [f[a].slave.getReal([f[a].vr[va]])[0] for a, va, _, _ in WIRES]
-        for (_, _, b, vb), v in zip(WIRES, values):
-            f[b].slave.setReal([f[b].vr[vb]], [v])
-
     for m in f.values():
         m.slave.setupExperiment(startTime=0.0)
-        m.slave.enterInitializationMode()
-    for _ in range(3):  # until the initial values have propagated through the loop
-        transfer()
-    for m in f.values():
-        m.slave.exitInitializationMode()
-    rows, t = [], 0.0
-    step_ns = int(round(DT * 1e9))
-    for k in range(STEPS):
-        # libcosim's time is integer nanoseconds: a time is their count over
-        # 1e9, a step the difference of two such times
-        t_next = (k + 1) * step_ns / 1e9
-        for m in f.values():
-            m.slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
-        t = t_next
-        rows.append([f[m].slave.getReal([f[m].vr[n]])[0] for m, n in RECORD])
-        transfer()
-    for m in f.values():
-        m.free()
-    return np.array(rows)
+    return run_like_libcosim(f, WIRES, RECORD, STEPS, DT)
 
 
 def test_libcosim_gives_the_same_results_as_fmpy():

@@ -20,7 +20,7 @@ import pytest
 from fmpy.ssp.ssd import read_ssd, read_ssv
 from fmpy.ssp.simulation import simulate_ssp
 
-from cosim import Fmu, dist_dir
+from cosim import Fmu, dist_dir, run_like_libcosim
 
 SSP = os.path.join(dist_dir(), "PaperExperiment.ssp")
 NS = {
@@ -169,33 +169,7 @@ def libcosim_run(preset, record, apply=True):
 
 
 def fmpy_like_libcosim(package, preset, record):
-    f = package.instances(preset, "cosim-like")
-
-    def transfer():
-        values = [f[a].slave.getReal([f[a].vr[va]])[0] for a, va, _, _ in package.wires]
-        for (_, _, b, vb), v in zip(package.wires, values):
-            f[b].slave.setReal([f[b].vr[vb]], [v])
-
-    for m in f.values():
-        m.slave.enterInitializationMode()
-    for _ in range(3):  # until the initial values have propagated through the loop
-        transfer()
-    for m in f.values():
-        m.slave.exitInitializationMode()
-    rows, t = [], 0.0
-    step_ns = int(round(DT * 1e9))
-    for k in range(int(round(T_END / DT))):
-        # libcosim keeps time in integer nanoseconds: a time is their count
-        # over 1e9, and a step the difference of two such times
-        t_next = (k + 1) * step_ns / 1e9
-        for m in f.values():
-            m.slave.doStep(currentCommunicationPoint=t, communicationStepSize=t_next - t)
-        t = t_next
-        rows.append([f[m].slave.getReal([f[m].vr[n]])[0] for m, n in record])
-        transfer()
-    for m in f.values():
-        m.free()
-    return np.array(rows)
+    return run_like_libcosim(package.instances(preset, "cosim-like"), package.wires, record, int(round(T_END / DT)), DT)
 
 
 RECORD = [("plant", "x"), ("plant", "v"), ("controller", "F_tau"), ("controller", "e"), ("controller", "T"), ("controller", "passivity_margin"), ("scenario", "F_ext")]
