@@ -3,14 +3,14 @@
 //! order a master actually uses (set, get, step). `cargo bench --bench fmi_cycle`.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use fmi_layer::fmi_sys::fmi2::*;
-use std::ffi::CString;
-use std::hint::black_box;
-use tank_impedance::fmi2_abi::{
+use fmi_layer::fmi2::{
     fmi2DoStep, fmi2EnterInitializationMode, fmi2ExitInitializationMode, fmi2FreeInstance,
     fmi2GetReal, fmi2SetReal, fmi2SetupExperiment,
 };
-use tank_impedance::models::FACTORIES;
+use fmi_layer::fmi_sys::fmi2::*;
+use std::ffi::CString;
+use std::hint::black_box;
+use tank_impedance_fmus::FACTORIES;
 
 fn instantiate(id: &str) -> (fmi2Component, Vec<u32>, Vec<f64>, Vec<u32>) {
     let f = FACTORIES
@@ -28,7 +28,7 @@ fn instantiate(id: &str) -> (fmi2Component, Vec<u32>, Vec<f64>, Vec<u32>) {
         componentEnvironment: std::ptr::null_mut(),
     };
     let c = unsafe {
-        tank_impedance::fmi2Instantiate(
+        fmi_layer::fmi2::fmi2Instantiate(
             name.as_ptr(),
             fmi2Type_fmi2CoSimulation,
             guid.as_ptr(),

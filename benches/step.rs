@@ -1,11 +1,11 @@
 //! One controller step (evaluate + commit) and one plant step, N = 1, 3, 7.
-//! `cargo bench --bench step`; the README quotes the medians.
+//! `cargo bench --bench step`; docs/performance.md quotes the medians.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use std::hint::black_box;
-use tank_impedance::choice::Choice;
-use tank_impedance::control::{build_controller, ControllerKind, Plant, Vector};
-use tank_impedance::scenario::{ForceProfile, Preset};
+use tank_impedance_core::Choice;
+use tank_impedance_core::{build_controller, ControllerKind, Plant, Vector};
+use tank_impedance_sim::scenario::{ForceProfile, Preset};
 
 fn controller_step<const N: usize>(c: &mut Criterion) {
     let sc = Preset::Step.scenario();
@@ -20,7 +20,7 @@ fn controller_step<const N: usize>(c: &mut Criterion) {
         for k in 0..=10_000 {
             let s = sc.sample::<N>(k as f64 * sc.dt, plant.x, plant.v, &force);
             let step = ctrl.evaluate(&s, sc.dt).unwrap();
-            plant.step(&step.output.f_tau, &s.f_ext, sc.dt);
+            plant.step(step.f_tau(), &s.f_ext, sc.dt);
             ctrl.commit(&step);
             samples.push(s);
         }
@@ -28,10 +28,10 @@ fn controller_step<const N: usize>(c: &mut Criterion) {
         let s = *samples.last().unwrap();
         group.bench_function(BenchmarkId::from_parameter(kind.name()), |b| {
             b.iter(|| {
-                ctrl.set_state(state);
+                ctrl.set_state(state).unwrap();
                 let step = ctrl.evaluate(black_box(&s), sc.dt).unwrap();
                 ctrl.commit(&step);
-                black_box(step.output.f_tau)
+                black_box(*step.f_tau())
             })
         });
     }

@@ -1,7 +1,7 @@
 //! Profiling aid: the `step` bench's state (N = 1, exponential), evaluated
 //! repeatedly, e.g. `valgrind --tool=callgrind target/release/examples/bench_state 200000`.
-use tank_impedance::control::{build_controller, ControllerKind, Plant, Vector};
-use tank_impedance::scenario::{ForceProfile, Preset};
+use tank_impedance_core::{build_controller, ControllerKind, Plant, Vector};
+use tank_impedance_sim::scenario::{ForceProfile, Preset};
 
 fn main() {
     let sc = Preset::Step.scenario();
@@ -13,7 +13,7 @@ fn main() {
     for k in 0..=10_000 {
         let s = sc.sample::<1>(k as f64 * sc.dt, plant.x, plant.v, &force);
         let step = ctrl.evaluate(&s, sc.dt).unwrap();
-        plant.step(&step.output.f_tau, &s.f_ext, sc.dt);
+        plant.step(step.f_tau(), &s.f_ext, sc.dt);
         ctrl.commit(&step);
         last = Some(s);
     }
@@ -21,11 +21,11 @@ fn main() {
     let state = ctrl.state();
     let n: usize = std::env::args().nth(1).map_or(1, |v| v.parse().unwrap());
     for _ in 0..n {
-        ctrl.set_state(state);
+        ctrl.set_state(state).unwrap();
         let step = ctrl.evaluate(std::hint::black_box(&s), sc.dt).unwrap();
         ctrl.commit(&step);
-        std::hint::black_box(step.output.f_tau);
+        std::hint::black_box(*step.f_tau());
     }
     let step = ctrl.evaluate(&s, sc.dt).unwrap();
-    println!("{:?}\n{:?}", step.output, state);
+    println!("{:?}\n{:?}", step, state);
 }

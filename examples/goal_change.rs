@@ -1,8 +1,8 @@
-//! A new goal at runtime (docs/controller.md §14): the README's table, and the
+//! A new goal at runtime (docs/controller.md §14): the table of docs/results.md, and the
 //! measurement behind the choice of re-basing over a tank-limited goal.
 //!
 //! `cargo run --release --example goal_change` prints:
-//! 1. the README's table ([`goal_change`]): the controller and the plant at
+//! 1. the table of docs/results.md ([`goal_change`]): the controller and the plant at
 //!    their defaults (the paper's `Lambda_c`, `D_c`, `K_c`, a robot of 10 kg,
 //!    `T_0` = 1 J), constant impedance, `x_d` held at 0 and changed to `A` at
 //!    t = 1 s, read 4 s later;
@@ -12,12 +12,12 @@
 //!    the shipped controller from outside and books each step of the goal
 //!    against the tank.
 
-use tank_impedance::control::{
+use tank_impedance_core::{
     build_controller, Controller, ControllerConfig, ControllerKind, Matrix, Plant, PlantParams,
     Sample, TankParams, Vector,
 };
-use tank_impedance::sim::{self, RunSpec};
-use tank_impedance::studies::goal_change;
+use tank_impedance_sim::studies::goal_change;
+use tank_impedance_sim::{self as sim, RunSpec};
 
 const DT: f64 = 1e-3;
 const K_C: f64 = 12.0;
@@ -59,10 +59,10 @@ fn sample(cfg: &ControllerConfig<1>, t: f64, p: &Plant<1>, x_d: f64) -> Sample<1
 /// One step: evaluate, hold the force over `DT`, commit.
 fn step(c: &mut dyn Controller<1>, p: &mut Plant<1>, s: &Sample<1>) -> (f64, f64) {
     let step = c.evaluate(s, DT).unwrap();
-    let o = step.output;
-    p.step(&o.f_tau, &s.f_ext, DT);
+    let o = step;
+    p.step(o.f_tau(), &s.f_ext, DT);
     c.commit(&step);
-    (o.tank_energy.unwrap(), o.reference_energy)
+    (o.tank_energy().unwrap(), o.reference_energy())
 }
 
 fn readme_table() {
@@ -115,7 +115,7 @@ fn tank_limited(a: f64, t_0: f64, d_c: f64) -> (Option<f64>, f64, f64) {
             goal += lo * want;
         }
         let s = sample(&cfg, t, &p, goal);
-        let (rebased, reference) = step(c.as_mut(), &mut p, &s);
+        let (rebased, reference) = step(&mut c, &mut p, &s);
         // the tank-limited goal charges each of its jumps to the tank
         tank = rebased - reference;
         lowest = lowest.min(tank);

@@ -1,14 +1,14 @@
 //! Model error, friction, a wall and varying steps: the tank controllers
-//! before (trusting the robot model, planning for the previous step) and after
+//! before (assuming an exact robot model, planning for the previous step) and after
 //! (measuring and cancelling the model error, planning for `h_max`), and the
 //! conventional controller. `cargo run --release --example model_error`
-//! prints the README's table; `-- --all` every preset and controller.
+//! prints the table of docs/results.md; `-- --all` every preset and controller.
 
-use tank_impedance::choice::Choice;
-use tank_impedance::control::ControllerKind;
-use tank_impedance::scenario::Preset;
-use tank_impedance::sim::{run, RunResult, RunSpec};
-use tank_impedance::studies::cases;
+use tank_impedance_core::Choice;
+use tank_impedance_core::ControllerKind;
+use tank_impedance_sim::scenario::Preset;
+use tank_impedance_sim::studies::cases;
+use tank_impedance_sim::{run, RunResult, RunSpec};
 
 fn main() {
     let all = std::env::args().any(|a| a == "--all");
@@ -28,8 +28,13 @@ fn main() {
             }
             for &kind in kinds {
                 let after = run::<1>(&sc, preset.name(), RunSpec::new(kind), |_, _| {}).unwrap();
-                let before =
-                    run::<1>(&sc, preset.name(), RunSpec::new(kind).trusting(), |_, _| {}).unwrap();
+                let before = run::<1>(
+                    &sc,
+                    preset.name(),
+                    RunSpec::new(kind).assuming_exact_model(),
+                    |_, _| {},
+                )
+                .unwrap();
                 let f = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.4}"));
                 let e = |r: &RunResult| {
                     if r.summary.diverged {

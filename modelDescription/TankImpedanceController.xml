@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{b6d930a5-234c-57e4-8ac6-982319a83f20}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{634d8a90-38d6-5f07-aabd-327fdbb23ee0}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -91,8 +91,8 @@
     <ScalarVariable name="mu" valueReference="9" description="Robot damping/Coriolis matrix used for compensation (eq. 29)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="F_max" valueReference="10" description="Actuator limit per component of F_tau (INF: unlimited)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="INF"/>
+    <ScalarVariable name="F_max" valueReference="10" description="Actuator limit per component of F_tau (1e300 or more, the default, or INF: unlimited)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="1e300"/>
     </ScalarVariable>
     <ScalarVariable name="inertia_floor" valueReference="11" description="Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.1"/>

@@ -6,7 +6,7 @@
 rustc="$1"
 shift
 case " $* " in
-*" --crate-name tank_impedance "* | *" --crate-name fmi_layer "* | *" --crate-name abi_in_process "*)
+*" --crate-name tank_impedance_core "* | *" --crate-name tank_impedance_fmus "* | *" --crate-name fmi_layer "* | *" --crate-name abi_in_process "*)
     exec "$rustc" "$@" -Cpasses=sancov-module -Cllvm-args=-sanitizer-coverage-level=4 \
         -Cllvm-args=-sanitizer-coverage-inline-8bit-counters -Cllvm-args=-sanitizer-coverage-pc-table \
         -Cllvm-args=-sanitizer-coverage-trace-compares

@@ -3,7 +3,7 @@
 # linked in-process) with AddressSanitizer and libFuzzer's coverage
 # instrumentation of the project's own crates (scripts/fuzz-rustc.sh), and
 # runs it for $1 seconds (default 60). Prints libFuzzer's final stats and how
-# many of the instrumented edges of tank_impedance, fmi_layer and the target
+# many of the instrumented edges of tank_impedance_core, tank_impedance_fmus, fmi_layer and the target
 # the run covered. A crash, a sanitizer report or a fatal status fails it.
 #
 # Needs no cargo-fuzz and no nightly: rustup's stable rustc with
@@ -33,4 +33,4 @@ done_line=$(grep -E '^#[0-9]+\s+DONE' "$log" | tail -1)
 covered=$(echo "$done_line" | grep -o 'cov: [0-9]*' | grep -o '[0-9]*')
 echo "$done_line"
 grep -E '^stat::(number_of_executed_units|average_exec_per_sec|peak_rss_mb)' "$log"
-echo "fuzz: covered $covered of the $total instrumented edges of tank_impedance, fmi_layer and the target ($((100 * covered / total)) %), no findings"
+echo "fuzz: covered $covered of the $total instrumented edges of tank_impedance_core, tank_impedance_fmus, fmi_layer and the target ($((100 * covered / total)) %), no findings"

@@ -6,20 +6,19 @@
 //! ```toml
 //! base = "step"                # a preset name, or a scenario file (relative to this one)
 //! t_end = 50.0                 # the runner's flags: t_end, dt, t0, controller,
-//!                              # tank_update, f_max, model_error_gain, dof, trusting
+//!                              # tank_update, f_max, model_error_gain, dof, assume_exact_model
 //! [axes]                       # any scenario key in dotted form, or a flag
 //! controller = ["conventional", "exponential"]
 //! "tank.T_max" = [5.0, 20.0]
 //! dt = [0.001, 0.01]
 //! ```
 
-use crate::choice::Choice;
-use crate::control::{ConfigError, ControllerKind, TankUpdate};
-use crate::models::experiment::Experiment;
-use crate::scenario::{Preset, Scenario};
-use crate::sim::{self, RunSpec};
 use serde::Serialize;
 use std::path::Path;
+use tank_impedance_core::{Choice, ControllerKind, TankUpdate};
+use tank_impedance_fmus::experiment::Experiment;
+use tank_impedance_sim::scenario::{Preset, Scenario};
+use tank_impedance_sim::{self as sim, ConfigError, RunSpec};
 use toml::{Table, Value};
 
 /// The flags a study may set (at the top or as an axis), as the runner names them.
@@ -32,7 +31,7 @@ const FLAGS: [&str; 9] = [
     "f_max",
     "model_error_gain",
     "dof",
-    "trusting",
+    "assume_exact_model",
 ];
 
 /// Which runs a study's runs are for: the FMUs need an [`Experiment`].
@@ -79,7 +78,7 @@ struct Flags {
     f_max: Option<f64>,
     model_error_gain: Option<f64>,
     dof: usize,
-    trusting: bool,
+    assume_exact_model: bool,
 }
 
 impl Flags {
@@ -95,8 +94,8 @@ impl Flags {
         if let Some(f) = self.f_max {
             spec.f_max = f;
         }
-        if self.trusting {
-            spec = spec.trusting();
+        if self.assume_exact_model {
+            spec = spec.assuming_exact_model();
         }
         if let Some(g) = self.model_error_gain {
             spec.model_error_gain = g;
@@ -116,8 +115,8 @@ impl Flags {
         if let Some(f) = self.f_max {
             a.extend(["--f-max".into(), f.to_string()]);
         }
-        if self.trusting {
-            a.push("--trusting".into());
+        if self.assume_exact_model {
+            a.push("--assume-exact-model".into());
         }
         if let Some(g) = self.model_error_gain {
             a.extend(["--model-error-gain".into(), g.to_string()]);
@@ -135,9 +134,15 @@ fn number(key: &str, v: &Value) -> Result<f64, ConfigError> {
 }
 
 fn choice<C: Choice>(key: &str, v: &Value) -> Result<C, ConfigError> {
-    v.as_str()
-        .and_then(C::from_name)
-        .ok_or_else(|| err(key, format!("{v} is not one of {}", C::names().join(", "))))
+    v.as_str().and_then(C::from_name).ok_or_else(|| {
+        err(
+            key,
+            format!(
+                "{v} is not one of {}",
+                C::names().collect::<Vec<_>>().join(", ")
+            ),
+        )
+    })
 }
 
 /// Sets `key` (a flag or a dotted scenario key) to `v`.
@@ -157,8 +162,9 @@ fn apply(key: &str, v: &Value, sc: &mut Table, flags: &mut Flags) -> Result<(), 
                 _ => return Err(err(key, format!("{v} is not one of 1, 3, 7"))),
             }
         }
-        "trusting" => {
-            flags.trusting = v
+        // (`trusting`: its name before)
+        "assume_exact_model" | "trusting" => {
+            flags.assume_exact_model = v
                 .as_bool()
                 .ok_or_else(|| err(key, format!("{v} is not true or false")))?
         }
@@ -238,7 +244,7 @@ fn parse(text: &str, dir: &Path) -> Result<Study, ConfigError> {
         f_max: None,
         model_error_gain: None,
         dof: 1,
-        trusting: false,
+        assume_exact_model: false,
     };
     let mut axes = Vec::new();
     for (key, v) in &doc {

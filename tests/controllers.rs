@@ -5,12 +5,12 @@
 mod common;
 
 use common::Loop;
-use tank_impedance::control::{
+use tank_impedance_core::{
     build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Sample, TankFunction,
     TankParams, TankUpdate, Vector,
 };
-use tank_impedance::scenario::Preset;
-use tank_impedance::sim::{self, RunSpec};
+use tank_impedance_sim::scenario::Preset;
+use tank_impedance_sim::{self as sim, RunSpec};
 
 const TANKS: [ControllerKind; 2] = [ControllerKind::Quadratic, ControllerKind::Exponential];
 
@@ -63,23 +63,23 @@ fn close(a: f64, b: f64) -> bool {
 fn conventional_realises_the_desired_impedance_by_hand() {
     // e'' = (3 - 2*0.2 - 4*0.2)/5 = 0.36; F = 10 (0.1 + 0.36) + 0.05*0.5 + 2 - 3 = 3.625
     let c = build_controller(ControllerKind::Conventional, &config(0.1, 20.0, 1.0)).unwrap();
-    let out = c.evaluate(&hand_sample(0.0), 1e-3).unwrap().output;
-    assert!(close(out.f_tau[0], 3.625), "{}", out.f_tau[0]);
-    assert!(close(out.e[0], 0.2) && close(out.e_dot[0], 0.2));
+    let out = c.evaluate(&hand_sample(0.0), 1e-3).unwrap();
+    assert!(close(out.f_tau()[0], 3.625), "{}", out.f_tau()[0]);
+    assert!(close(out.e()[0], 0.2) && close(out.e_dot()[0], 0.2));
     // (19): 1/2 5 0.04 + 1/2 4 0.04
-    assert!(close(out.storage, 0.18));
-    assert_eq!(out.tank_energy, None);
+    assert!(close(out.storage(), 0.18));
+    assert_eq!(out.tank_energy(), None);
 }
 
 #[test]
 fn full_tank_realises_the_desired_impedance_by_hand() {
     for kind in TANKS {
         let c = build_controller(kind, &config(0.1, 1e6, 1e6)).unwrap();
-        let out = c.evaluate(&hand_sample(0.0), 1e-3).unwrap().output;
-        assert_eq!(out.valve, 1.0, "{kind:?}");
-        assert!(close(out.f_tau[0], 3.625), "{kind:?}: {}", out.f_tau[0]);
+        let out = c.evaluate(&hand_sample(0.0), 1e-3).unwrap();
+        assert_eq!(out.valve(), 1.0, "{kind:?}");
+        assert!(close(out.f_tau()[0], 3.625), "{kind:?}: {}", out.f_tau()[0]);
         // (27): V_c = 1/2 10 0.04 + 1/2 12 0.04 = 0.44, plus T
-        assert!(close(out.storage, 0.44 + 1e6));
+        assert!(close(out.storage(), 0.44 + 1e6));
     }
 }
 
@@ -92,12 +92,12 @@ fn empty_tank_realises_the_constant_impedance_by_hand() {
     for kind in TANKS {
         let c = build_controller(kind, &config(0.5, 20.0, 0.2)).unwrap();
         for (h, f) in [(0.0, 0.425), (0.1, 10.0 * (0.1 + 0.28 / 10.08) - 0.975)] {
-            let out = c.evaluate(&hand_sample(0.0), h).unwrap().output;
-            assert_eq!(out.valve, 0.0, "{kind:?}");
+            let out = c.evaluate(&hand_sample(0.0), h).unwrap();
+            assert_eq!(out.valve(), 0.0, "{kind:?}");
             assert!(
-                close(out.f_tau[0], f),
+                close(out.f_tau()[0], f),
                 "{kind:?} h={h}: {} vs {f}",
-                out.f_tau[0]
+                out.f_tau()[0]
             );
         }
     }
@@ -108,7 +108,7 @@ fn closed_valve_is_passive_over_one_step_by_hand() {
     // the midpoint constant impedance over one exactly integrated step:
     // V_c(k+1) - V_c(k) - F_ext de = -h e'_mid D_c e'_mid <= 0, where a
     // velocity reversal within the step makes the sample-time law push energy in
-    use tank_impedance::control::{Plant, PlantParams};
+    use tank_impedance_core::{Plant, PlantParams};
     let cfg = config(0.5, 20.0, 0.2);
     let c = build_controller(ControllerKind::Exponential, &cfg).unwrap();
     let mut s = hand_sample(0.0);
@@ -116,7 +116,7 @@ fn closed_valve_is_passive_over_one_step_by_hand() {
     s.f_ext[0] = -30.0;
     s.a_d[0] = 0.0;
     let h = 0.05;
-    let out = c.evaluate(&s, h).unwrap().output;
+    let out = c.evaluate(&s, h).unwrap();
     let params = PlantParams {
         lambda: cfg.robot.lambda,
         mu: Matrix::<1>::zeros(),
@@ -124,12 +124,12 @@ fn closed_valve_is_passive_over_one_step_by_hand() {
     };
     let mut plant = Plant::new(params, s.x, s.v).unwrap();
     // a plant without mu, so the controller's mu v compensation is taken back out
-    plant.step(&(out.f_tau - cfg.robot.mu * s.v), &s.f_ext, h);
+    plant.step(&(out.f_tau() - cfg.robot.mu * s.v), &s.f_ext, h);
     // the reference moves with v_d and a_d = 0
     let e1 = plant.x[0] - (s.x_d[0] + s.v_d[0] * h);
     let ed1 = plant.v[0] - s.v_d[0];
     let v = |e: f64, ed: f64| 0.5 * 10.0 * ed * ed + 0.5 * 12.0 * e * e;
-    let (e0, ed0) = (out.e[0], out.e_dot[0]);
+    let (e0, ed0) = (out.e()[0], out.e_dot()[0]);
     assert!(ed0 * ed1 < 0.0, "the velocity reverses within the step");
     let cost = v(e1, ed1) - v(e0, ed0) - s.f_ext[0] * (e1 - e0);
     let ed_mid = (e1 - e0) / h;
@@ -145,28 +145,27 @@ fn exact_booking_by_hand() {
     for kind in TANKS {
         let mut c = build_controller(kind, &config(0.1, 20.0, 1.0)).unwrap();
         let first = c.evaluate(&hand_sample(0.0), 1e-3).unwrap();
-        assert_eq!(first.output.tank_energy, Some(1.0));
+        assert_eq!(first.tank_energy(), Some(1.0));
         c.commit(&first);
         let out = c
             .evaluate(&hand_sample_at(1e-3, 0.2002, 0.19), 1e-3)
-            .unwrap()
-            .output;
-        assert_eq!(out.reference_jump, None);
-        let t = out.tank_energy.unwrap();
+            .unwrap();
+        assert_eq!(out.reference_jump(), None);
+        let t = out.tank_energy().unwrap();
         assert!(close(t, 1.01961976), "{kind:?}: {t}");
         assert!(
-            close(out.p_tank, (1.0 - 1.01961976) / 1e-3),
+            close(out.p_tank(), (1.0 - 1.01961976) / 1e-3),
             "{}",
-            out.p_tank
+            out.p_tank()
         );
         assert!(
-            out.passivity_margin.abs() < 1e-15,
+            out.passivity_margin().abs() < 1e-15,
             "{}",
-            out.passivity_margin
+            out.passivity_margin()
         );
-        assert_eq!(out.sigma, Some(1.0));
+        assert_eq!(out.sigma(), Some(1.0));
         let storage = kind.tank_function().unwrap();
-        assert!(close(out.x_t.unwrap(), storage.state(t)));
+        assert!(close(out.x_t().unwrap(), storage.state(t)));
     }
 }
 
@@ -181,26 +180,26 @@ fn a_goal_change_is_booked_as_reference_energy_by_hand() {
         let first = c.evaluate(&hand_sample(0.0), 1e-3).unwrap();
         c.commit(&first);
         let mut s = hand_sample_at(1e-3, 0.2002, 0.19);
-        let without = c.evaluate(&s, 1e-3).unwrap().output;
+        let without = c.evaluate(&s, 1e-3).unwrap();
         s.x_d[0] += 0.1;
-        let out = c.evaluate(&s, 1e-3).unwrap().output;
+        let out = c.evaluate(&s, 1e-3).unwrap();
         let jump = match kind {
             // the conventional controller's storage is V_d (19): K_d = 4
             ControllerKind::Conventional => 0.5 * 4.0 * (0.1002f64.powi(2) - 0.2002f64.powi(2)),
             _ => 0.5 * 12.0 * (0.1002f64.powi(2) - 0.2002f64.powi(2)),
         };
         assert!(
-            close(out.reference_jump.unwrap().energy, jump),
+            close(out.reference_jump().unwrap().energy, jump),
             "{kind:?}: {out:?}"
         );
-        assert!(close(out.reference_energy, jump), "{kind:?}");
-        assert!(out.reference_jump_started);
+        assert!(close(out.reference_energy(), jump), "{kind:?}");
+        assert!(out.reference_jump_started());
         if kind != ControllerKind::Conventional {
-            assert!(close(out.tank_energy.unwrap(), 1.01961976), "{kind:?}");
+            assert!(close(out.tank_energy().unwrap(), 1.01961976), "{kind:?}");
         }
         // booked piecewise, the loop is as passive as without the jump
         assert!(
-            (out.passivity_margin - without.passivity_margin).abs() < 1e-15,
+            (out.passivity_margin() - without.passivity_margin()).abs() < 1e-15,
             "{kind:?}: {out:?}"
         );
     }
@@ -214,14 +213,13 @@ fn a_full_tank_refuses_energy() {
     c.commit(&first);
     let out = c
         .evaluate(&hand_sample_at(1e-3, 0.2002, 0.19), 1e-3)
-        .unwrap()
-        .output;
-    assert_eq!(out.tank_energy, Some(20.0));
-    assert_eq!(out.sigma, Some(0.0));
+        .unwrap();
+    assert_eq!(out.tank_energy(), Some(20.0));
+    assert_eq!(out.sigma(), Some(0.0));
     assert!(
-        close(out.passivity_margin, 0.01961976),
+        close(out.passivity_margin(), 0.01961976),
         "{}",
-        out.passivity_margin
+        out.passivity_margin()
     );
 }
 
@@ -239,11 +237,15 @@ fn paper_update_by_hand() {
         let mut c = build_controller(kind, &cfg).unwrap();
         // horizon 0: the closed-valve acceleration of the continuous law, as in the paper
         let first = c.evaluate(&hand_sample(0.0), 0.0).unwrap();
-        assert_eq!(first.output.valve, 1.0);
-        assert!(close(first.output.f_tau[0], 3.625));
+        assert_eq!(first.valve(), 1.0);
+        assert!(close(first.f_tau()[0], 3.625));
         c.commit(&first);
-        let out = c.evaluate(&hand_sample(1e-3), 1e-3).unwrap().output;
-        assert!(close(out.x_t.unwrap(), x_next), "{kind:?}: {:?}", out.x_t);
+        let out = c.evaluate(&hand_sample(1e-3), 1e-3).unwrap();
+        assert!(
+            close(out.x_t().unwrap(), x_next),
+            "{kind:?}: {:?}",
+            out.x_t()
+        );
     }
 }
 
@@ -293,8 +295,8 @@ fn never_empty_equals_conventional<const N: usize>(seed: u64) {
             "N={N} {kind:?}"
         );
         for (k, (a, b)) in trace.outputs.iter().zip(&reference.outputs).enumerate() {
-            assert_eq!(a.valve, 1.0, "N={N} {kind:?} k={k}");
-            assert_eq!(a.f_tau, b.f_tau, "N={N} {kind:?} k={k}");
+            assert_eq!(a.valve(), 1.0, "N={N} {kind:?} k={k}");
+            assert_eq!(a.f_tau(), b.f_tau(), "N={N} {kind:?} k={k}");
             assert_eq!(trace.x[k], reference.x[k], "N={N} {kind:?} k={k}");
         }
     }
@@ -329,9 +331,13 @@ fn coupled_tanks_are_passive<const N: usize>(seed: u64) {
         assert!(trace.error.is_none(), "{:?}", trace.error);
         assert_eq!(trace.outputs.len(), lp.steps + 1);
         for o in &trace.outputs {
-            assert!(o.passivity_margin >= -1e-9, "N={N}: {}", o.passivity_margin);
-            assert!(o.tank_energy.unwrap() >= 0.0);
-            assert!(o.e.amax() < 5.0);
+            assert!(
+                o.passivity_margin() >= -1e-9,
+                "N={N}: {}",
+                o.passivity_margin()
+            );
+            assert!(o.tank_energy().unwrap() >= 0.0);
+            assert!(o.e().amax() < 5.0);
         }
     }
 }
@@ -361,15 +367,15 @@ fn tanks_ride_through_the_zero_crossing_of_lambda_d() {
             let mut t_min_seen = f64::INFINITY;
             let r = sim::run::<1>(&sc, "step", RunSpec::new(kind), |s, o| {
                 assert!(
-                    o.f_tau.iter().all(|f| f.is_finite() && f.abs() < 500.0),
+                    o.f_tau().iter().all(|f| f.is_finite() && f.abs() < 500.0),
                     "t={} F={}",
                     s.t,
-                    o.f_tau
+                    o.f_tau()
                 );
                 if (s.t - 15.0 * std::f64::consts::PI).abs() < 0.5 * dt {
-                    assert!(o.inertia_limited, "floor active at the crossing");
+                    assert!(o.inertia_limited(), "floor active at the crossing");
                 }
-                t_min_seen = t_min_seen.min(o.tank_energy.unwrap());
+                t_min_seen = t_min_seen.min(o.tank_energy().unwrap());
             })
             .unwrap();
             assert!(
@@ -459,12 +465,12 @@ fn exact_tanks_differ_only_in_the_reported_state() {
         "random",
         RunSpec::new(ControllerKind::Exponential),
         |_, o| {
-            assert_eq!(o.f_tau, quad[k].f_tau);
-            assert_eq!(o.tank_energy, quad[k].tank_energy);
-            let t = o.tank_energy.unwrap();
-            assert!(close(o.x_t.unwrap(), TankFunction::Exponential.state(t)));
+            assert_eq!(o.f_tau(), quad[k].f_tau());
+            assert_eq!(o.tank_energy(), quad[k].tank_energy());
+            let t = o.tank_energy().unwrap();
+            assert!(close(o.x_t().unwrap(), TankFunction::Exponential.state(t)));
             assert!(close(
-                quad[k].x_t.unwrap(),
+                quad[k].x_t().unwrap(),
                 TankFunction::Quadratic.state(t)
             ));
             k += 1;
@@ -517,8 +523,8 @@ fn force_limit_is_respected_and_booked() {
     };
     let mut saturated = 0;
     let r = sim::run::<1>(&sc, "step", spec, |_, o| {
-        assert!(o.f_tau[0].abs() <= 20.0);
-        saturated += (o.f_tau[0].abs() == 20.0) as usize;
+        assert!(o.f_tau()[0].abs() <= 20.0);
+        saturated += (o.f_tau()[0].abs() == 20.0) as usize;
     })
     .unwrap();
     assert!(saturated > 1000, "{saturated}");
@@ -540,8 +546,8 @@ fn a_limit_too_tight_to_track_puts_the_tank_in_debt_honestly() {
         ..RunSpec::new(ControllerKind::Exponential)
     };
     let r = sim::run::<1>(&sc, "step", spec, |_, o| {
-        assert!(o.f_tau[0].abs() <= 8.0);
-        assert!(o.x_t.unwrap().is_finite());
+        assert!(o.f_tau()[0].abs() <= 8.0);
+        assert!(o.x_t().unwrap().is_finite());
     })
     .unwrap();
     assert!(!r.summary.diverged);

@@ -21,10 +21,10 @@
 //! search and MODEL_ERROR_REPORT=1 (with --nocapture) prints one line per case.
 
 use proptest::prelude::*;
-use tank_impedance::choice::Choice;
-use tank_impedance::control::{ControllerConfig, ControllerKind, ForceSensing, Vector};
-use tank_impedance::scenario::{Model, Preset, Scenario, WallSpec};
-use tank_impedance::sim::{self, RunSpec};
+use tank_impedance_core::Choice;
+use tank_impedance_core::{ControllerConfig, ControllerKind, ForceSensing, Vector};
+use tank_impedance_sim::scenario::{Model, Preset, Scenario, WallSpec};
+use tank_impedance_sim::{self as sim, RunSpec};
 
 #[derive(Debug, Clone)]
 struct Case {
@@ -103,9 +103,9 @@ fn run_case<const N: usize>(c: &Case, spec: RunSpec) -> (sim::RunResult, Seen) {
         margin: f64::INFINITY,
     };
     let r = sim::run::<N>(&c.scenario, "family", spec, |_, o| {
-        let t = o.tank_energy.unwrap();
+        let t = o.tank_energy().unwrap();
         seen.t_min = seen.t_min.min(t);
-        seen.margin = seen.margin.min(o.passivity_margin);
+        seen.margin = seen.margin.min(o.passivity_margin());
     })
     .unwrap();
     (r, seen)
@@ -130,7 +130,7 @@ fn check<const N: usize>(c: &Case) -> Result<(), TestCaseError> {
     let h = c.scenario.dt_max.unwrap_or(c.scenario.dt);
     let undershoot = (t_min - seen.t_min) / t_min;
     if std::env::var_os("MODEL_ERROR_REPORT").is_some() {
-        let (before, _) = run_case::<N>(c, RunSpec::new(c.kind).trusting());
+        let (before, _) = run_case::<N>(c, RunSpec::new(c.kind).assuming_exact_model());
         println!(
             "case force={:?} t_end={} h={h:.4} varying={} N={N} inertia={:.3} mu={:.3} F_c={:.2} wall={:?} undershoot={undershoot:.4} before={:.4} true={:.4} maxe={:.3} diverged={}",
             c.scenario.force.kind,
@@ -213,7 +213,13 @@ fn the_issues_table_before_and_after() {
         });
         (s.plant.lambda, s.plant.mu) = (lambda, mu);
         let kind = ControllerKind::Exponential;
-        let before = sim::run::<1>(&s, "step", RunSpec::new(kind).trusting(), |_, _| {}).unwrap();
+        let before = sim::run::<1>(
+            &s,
+            "step",
+            RunSpec::new(kind).assuming_exact_model(),
+            |_, _| {},
+        )
+        .unwrap();
         let after = sim::run::<1>(&s, "step", RunSpec::new(kind), |_, _| {}).unwrap();
         let (b, a) = (before.summary, after.summary);
         assert!(
@@ -252,7 +258,13 @@ fn varying_steps_are_planned_for_h_max() {
         (s.dt, s.dt_max, s.dt_seed) = (1e-4, Some(0.02), seed);
         s.t_end = 50.0;
         let kind = ControllerKind::Exponential;
-        let before = sim::run::<1>(&s, "step", RunSpec::new(kind).trusting(), |_, _| {}).unwrap();
+        let before = sim::run::<1>(
+            &s,
+            "step",
+            RunSpec::new(kind).assuming_exact_model(),
+            |_, _| {},
+        )
+        .unwrap();
         let after = sim::run::<1>(&s, "step", RunSpec::new(kind), |_, _| {}).unwrap();
         assert!(
             before.summary.tank_energy_min.unwrap() < 0.9 * s.tank.t_min,
@@ -274,18 +286,21 @@ fn an_exact_model_changes_nothing() {
             let s = preset.scenario();
             let mut old = Vec::new();
             let mut new = Vec::new();
-            sim::run::<1>(&s, "paper", RunSpec::new(kind).trusting(), |_, o| {
-                old.push(*o)
-            })
+            sim::run::<1>(
+                &s,
+                "paper",
+                RunSpec::new(kind).assuming_exact_model(),
+                |_, o| old.push(*o),
+            )
             .unwrap();
             sim::run::<1>(&s, "paper", RunSpec::new(kind), |_, o| new.push(*o)).unwrap();
             assert_eq!(old.len(), new.len());
             for (a, b) in old.iter().zip(&new) {
-                assert_eq!(a.f_tau, b.f_tau, "{} {}", preset.name(), kind.name());
-                assert_eq!(a.tank_energy, b.tank_energy);
-                assert_eq!(b.model_error_force, Vector::<1>::zeros());
-                assert_eq!(b.recovery, 0.0);
-                assert!(b.tank_low_started.is_none());
+                assert_eq!(a.f_tau(), b.f_tau(), "{} {}", preset.name(), kind.name());
+                assert_eq!(a.tank_energy(), b.tank_energy());
+                assert_eq!(*b.model_error_force(), Vector::<1>::zeros());
+                assert_eq!(b.recovery(), 0.0);
+                assert!(b.tank_low_started().is_none());
             }
         }
     }

@@ -3,8 +3,8 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use tank_impedance::control::{build_controller, ControllerKind, Plant, TankUpdate, Vector};
-use tank_impedance::scenario::{ForceProfile, Preset};
+use tank_impedance_core::{build_controller, ControllerKind, Plant, TankUpdate, Vector};
+use tank_impedance_sim::scenario::{ForceProfile, Preset};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -45,8 +45,8 @@ fn steps_allocate_nothing<const N: usize>() {
                     let t = k as f64 * dt;
                     let s = sc.sample::<N>(t, plant.x, plant.v, &force);
                     let step = c.evaluate(&s, dt).unwrap();
-                    *limited += step.output.inertia_limited as usize;
-                    plant.step(&step.output.f_tau, &s.f_ext, dt);
+                    *limited += step.inertia_limited() as usize;
+                    plant.step(step.f_tau(), &s.f_ext, dt);
                     c.commit(&step);
                 }
             };

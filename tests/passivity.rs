@@ -20,13 +20,13 @@ mod common;
 
 use common::Loop;
 use proptest::prelude::*;
-use tank_impedance::control::{
+use tank_impedance_core::{
     ControllerConfig, ControllerKind, Matrix, PlantParams, TankParams, Vector,
 };
-use tank_impedance::scenario::{
+use tank_impedance_sim::scenario::{
     Force, ForceKind, Impedance, Plant, Scenario, Schedule, Tank, Trajectory,
 };
-use tank_impedance::sim::{self, RunSpec};
+use tank_impedance_sim::{self as sim, RunSpec};
 
 /// How far below `T_min` the tank may go, as a fraction of `T_min`
 /// (docs/controller.md §6: the worst of 40 012 random cases was 25 %).
@@ -150,8 +150,8 @@ fn check<const N: usize>(c: &Case) -> Result<(), TestCaseError> {
     let mut worst_margin = f64::INFINITY;
     let mut lowest_tank = f64::INFINITY;
     let r = sim::run::<N>(&c.scenario, "random", RunSpec::new(c.kind), |_, o| {
-        worst_margin = worst_margin.min(o.passivity_margin);
-        lowest_tank = lowest_tank.min(o.tank_energy.unwrap());
+        worst_margin = worst_margin.min(o.passivity_margin());
+        lowest_tank = lowest_tank.min(o.tank_energy().unwrap());
     })
     .map_err(|e| TestCaseError::fail(e.to_string()))?;
     prop_assert!(!r.summary.diverged, "{:?}", r.summary.reason);
@@ -312,12 +312,12 @@ fn check_coupled<const N: usize>(c: &CoupledCase) -> Result<(), TestCaseError> {
     let lowest = trace
         .outputs
         .iter()
-        .map(|o| o.tank_energy.unwrap())
+        .map(|o| o.tank_energy().unwrap())
         .fold(f64::INFINITY, f64::min);
     let worst = trace
         .outputs
         .iter()
-        .map(|o| o.passivity_margin)
+        .map(|o| o.passivity_margin())
         .fold(f64::INFINITY, f64::min);
     report(
         &format!("{N}dof"),
@@ -328,17 +328,17 @@ fn check_coupled<const N: usize>(c: &CoupledCase) -> Result<(), TestCaseError> {
     );
     for o in &trace.outputs {
         prop_assert!(
-            o.passivity_margin >= -1e-9,
+            o.passivity_margin() >= -1e-9,
             "passivity margin {}",
-            o.passivity_margin
+            o.passivity_margin()
         );
-        let t = o.tank_energy.unwrap();
+        let t = o.tank_energy().unwrap();
         prop_assert!(t >= 0.0, "tank {t}");
         prop_assert!(
             t >= t_min * (1.0 - UNDERSHOOT_BOUND),
             "T = {t} J below T_min = {t_min} J by more than the bound"
         );
-        prop_assert!(o.f_tau.iter().all(|f| f.is_finite()));
+        prop_assert!(o.f_tau().iter().all(|f| f.is_finite()));
     }
     Ok(())
 }

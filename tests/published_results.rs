@@ -1,20 +1,20 @@
-//! Every number the README publishes about the paper's scenarios, checked at
-//! the precision it is printed with. The two result tables and the paper
-//! update's bullets are parsed from README.md itself, so the README and the
-//! code cannot drift apart: a change that moves a printed digit fails here,
-//! and so does an edit of the README that the code does not reproduce.
+//! Every number docs/results.md publishes about the paper's scenarios, checked
+//! at the precision it is printed with. The result tables and the paper
+//! update's bullets are parsed from docs/results.md itself, so the page and
+//! the code cannot drift apart: a change that moves a printed digit fails
+//! here, and so does an edit of the page that the code does not reproduce.
 //! The prose claims (the "Where the paper's claims hold" table) and the
 //! numbers of docs/controller.md are asserted one by one below, each next to
-//! the sentence it guards. Timings are printed-only (README, "Which numbers
+//! the sentence it guards. Timings are printed-only (docs/results.md, "Which numbers
 //! are guarded").
 
-use fmu_harness::readme::{self, like, table};
+use fmu_harness::published::{self, like, table};
 use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
-use tank_impedance::choice::Choice;
-use tank_impedance::control::{ControllerKind, TankUpdate};
-use tank_impedance::scenario::{ForceKind, Preset};
-use tank_impedance::sim::{self, RunResult, RunSpec, DIVERGENCE_LIMIT};
+use tank_impedance_core::Choice;
+use tank_impedance_core::{ControllerKind, TankUpdate};
+use tank_impedance_sim::scenario::{ForceKind, Preset};
+use tank_impedance_sim::{self as sim, RunResult, RunSpec, DIVERGENCE_LIMIT};
 
 #[track_caller]
 fn assert_printed(what: &str, printed: &str, v: f64) {
@@ -79,7 +79,7 @@ fn kind(name: &str) -> ControllerKind {
         .unwrap_or_else(|| panic!("no controller {name}"))
 }
 
-/// README, "Results: the paper's section 5, measured": the nine runs, every cell.
+/// docs/results.md, "The paper's section 5, measured": the nine runs, every cell.
 #[test]
 fn the_nine_paper_runs_match_the_readme_table_digit_for_digit() {
     let rows = table("| scenario | controller | diverged at (s) |");
@@ -114,7 +114,7 @@ fn the_nine_paper_runs_match_the_readme_table_digit_for_digit() {
     }
 }
 
-/// README, the paper's own tank ODE on `step`: every cell, including the two
+/// docs/results.md, the paper's own tank ODE on `step`: every cell, including the two
 /// singular runs (when and why they end).
 #[test]
 fn the_paper_update_matches_the_readme_table() {
@@ -153,7 +153,7 @@ fn the_paper_update_matches_the_readme_table() {
             let message = r.summary.reason.as_deref().unwrap();
             assert!(
                 message.contains(quoted),
-                "{}: the run says {message:?}, the README quotes {quoted:?}",
+                "{}: the run says {message:?}, docs/results.md quotes {quoted:?}",
                 what("why")
             );
             assert!([rms, max, margin].iter().all(|c| c.as_str() == "-"));
@@ -161,17 +161,17 @@ fn the_paper_update_matches_the_readme_table() {
     }
 }
 
-/// README: "On the other presets with T_0 = 1 J, the paper update's passivity
+/// docs/results.md: "On the other presets with T_0 = 1 J, the paper update's passivity
 /// margin is: - free: ... (quadratic) and ... (exponential); - random: ...".
 #[test]
 fn the_paper_update_margins_on_the_other_presets_match_the_readme() {
-    let text = readme::text();
+    let text = published::text();
     for preset in [Preset::Free, Preset::Random] {
         let prefix = format!("- {}: ", preset.name());
         let line = text
             .lines()
             .find(|l| l.starts_with(&prefix))
-            .unwrap_or_else(|| panic!("no README line {prefix:?}"));
+            .unwrap_or_else(|| panic!("no line {prefix:?} in docs/results.md"));
         let numbers: Vec<&str> = line
             .split_whitespace()
             .filter(|w| w.starts_with('\u{2212}') || w.starts_with('-') && w.len() > 1)
@@ -192,7 +192,7 @@ fn the_paper_update_margins_on_the_other_presets_match_the_readme() {
     }
 }
 
-/// README, "Where the paper's claims hold and where they do not", row by row.
+/// docs/results.md, "Where the paper's claims hold and where they do not", row by row.
 #[test]
 fn the_claims_table_holds() {
     let tanks = [ControllerKind::Quadratic, ControllerKind::Exponential];
@@ -204,8 +204,8 @@ fn the_claims_table_holds() {
         let mut valve_min: f64 = 1.0;
         sim::run::<1>(&sc, "free", RunSpec::new(k), |s, o| {
             if s.t <= 45.0 {
-                max_e = max_e.max(o.e.amax());
-                valve_min = valve_min.min(o.valve);
+                max_e = max_e.max(o.e().amax());
+                valve_min = valve_min.min(o.valve());
             }
         })
         .unwrap();
@@ -365,7 +365,7 @@ fn the_inertia_floor_is_active_exactly_where_the_docs_say() {
         for k in [ControllerKind::Quadratic, ControllerKind::Exponential] {
             let (mut first, mut last) = (None, None);
             sim::run::<1>(&p.scenario(), p.name(), RunSpec::new(k), |s, o| {
-                if o.inertia_limited {
+                if o.inertia_limited() {
                     first.get_or_insert(s.t);
                     last = Some(s.t);
                 }
@@ -378,7 +378,7 @@ fn the_inertia_floor_is_active_exactly_where_the_docs_say() {
 }
 
 /// docs/controller.md §6: "On the paper's runs at 1 ms the undershoot is at
-/// most 1.1e-11 J"; and the README's `T min` column is T_min to its 4 decimals.
+/// most 1.1e-11 J"; and the results' `T min` column is T_min to its 4 decimals.
 #[test]
 fn the_undershoot_on_the_paper_runs_is_the_documented_one() {
     let mut worst: f64 = 0.0;
@@ -451,7 +451,7 @@ fn the_actuator_limit_numbers_are_the_documented_ones() {
         &Preset::Step.scenario(),
         "step",
         RunSpec::new(ControllerKind::Exponential),
-        |_, o| needed = needed.max(o.f_tau.amax()),
+        |_, o| needed = needed.max(o.f_tau().amax()),
     )
     .unwrap();
     assert_printed("force needed", "35", needed);
@@ -465,9 +465,9 @@ fn the_actuator_limit_numbers_are_the_documented_ones() {
             ..RunSpec::new(k)
         };
         let r = sim::run::<1>(&Preset::Step.scenario(), "step", spec, |_, o| {
-            saturated += (o.f_tau.amax() == f_max) as usize;
-            if o.tank_energy.unwrap() < 0.0 {
-                debt_x_t.push(o.x_t.unwrap());
+            saturated += (o.f_tau().amax() == f_max) as usize;
+            if o.tank_energy().unwrap() < 0.0 {
+                debt_x_t.push(o.x_t().unwrap());
             }
         })
         .unwrap();
@@ -497,12 +497,12 @@ fn the_actuator_limit_numbers_are_the_documented_ones() {
     }
 }
 
-/// The README's model-error table (docs/controller.md §13): every named case,
-/// the controller as it was (`trusting`) and as it is, digit for digit.
+/// The model-error table of docs/results.md (docs/controller.md §13): every named case,
+/// the controller as it was (`assuming_exact_model`) and as it is, digit for digit.
 #[test]
 fn the_model_error_table_matches_the_readme() {
     let rows = table("| case | min T before (J) |");
-    let cases = tank_impedance::studies::cases();
+    let cases = tank_impedance_sim::studies::cases();
     assert_eq!(rows.len(), cases.len(), "one row per named case");
     for (row, case) in rows.iter().zip(&cases) {
         let [name, before_t, after_t, true_t, before_e, after_e, error_energy] = row.as_slice()
@@ -513,7 +513,13 @@ fn the_model_error_table_matches_the_readme() {
         let s = case.scenario();
         let kind = ControllerKind::Exponential;
         let after = sim::run::<1>(&s, "step", RunSpec::new(kind), |_, _| {}).unwrap();
-        let before = sim::run::<1>(&s, "step", RunSpec::new(kind).trusting(), |_, _| {}).unwrap();
+        let before = sim::run::<1>(
+            &s,
+            "step",
+            RunSpec::new(kind).assuming_exact_model(),
+            |_, _| {},
+        )
+        .unwrap();
         let what = |col: &str| format!("{name}: {col}");
         assert!(
             !before.summary.diverged && !after.summary.diverged,
@@ -537,7 +543,7 @@ fn the_model_error_table_matches_the_readme() {
             error_energy,
             after.summary.model_error_energy,
         );
-        // the conventional controller diverges where the README says
+        // the conventional controller diverges where docs/results.md says
         let conventional = sim::run::<1>(
             &s,
             "step",
@@ -553,7 +559,7 @@ fn the_model_error_table_matches_the_readme() {
     }
 }
 
-/// The README's goal-change table (docs/controller.md §14): every cell.
+/// The goal-change table of docs/results.md (docs/controller.md §14): every cell.
 #[test]
 fn the_goal_change_table_matches_the_readme() {
     let rows = table("| new goal A | min T after the jump (J) |");
@@ -566,7 +572,7 @@ fn the_goal_change_table_matches_the_readme() {
         let mut x = 0.0;
         let spec = RunSpec::new(ControllerKind::Exponential);
         let r = sim::run::<1>(
-            &tank_impedance::studies::goal_change(a),
+            &tank_impedance_sim::studies::goal_change(a),
             "goal",
             spec,
             |s, _| x = s.x[0],

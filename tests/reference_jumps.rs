@@ -5,12 +5,12 @@
 //! stays at rounding.
 
 use proptest::prelude::*;
-use tank_impedance::control::{
-    build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Output, Plant,
-    PlantParams, Sample, TankParams, TankUpdate, Vector,
+use tank_impedance_core::{
+    build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Plant, PlantParams,
+    Sample, Step, TankFailure, TankParams, TankUpdate, Vector,
 };
-use tank_impedance::scenario::Preset;
-use tank_impedance::sim::{self, RunSpec};
+use tank_impedance_sim::scenario::Preset;
+use tank_impedance_sim::{self as sim, RunSpec};
 
 const TANKS: [ControllerKind; 2] = [ControllerKind::Quadratic, ControllerKind::Exponential];
 const T_MIN: f64 = 0.1;
@@ -38,7 +38,7 @@ fn critical() -> f64 {
 }
 
 struct Run<const N: usize> {
-    outputs: Vec<Output<N>>,
+    outputs: Vec<Step<N>>,
     x: Vec<Vector<N>>,
 }
 
@@ -85,9 +85,9 @@ fn run<const N: usize>(
             f_g: Vector::<N>::zeros(),
         };
         let step = c.evaluate(&s, DT).unwrap();
-        out.outputs.push(step.output);
+        out.outputs.push(step);
         out.x.push(plant.x);
-        plant.step(&step.output.f_tau, &s.f_ext, DT);
+        plant.step(step.f_tau(), &s.f_ext, DT);
         c.commit(&step);
     }
     out
@@ -117,7 +117,7 @@ fn goal_jumps<const N: usize>() {
                         );
                         let r =
                             run::<N>(kind, &config(d_c, t_0, update), &reference, 11_000, false);
-                        let tank = |o: &Output<N>| o.tank_energy.unwrap();
+                        let tank = |o: &Step<N>| o.tank_energy().unwrap();
                         let lowest = r.outputs.iter().map(tank).fold(f64::INFINITY, f64::min);
                         assert!(lowest >= 0.0, "{what}: T = {lowest}");
                         // the goal change takes nothing from the tank
@@ -126,17 +126,20 @@ fn goal_jumps<const N: usize>() {
                             "{what}: T = {lowest}"
                         );
                         assert!(
-                            r.outputs.iter().all(|o| o.tank_low_started.is_none()),
+                            r.outputs.iter().all(|o| o.tank_low_started().is_none()),
                             "{what}"
                         );
-                        let jumped: Vec<_> =
-                            r.outputs.iter().filter_map(|o| o.reference_jump).collect();
+                        let jumped: Vec<_> = r
+                            .outputs
+                            .iter()
+                            .filter_map(|o| o.reference_jump())
+                            .collect();
                         assert_eq!(jumped.len(), 1, "{what}: one discontinuity");
                         if update == TankUpdate::Exact {
                             let margin = r
                                 .outputs
                                 .iter()
-                                .map(|o| o.passivity_margin)
+                                .map(|o| o.passivity_margin())
                                 .fold(f64::INFINITY, f64::min);
                             assert!(margin >= -1e-9, "{what}: margin {margin}");
                         }
@@ -190,7 +193,7 @@ fn through_a_goal_change_the_tank_controllers_are_the_conventional_one() {
     for kind in TANKS {
         let r = run(kind, &cfg, &reference, 5_000, false);
         assert!(r.x == conventional.x, "{kind:?}: the trajectories differ");
-        let forces = |r: &Run<3>| r.outputs.iter().map(|o| o.f_tau).collect::<Vec<_>>();
+        let forces = |r: &Run<3>| r.outputs.iter().map(|o| *o.f_tau()).collect::<Vec<_>>();
         assert!(
             forces(&r) == forces(&conventional),
             "{kind:?}: the forces differ"
@@ -209,21 +212,24 @@ fn a_garbage_first_step_costs_the_tank_nothing() {
         for t_0 in [T_MIN, 1.0] {
             let cfg = config::<1>(1.0, t_0, TankUpdate::Exact);
             let r = run(kind, &cfg, &reference, 2_000, true);
-            let jump = r.outputs[1].reference_jump.expect("a jump at 1 ms").energy;
+            let jump = r.outputs[1]
+                .reference_jump()
+                .expect("a jump at 1 ms")
+                .energy;
             // e' goes from 0 to -1 m/s: 1/2 10 1^2
             assert!((jump - 5.0).abs() < 1e-3, "{kind:?}: {jump}");
             for o in &r.outputs {
                 assert!(
-                    o.tank_energy.unwrap() >= t_0.min(T_MIN) * (1.0 - 1e-6),
+                    o.tank_energy().unwrap() >= t_0.min(T_MIN) * (1.0 - 1e-6),
                     "{kind:?}: {o:?}"
                 );
-                assert!(o.tank_low_started.is_none(), "{kind:?}: {o:?}");
-                assert!(o.passivity_margin >= -1e-9, "{kind:?}: {o:?}");
+                assert!(o.tank_low_started().is_none(), "{kind:?}: {o:?}");
+                assert!(o.passivity_margin() >= -1e-9, "{kind:?}: {o:?}");
             }
             assert_eq!(
                 r.outputs
                     .iter()
-                    .filter(|o| o.reference_jump_started)
+                    .filter(|o| o.reference_jump_started())
                     .count(),
                 1
             );
@@ -259,17 +265,17 @@ fn velocity_and_acceleration_jumps_cost_the_tank_nothing() {
             assert_eq!(
                 r.outputs
                     .iter()
-                    .filter(|o| o.reference_jump_started)
+                    .filter(|o| o.reference_jump_started())
                     .count(),
                 1,
                 "{name}"
             );
             for o in &r.outputs {
                 assert!(
-                    o.tank_energy.unwrap() >= T_MIN * (1.0 - 1e-6),
+                    o.tank_energy().unwrap() >= T_MIN * (1.0 - 1e-6),
                     "{name} {kind:?}: {o:?}"
                 );
-                assert!(o.passivity_margin >= -1e-9, "{name} {kind:?}: {o:?}");
+                assert!(o.passivity_margin() >= -1e-9, "{name} {kind:?}: {o:?}");
             }
             // the constant impedance, as the conventional controller realises it
             // (the valve closes slightly where the sampled open law would take
@@ -284,7 +290,7 @@ fn velocity_and_acceleration_jumps_cost_the_tank_nothing() {
                 "{name} {kind:?}: {worst} m from the conventional run"
             );
             // 10 s later the robot follows the new reference to 1 cm
-            let e = r.outputs.last().unwrap().e.amax();
+            let e = r.outputs.last().unwrap().e().amax();
             assert!(e < 1e-2, "{name}: |e| = {e} m 10 s later");
         }
     }
@@ -304,10 +310,10 @@ fn a_new_goal_while_the_gains_vary_is_reached() {
         jumped.trajectory.goal_offset = 5.0;
         jumped.trajectory.goal_time = 30.0;
         for kind in TANKS {
-            let trace = |sc: &tank_impedance::scenario::Scenario| {
+            let trace = |sc: &tank_impedance_sim::scenario::Scenario| {
                 let mut out = Vec::new();
                 let r = sim::run::<3>(sc, "step", RunSpec::new(kind), |s, o| {
-                    out.push((s.t, o.e, o.tank_energy.unwrap(), o.passivity_margin))
+                    out.push((s.t, *o.e(), o.tank_energy().unwrap(), o.passivity_margin()))
                 })
                 .unwrap();
                 assert!(!r.summary.diverged, "{:?}", r.summary.reason);
@@ -417,24 +423,27 @@ fn absurd(g: &Garbage) -> Result<(), TestCaseError> {
         };
         let step = match c.evaluate(&s, DT) {
             Ok(step) => step,
-            Err(ControlError::Tank { reason, .. }) if reason.contains("too large to book") => {
-                return Ok(())
-            }
+            Err(ControlError::Tank {
+                reason: TankFailure::StorageOutOfRange { .. },
+                ..
+            }) => return Ok(()),
             Err(e) => return Err(TestCaseError::fail(format!("at t = {t}: {e}"))),
         };
-        let o = &step.output;
-        let tank = o.tank_energy.unwrap();
+        let o = &step;
+        let tank = o.tank_energy().unwrap();
         prop_assert!(tank >= 0.0, "T = {tank} at {t}");
         prop_assert!(tank >= 0.75 * g.t_0.min(T_MIN), "T = {tank} at {t}");
-        largest = largest.max(o.storage.abs()).max(o.reference_energy.abs());
+        largest = largest
+            .max(o.storage().abs())
+            .max(o.reference_energy().abs());
         // rounding of the storages the loop went through
         let rounding = 1e-9 + 1e-14 * largest;
         prop_assert!(
-            o.passivity_margin >= -rounding,
+            o.passivity_margin() >= -rounding,
             "margin {} at {t}",
-            o.passivity_margin
+            o.passivity_margin()
         );
-        plant.step(&o.f_tau, &s.f_ext, DT);
+        plant.step(o.f_tau(), &s.f_ext, DT);
         c.commit(&step);
     }
     Ok(())
@@ -481,11 +490,11 @@ fn a_sample_read_again_after_a_step_is_not_a_jump() {
         };
         let first = c.evaluate(&s, DT).unwrap();
         c.commit(&first);
-        let again = c.evaluate(&Sample { t: 0.3 + DT, ..s }, DT).unwrap().output;
-        assert_eq!(again.reference_jump, None, "{kind:?}");
-        assert_eq!(again.tank_energy, first.output.tank_energy, "{kind:?}");
-        assert_eq!(again.reference_energy, 0.0, "{kind:?}");
-        assert!(again.repeated_sample, "{kind:?}");
+        let again = c.evaluate(&Sample { t: 0.3 + DT, ..s }, DT).unwrap();
+        assert_eq!(again.reference_jump(), None, "{kind:?}");
+        assert_eq!(again.tank_energy(), first.tank_energy(), "{kind:?}");
+        assert_eq!(again.reference_energy(), 0.0, "{kind:?}");
+        assert!(again.repeated_sample(), "{kind:?}");
         // the same reference a step later, with the robot moved: a jump
         let moved = Sample {
             t: 0.3 + DT,
@@ -493,11 +502,7 @@ fn a_sample_read_again_after_a_step_is_not_a_jump() {
             ..s
         };
         assert!(
-            c.evaluate(&moved, DT)
-                .unwrap()
-                .output
-                .reference_jump
-                .is_some(),
+            c.evaluate(&moved, DT).unwrap().reference_jump().is_some(),
             "{kind:?}"
         );
         // a robot at rest on a goal at rest repeats its samples honestly
@@ -518,10 +523,9 @@ fn a_sample_read_again_after_a_step_is_not_a_jump() {
                 },
                 DT,
             )
-            .unwrap()
-            .output;
+            .unwrap();
         assert!(
-            !again.repeated_sample && again.reference_jump.is_none(),
+            !again.repeated_sample() && again.reference_jump().is_none(),
             "{kind:?}"
         );
     }

@@ -9,17 +9,38 @@ use crate::status::{Failure, Outcome, Status};
 use std::ffi::{c_char, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-/// Runs `f` on the instance behind `c`.
-pub fn with(c: *mut c_void, f: impl FnOnce(&mut Instance) -> Outcome<Status>) -> Status {
+/// Reads the magic number of the instance `c` points to, through the raw
+/// pointer: no reference to it exists before it is known to be ours.
+///
+/// # Safety
+/// `c` is non-null and points to readable memory at least as large as an
+/// [`Instance`]'s header (an instance this library made, alive or freed while
+/// the allocator keeps the memory).
+unsafe fn magic(c: *mut Instance) -> u64 {
+    // SAFETY: as the caller promises; `addr_of!` forms no reference
+    unsafe { std::ptr::addr_of!((*c).magic).read() }
+}
+
+/// Runs `f` on the instance behind `c`: a null or foreign pointer is an
+/// error, a panic is fatal, and a failure puts the instance in the error
+/// state.
+///
+/// # Safety
+/// `c` is null or a pointer this library's instantiate returned (the magic
+/// number then tells a freed or foreign one, while its memory is readable);
+/// nothing else uses the instance during the call.
+pub unsafe fn with(c: *mut c_void, f: impl FnOnce(&mut Instance) -> Outcome<Status>) -> Status {
     if c.is_null() {
         return Status::Error;
     }
-    // SAFETY: a non-null instance pointer is what this library's instantiate
-    // returned (checked by the magic number, which catches most foreign pointers).
-    let inst = unsafe { &mut *(c as *mut Instance) };
-    if inst.magic != MAGIC {
+    let c = c as *mut Instance;
+    // SAFETY: non-null, and readable as the caller promises
+    if unsafe { magic(c) } != MAGIC {
         return Status::Error;
     }
+    // SAFETY: one of ours, alive (the magic number is cleared on free), and
+    // used by nothing else during the call
+    let inst = unsafe { &mut *c };
     match catch_unwind(AssertUnwindSafe(|| f(inst))) {
         Ok(Ok(s)) => s,
         Ok(Err(Failure(s))) => {
@@ -49,24 +70,35 @@ pub fn with(c: *mut c_void, f: impl FnOnce(&mut Instance) -> Outcome<Status>) ->
 }
 
 /// As [`with`], for calls whose success is plain OK.
-pub fn with_ok(c: *mut c_void, f: impl FnOnce(&mut Instance) -> Outcome) -> Status {
-    with(c, |i| f(i).map(|()| Status::Ok))
+///
+/// # Safety
+/// As [`with`].
+pub unsafe fn with_ok(c: *mut c_void, f: impl FnOnce(&mut Instance) -> Outcome) -> Status {
+    // SAFETY: as the caller promises
+    unsafe { with(c, |i| f(i).map(|()| Status::Ok)) }
 }
 
 /// Frees what `instantiate` boxed; a null, foreign or already freed pointer
 /// is ignored, and a panic in a drop is contained.
-pub fn free(c: *mut c_void) {
+///
+/// # Safety
+/// As [`with`]; after the call `c` is dangling.
+pub unsafe fn free(c: *mut c_void) {
     if c.is_null() {
         return;
     }
+    let c = c as *mut Instance;
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: c came from instantiate (checked by the magic number)
-        let inst = unsafe { &mut *(c as *mut Instance) };
-        if inst.magic != MAGIC {
+        // SAFETY: non-null and readable, as the caller promises
+        if unsafe { magic(c) } != MAGIC {
             return;
         }
-        inst.magic = 0; // a second free, or use after free, is then refused (while the memory lasts)
-        drop(unsafe { Box::from_raw(c as *mut Instance) });
+        // SAFETY: one of ours (checked by the magic number), boxed by instantiate
+        unsafe {
+            // a second free, or use after free, is then refused (while the memory lasts)
+            std::ptr::addr_of_mut!((*c).magic).write(0);
+            drop(Box::from_raw(c));
+        }
     }));
 }
 

@@ -13,9 +13,10 @@
 //! * [`xml`] - `modelDescription.xml` for each version.
 //! * [`state`] - FMU-state snapshots and their serialization.
 //!
-//! A crate with models exports both ABIs with [`export_models!`].
+//! A crate with models registers them with [`models!`]; the shared library
+//! exports exactly [`exported_functions`] (fmu-build's export lists).
 
-#![deny(unsafe_code)] // only the ABIs, the guard and FMU-state pointers use it
+#![deny(unsafe_code)] // only the ABIs, the guard, the registry and FMU-state pointers use it
 
 #[allow(unsafe_code)]
 pub mod fmi2;
@@ -24,8 +25,11 @@ pub mod fmi3;
 #[allow(unsafe_code)]
 pub mod guard;
 pub mod instance;
+pub mod listing;
 pub mod model;
 pub mod numbers;
+#[allow(unsafe_code)]
+pub mod registry;
 #[allow(unsafe_code)]
 pub mod state;
 pub mod status;
@@ -58,97 +62,39 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ),
 ];
 
-/// Defines `fmi2Instantiate` and `fmi3InstantiateCoSimulation` over a registry
-/// of models (`&[ModelFactory]`): the one place where a shared library names
-/// its models. Every other function of both ABIs is in this crate.
+/// Registers the shared library's models: `models!(FACTORIES)` in the crate
+/// that holds them (`FACTORIES: &[ModelFactory]`), once per library. Every
+/// function of both ABIs is an ordinary function of this crate;
+/// `fmi2Instantiate` and `fmi3InstantiateCoSimulation` find the models
+/// through [`registry::described`].
 #[macro_export]
-macro_rules! export_models {
+macro_rules! models {
     ($factories:expr) => {
-        /// Every model's table, GUID and token, built on the first instantiation.
-        fn described_models() -> &'static [$crate::Described] {
-            static MODELS: std::sync::OnceLock<Vec<$crate::Described>> = std::sync::OnceLock::new();
-            MODELS.get_or_init(|| $crate::Described::all($factories))
-        }
-
-        /// FMI 2.0 `fmi2Instantiate`: picks the model whose GUID is `fmuGUID`.
-        ///
-        /// # Safety
-        /// The arguments are what the FMI 2.0 standard says they are: strings
-        /// NUL-terminated or null, `functions` null or valid for the call.
-        #[allow(unsafe_code, non_snake_case)]
+        /// The library's models, for the FMI layer's instantiation functions.
         #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn fmi2Instantiate(
-            instanceName: $crate::fmi_sys::fmi2::fmi2String,
-            fmuType: $crate::fmi_sys::fmi2::fmi2Type,
-            fmuGUID: $crate::fmi_sys::fmi2::fmi2String,
-            fmuResourceLocation: $crate::fmi_sys::fmi2::fmi2String,
-            functions: *const $crate::fmi_sys::fmi2::fmi2CallbackFunctions,
-            visible: $crate::fmi_sys::fmi2::fmi2Boolean,
-            loggingOn: $crate::fmi_sys::fmi2::fmi2Boolean,
-        ) -> $crate::fmi_sys::fmi2::fmi2Component {
-            unsafe {
-                $crate::fmi2::instantiate(
-                    described_models(),
-                    instanceName,
-                    fmuType,
-                    fmuGUID,
-                    fmuResourceLocation,
-                    functions,
-                    visible,
-                    loggingOn,
-                )
-            }
+        fn fmi_layer_registered_models() -> &'static [$crate::ModelFactory] {
+            $factories
         }
-        #[allow(unsafe_code)]
-        const _: $crate::fmi_sys::fmi2::fmi2InstantiateTYPE = Some(fmi2Instantiate);
-
-        /// FMI 3.0 `fmi3InstantiateCoSimulation`: picks the model whose
-        /// instantiation token is `instantiationToken`.
-        ///
-        /// # Safety
-        /// The arguments are what the FMI 3.0 standard says they are.
-        #[allow(unsafe_code, non_snake_case, clippy::too_many_arguments)]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
-            instanceName: $crate::fmi_sys::fmi3::fmi3String,
-            instantiationToken: $crate::fmi_sys::fmi3::fmi3String,
-            resourcePath: $crate::fmi_sys::fmi3::fmi3String,
-            visible: $crate::fmi_sys::fmi3::fmi3Boolean,
-            loggingOn: $crate::fmi_sys::fmi3::fmi3Boolean,
-            eventModeUsed: $crate::fmi_sys::fmi3::fmi3Boolean,
-            earlyReturnAllowed: $crate::fmi_sys::fmi3::fmi3Boolean,
-            requiredIntermediateVariables: *const $crate::fmi_sys::fmi3::fmi3ValueReference,
-            nRequiredIntermediateVariables: usize,
-            instanceEnvironment: $crate::fmi_sys::fmi3::fmi3InstanceEnvironment,
-            logMessage: $crate::fmi_sys::fmi3::fmi3LogMessageCallback,
-            intermediateUpdate: $crate::fmi_sys::fmi3::fmi3IntermediateUpdateCallback,
-        ) -> $crate::fmi_sys::fmi3::fmi3Instance {
-            unsafe {
-                $crate::fmi3::instantiate_co_simulation(
-                    described_models(),
-                    $crate::fmi3::CoSimulationRequest {
-                        instance_name: instanceName,
-                        token: instantiationToken,
-                        resource_path: resourcePath,
-                        visible,
-                        logging_on: loggingOn,
-                        event_mode_used: eventModeUsed,
-                        early_return_allowed: earlyReturnAllowed,
-                        required_intermediate: requiredIntermediateVariables,
-                        n_required_intermediate: nRequiredIntermediateVariables,
-                        environment: instanceEnvironment,
-                        log_message: logMessage,
-                        intermediate_update: intermediateUpdate,
-                    },
-                )
-            }
-        }
-        #[allow(unsafe_code)]
-        const _: $crate::fmi_sys::fmi3::fmi3InstantiateCoSimulationTYPE =
-            Some(fmi3InstantiateCoSimulation);
-
-        // every other function of both ABIs, as items of this crate
-        $crate::fmi2_functions!();
-        $crate::fmi3_functions!();
     };
+}
+
+/// Checks each ABI function against its fmi-sys typedef at compile time, and
+/// lists their names: what the shared library exports, nothing else.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! checked_exports {
+    ($(#[$doc:meta])* $list:ident: $($f:ident: $t:ident),* $(,)?) => {
+        $(const _: $t = Some($f);)*
+        $(#[$doc])*
+        pub const $list: &[&str] = &[$(stringify!($f)),*];
+    };
+}
+
+/// Every function name the shared library exports: the 34 of FMI 2.0 and the
+/// 75 of FMI 3.0. fmu-build writes each platform's export list from these.
+pub fn exported_functions() -> impl Iterator<Item = &'static str> {
+    fmi2::FUNCTIONS
+        .iter()
+        .chain(fmi3::FUNCTIONS.iter())
+        .copied()
 }

@@ -18,7 +18,9 @@ pub fn format(interface: Interface) -> &'static str {
         Interface::Fmi3 => "tank-impedance/fmi3-state",
     }
 }
-pub const VERSION: u32 = 1;
+/// 2: the controller's memory was split into the paper's tank, the reference and
+/// the model-error component (CHANGELOG.md); a version-1 state is refused.
+pub const VERSION: u32 = 2;
 pub const STATE_MAGIC: u64 = 0x7374_6174_6531_0001;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -156,14 +158,21 @@ pub struct StateBox {
 /// The snapshot behind an FMU-state pointer, if it is one of ours.
 ///
 /// # Safety
-/// A non-null `s` came from this module (checked by the magic number).
+/// `s` is null or points to readable memory at least as large as a
+/// [`StateBox`]'s header (one of this module's, or an importer's pointer the
+/// magic number refuses).
 unsafe fn state_box<'a>(s: *mut c_void) -> Option<&'a mut StateBox> {
     if s.is_null() {
         return None;
     }
-    // SAFETY: FMU states come from get/deserialize (magic-checked)
-    let b = unsafe { &mut *(s as *mut StateBox) };
-    (b.magic == STATE_MAGIC).then_some(b)
+    let b = s as *mut StateBox;
+    // SAFETY: non-null and readable, as the caller promises; the magic number
+    // is read through the raw pointer, before any reference to it is formed
+    if unsafe { std::ptr::addr_of!((*b).magic).read() } != STATE_MAGIC {
+        return None;
+    }
+    // SAFETY: an FMU state from get/deserialize (magic-checked)
+    Some(unsafe { &mut *b })
 }
 
 /// Stores `snapshot` in `*slot`: overwrites the state there (as the

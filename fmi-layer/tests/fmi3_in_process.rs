@@ -11,8 +11,8 @@ use fmi_layer::{xml, Table};
 use proptest::prelude::*;
 use std::ffi::{c_char, CStr, CString};
 
-fmi_layer::export_models!(common::FACTORIES);
-use fmi3_abi::*;
+fmi_layer::models!(common::FACTORIES);
+use fmi_layer::fmi3::*;
 
 const OK: fmi3Status = fmi3Status_fmi3OK;
 const ERROR: fmi3Status = fmi3Status_fmi3Error;
@@ -441,7 +441,7 @@ fn states_round_trip_bit_exactly_and_stay_in_their_fmi_version() {
 }
 
 fn fmi2_state_of_the_same_model() -> Vec<u8> {
-    use fmi2_abi::*;
+    use fmi_layer::fmi2::*;
     let guid = CString::new(xml::fmi2::guid(&common::describe().0)).unwrap();
     let callbacks = fmi2CallbackFunctions {
         logger: None, // this instance is not expected to say anything

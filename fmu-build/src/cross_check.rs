@@ -17,7 +17,7 @@
 use fmi_layer::{Causality, Kind, Model, Table, Values, Var};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use tank_impedance::models::FACTORIES;
+use tank_impedance_fmus::FACTORIES;
 
 pub const PLATFORMS: &[&str] = &["linux64", "win64"];
 const MODELS: &[&str] = &[

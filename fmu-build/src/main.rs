@@ -25,7 +25,7 @@ use package::FmiVersion;
 use platforms::{by_folder, Builder, Platform, PLATFORMS};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use tank_impedance::models::FACTORIES;
+use tank_impedance_fmus::FACTORIES;
 
 #[derive(Parser)]
 #[command(about = "Build the tank-impedance FMUs")]
@@ -48,7 +48,7 @@ struct Args {
     #[arg(long, value_delimiter = ',', default_values = ["2", "3"])]
     fmi_versions: Vec<FmiVersion>,
     /// Only write <id>.xml (FMI 2.0) and fmi3/<id>.xml (FMI 3.0) for every
-    /// model into this folder (no build, no zip).
+    /// model into this folder, and docs/variables.md (no build, no zip).
     #[arg(long)]
     xml_only: Option<PathBuf>,
     /// Also write an FMI Cross-Check submission into this folder (for
@@ -110,6 +110,11 @@ fn run(args: Args) -> Result<(), String> {
                 println!("wrote {}", path.display());
             }
         }
+        // the same tables as a page for people (committed, like the XML)
+        let page = workspace_root().join("docs/variables.md");
+        std::fs::write(&page, tank_impedance_fmus::variables::page())
+            .map_err(|e| format!("{}: {e}", page.display()))?;
+        println!("wrote {}", page.display());
         return Ok(());
     }
     let root = workspace_root();
@@ -155,7 +160,7 @@ fn run(args: Args) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    // rustc runs fmu-build as the linker of the Windows and macOS libraries (exports.rs)
+    // rustc runs fmu-build as the linker of every platform's library (exports.rs)
     if let Some(real) = std::env::var_os(exports::REAL_LINKER) {
         return exports::link(real);
     }

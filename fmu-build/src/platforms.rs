@@ -67,9 +67,9 @@ impl Target {
 
     fn file_name(self) -> &'static str {
         match self {
-            Target::X86_64Linux | Target::Aarch64Linux => "libtank_impedance.so",
-            Target::X86_64Windows => "tank_impedance.dll",
-            Target::X86_64Darwin | Target::Aarch64Darwin => "libtank_impedance.dylib",
+            Target::X86_64Linux | Target::Aarch64Linux => "libtank_impedance_fmus.so",
+            Target::X86_64Windows => "tank_impedance_fmus.dll",
+            Target::X86_64Darwin | Target::Aarch64Darwin => "libtank_impedance_fmus.dylib",
         }
     }
 
@@ -178,9 +178,18 @@ impl Builder {
         self.host_target_dir().join("cross")
     }
 
+    /// Where the linker scripts live (exports.rs).
+    fn linker_dir(&self) -> PathBuf {
+        self.host_target_dir().join("fmu-build-linkers")
+    }
+
     fn library(&self, t: Target) -> PathBuf {
         match t {
-            Target::X86_64Linux => self.host_target_dir().join("release").join(t.file_name()),
+            Target::X86_64Linux => self
+                .host_target_dir()
+                .join(t.triple())
+                .join("release")
+                .join(t.file_name()),
             _ => self
                 .cross_target_dir()
                 .join(t.triple())
@@ -233,10 +242,31 @@ impl Builder {
                 return Err("linux64 is built by the host's cargo: run fmu-build on x86_64 Linux, or leave linux64 out of --platforms".into());
             }
             let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-            // the library and the native runner, which run-paper.sh and the
-            // Python tests use
-            run(Command::new(cargo)
+            // the native runner, which run-paper.sh and the Python tests use
+            run(Command::new(&cargo)
                 .args(["build", "--release", "--locked", "-p", "tank-impedance"])
+                .current_dir(&self.root))?;
+            // the library, linked through fmu-build for its export list. An
+            // explicit --target keeps the build scripts and proc macros on
+            // the plain linker, and the library out of target/release.
+            let var = Target::X86_64Linux
+                .triple()
+                .replace('-', "_")
+                .to_uppercase();
+            run(Command::new(&cargo)
+                .args([
+                    "build",
+                    "--release",
+                    "--locked",
+                    "-p",
+                    "tank-impedance-fmus",
+                    "--lib",
+                ])
+                .args(["--target", Target::X86_64Linux.triple()])
+                .env(
+                    format!("CARGO_TARGET_{var}_LINKER"),
+                    exports::linker(&self.linker_dir(), Path::new("cc"))?,
+                )
                 .current_dir(&self.root))?;
         }
         let gcc: Vec<Target> = targets
@@ -257,13 +287,10 @@ impl Builder {
                 let tool = |name: &str| format!("{prefix}-{name}");
                 need(&tool("gcc"), "its gcc cross compiler")?;
                 let linker_var = format!("CARGO_TARGET_{}_LINKER", var.to_uppercase());
-                if *t == Target::X86_64Windows {
-                    // MinGW's ld exports whatever rustc's .def file lists: fmu-build filters it
-                    cmd.env(&linker_var, exports::this_program()?)
-                        .env(exports::REAL_LINKER, tool("gcc"));
-                } else {
-                    cmd.env(&linker_var, tool("gcc"));
-                }
+                // the linker exports what rustc's export list (a version
+                // script, a .def file) names: fmu-build writes it
+                let real = PathBuf::from(tool("gcc"));
+                cmd.env(&linker_var, exports::linker(&self.linker_dir(), &real)?);
                 cmd.env(
                     format!("CARGO_TARGET_{}_RUSTFLAGS", var.to_uppercase()),
                     remap_paths(&self.cross_target_dir()),
@@ -302,7 +329,6 @@ impl Builder {
             zig.env("CARGO", &toolchain.cargo)
                 .env("MACOSX_DEPLOYMENT_TARGET", MACOS_DEPLOYMENT_TARGET)
                 .env("SDKROOT", &sdk)
-                .env(exports::REAL_LINKER, &lld)
                 // rustc strips Apple binaries with rust-objcopy, which Debian lacks
                 .env("CARGO_PROFILE_RELEASE_STRIP", "false");
             let headers = format!(
@@ -310,7 +336,7 @@ impl Builder {
                 zig_lib.join("include").display(),
                 zig_lib.join("libc/include/any-darwin-any").display()
             );
-            let linker = exports::this_program()?;
+            let linker = exports::linker(&self.linker_dir(), &lld)?;
             for t in &apple {
                 let var = t.triple().replace('-', "_").to_uppercase();
                 // bindgen parses fmi2Functions.h (stdlib.h, stddef.h) for the
@@ -338,7 +364,7 @@ impl Builder {
         let out = self
             .cross_target_dir()
             .join(format!("universal-{folder}"))
-            .join("libtank_impedance.dylib");
+            .join("libtank_impedance_fmus.dylib");
         std::fs::create_dir_all(out.parent().expect("a parent"))
             .map_err(|e| format!("{}: {e}", out.display()))?;
         let lipo = llvm_tool("llvm-lipo")?;
@@ -366,7 +392,7 @@ fn cross_build(mut cmd: Command, targets: &[Target]) -> Result<(), String> {
         "--release",
         "--locked",
         "-p",
-        "tank-impedance",
+        "tank-impedance-fmus",
         "--lib",
     ]);
     for t in targets {

@@ -14,11 +14,11 @@ use fmi_layer::{Causality, Kind, Table};
 use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use tank_impedance::control::ControllerKind;
-use tank_impedance::models::experiment::{Connection, Experiment, Value, CONTROLLER, PLANT};
-use tank_impedance::models::FACTORIES;
-use tank_impedance::scenario::Preset;
-use tank_impedance::sim::RunSpec;
+use tank_impedance_core::ControllerKind;
+use tank_impedance_fmus::experiment::{Connection, Experiment, Value, CONTROLLER, PLANT};
+use tank_impedance_fmus::FACTORIES;
+use tank_impedance_sim::scenario::Preset;
+use tank_impedance_sim::RunSpec;
 use zip::write::SimpleFileOptions;
 
 pub const FILE: &str = "PaperExperiment.ssp";
@@ -26,6 +26,9 @@ const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
 const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
+/// OMSimulator's namespace, as its own SSP files declare it.
+const NS_OMS: &str =
+    "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
 /// Outputs that are not wired but worth recording: what the paper plots.
 const MONITORED: &[(&str, &str)] = &[
@@ -74,6 +77,8 @@ struct Ssd {
     ns_ssv: &'static str,
     #[serde(rename = "@xmlns:osp")]
     ns_osp: &'static str,
+    #[serde(rename = "@xmlns:oms")]
+    ns_oms: &'static str,
     #[serde(rename = "@name")]
     name: &'static str,
     #[serde(rename = "@version")]
@@ -100,6 +105,50 @@ struct System {
     elements: Elements,
     #[serde(rename = "ssd:Connections")]
     connections: Connections,
+    #[serde(rename = "ssd:Annotations")]
+    annotations: SystemAnnotations,
+}
+
+/// OMSimulator decides a system's type only from its own annotation, which
+/// SSP 1.0 does not require: without it its command line aborts
+/// (`[NewSystem] internal error`). A fixed-step master ("oms-ma") at the
+/// experiment's step, as OMSimulator writes it.
+#[derive(Serialize)]
+struct SystemAnnotations {
+    #[serde(rename = "ssc:Annotation")]
+    annotation: OmsAnnotation,
+}
+
+#[derive(Serialize)]
+struct OmsAnnotation {
+    #[serde(rename = "@type")]
+    kind: &'static str,
+    #[serde(rename = "oms:Annotations")]
+    annotations: OmsAnnotations,
+}
+
+#[derive(Serialize)]
+struct OmsAnnotations {
+    #[serde(rename = "oms:SimulationInformation")]
+    information: OmsSimulationInformation,
+}
+
+#[derive(Serialize)]
+struct OmsSimulationInformation {
+    #[serde(rename = "oms:FixedStepMaster")]
+    master: OmsFixedStepMaster,
+}
+
+#[derive(Serialize)]
+struct OmsFixedStepMaster {
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@stepSize")]
+    step: String,
+    #[serde(rename = "@absoluteTolerance")]
+    absolute_tolerance: &'static str,
+    #[serde(rename = "@relativeTolerance")]
+    relative_tolerance: &'static str,
 }
 
 #[derive(Serialize)]
@@ -390,6 +439,7 @@ pub fn ssd(e: &Experiment, default_set: &str) -> String {
         ns_ssc: NS_SSC,
         ns_ssv: NS_SSV,
         ns_osp: NS_OSP,
+        ns_oms: NS_OMS,
         name: "PaperExperiment",
         version: "1.0",
         tool: format!("tank-impedance {}", env!("CARGO_PKG_VERSION")),
@@ -414,6 +464,21 @@ pub fn ssd(e: &Experiment, default_set: &str) -> String {
                         end_connector: w.to.1.clone(),
                     })
                     .collect(),
+            },
+            annotations: SystemAnnotations {
+                annotation: OmsAnnotation {
+                    kind: "org.openmodelica",
+                    annotations: OmsAnnotations {
+                        information: OmsSimulationInformation {
+                            master: OmsFixedStepMaster {
+                                description: "oms-ma",
+                                step: number(e.dt),
+                                absolute_tolerance: "0.0001",
+                                relative_tolerance: "0.0001",
+                            },
+                        },
+                    },
+                },
             },
         },
         units: units(used),

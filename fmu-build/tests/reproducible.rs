@@ -42,7 +42,7 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
                                                                 // the library's source is touched (its time only), so that cargo
                                                                 // compiles and links every platform's library again: a linker that
                                                                 // stamps the time (MinGW's ld does by default) would change the bytes
-    let lib_rs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../src/lib.rs");
+    let lib_rs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fmus/src/lib.rs");
     std::fs::File::options()
         .append(true)
         .open(&lib_rs)

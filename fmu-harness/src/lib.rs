@@ -13,7 +13,7 @@ pub mod fmi3;
 pub mod fmu;
 pub mod oracle;
 pub mod platform;
-pub mod readme;
+pub mod published;
 pub mod standard;
 
 pub use description::ModelDescription;

@@ -1,9 +1,9 @@
 //! The paper's own tank update (`tank_update` = 2) driven through the C ABI of
-//! the three FMUs, against the README's table of it: the runs that survive
+//! the three FMUs, against the table of it in docs/results.md: the runs that survive
 //! reproduce its rms, max error and passivity margin at the printed
 //! precision, and the singular ones end in fmi2Error at the printed time.
 
-use fmu_harness::readme::{like, table};
+use fmu_harness::published::{like, table};
 use fmu_harness::{paper_run, PaperRun};
 
 #[test]
@@ -44,7 +44,7 @@ fn the_paper_update_through_the_c_abi_reproduces_the_readme() {
             };
             assert!(
                 (t - when).abs() < 1e-12,
-                "{tank} T_0 = {t0}: failed at {t}, the README says {result}"
+                "{tank} T_0 = {t0}: failed at {t}, docs/results.md says {result}"
             );
         }
     }

@@ -1,5 +1,5 @@
 //! Both C ABIs in-process: the library's own `extern "C"` functions
-//! (`tank_impedance::fmi2_abi`, `fmi3_abi`) are ordinary Rust functions here,
+//! (`fmi_layer::fmi2`, `fmi_layer::fmi3`) are ordinary Rust functions here,
 //! so the fuzzer's coverage feedback and AddressSanitizer see the FMI layer
 //! and the models themselves, not a driver around a dlopen'ed `.so`.
 //!
@@ -13,8 +13,8 @@
 use fmi_layer::fmi_sys::{fmi2, fmi3};
 use libfuzzer_sys::fuzz_target;
 use std::ffi::{c_char, CString};
-use tank_impedance::models::FACTORIES;
-use tank_impedance::{fmi2_abi as f2, fmi3_abi as f3};
+use tank_impedance_fmus::FACTORIES;
+use fmi_layer::{fmi2 as f2, fmi3 as f3};
 
 /// The fuzzer's bytes, read as arguments.
 struct Bytes<'a>(&'a [u8]);
@@ -87,7 +87,7 @@ fn fmi2_run(b: &mut Bytes, model: usize) {
         componentEnvironment: std::ptr::null_mut(),
     };
     let c = unsafe {
-        tank_impedance::fmi2Instantiate(
+        fmi_layer::fmi2::fmi2Instantiate(
             c"fuzz".as_ptr(),
             fmi2::fmi2Type_fmi2CoSimulation,
             guid.as_ptr(),
@@ -213,7 +213,7 @@ fn fmi3_run(b: &mut Bytes, model: usize) {
     let size = |vr: u32| -> usize { table.group_by_reference(vr).map_or(1, |g| g.len()) };
     let token = CString::new(d.token.as_str()).unwrap();
     let c = unsafe {
-        tank_impedance::fmi3InstantiateCoSimulation(
+        fmi_layer::fmi3::fmi3InstantiateCoSimulation(
             c"fuzz".as_ptr(),
             token.as_ptr(),
             std::ptr::null(),

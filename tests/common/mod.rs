@@ -2,9 +2,9 @@
 //! scalar scenario files cannot express.
 #![allow(dead_code)]
 
-use tank_impedance::control::{
-    build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Output, Plant,
-    PlantParams, Sample, TankParams, Vector,
+use tank_impedance_core::{
+    build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Plant, PlantParams,
+    Sample, Step, TankParams, Vector,
 };
 
 pub type Schedule<const N: usize> = Box<dyn Fn(f64) -> Matrix<N>>;
@@ -26,7 +26,7 @@ pub struct Loop<const N: usize> {
 }
 
 pub struct Trace<const N: usize> {
-    pub outputs: Vec<Output<N>>,
+    pub outputs: Vec<Step<N>>,
     pub x: Vec<Vector<N>>,
     pub error: Option<ControlError>,
 }
@@ -125,12 +125,12 @@ impl<const N: usize> Loop<N> {
             let s = self.sample(t, plant.x, plant.v);
             match c.evaluate(&s, self.dt) {
                 Ok(step) => {
-                    trace.outputs.push(step.output);
+                    trace.outputs.push(step);
                     trace.x.push(plant.x);
-                    if step.output.e.amax() > 1e3 {
+                    if step.e().amax() > 1e3 {
                         break;
                     }
-                    plant.step(&step.output.f_tau, &s.f_ext, self.dt);
+                    plant.step(step.f_tau(), &s.f_ext, self.dt);
                     c.commit(&step);
                 }
                 Err(e) => {

@@ -1,0 +1,110 @@
+//! The desired impedance (18) applied directly, no tank: the unprotected
+//! baseline.
+
+use super::step::Keeper;
+use super::{
+    carried, check_inputs, feedforward, horizon_or_zero, ControlError, Controller, ControllerKind,
+    ControllerState, Memory, Sample, StateError, Step,
+};
+use crate::config::{ConfigError, ControllerConfig, ForceSensing};
+use crate::impedance::{impedance_rhs, solve_unprotected};
+use crate::reference;
+use crate::robot::RobotDynamics;
+use crate::Vector;
+
+/// The desired impedance (18) applied directly, no tank.
+#[derive(Clone, Debug)]
+pub struct Conventional<const N: usize> {
+    robot: RobotDynamics<N>,
+    sensing: ForceSensing,
+    /// The energy scale of a reference discontinuity (§14).
+    t_min: f64,
+    memory: ControllerState<N>,
+}
+
+impl<const N: usize> Conventional<N> {
+    pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
+        cfg.validate()?;
+        Ok(Self {
+            robot: RobotDynamics::new(cfg.robot, cfg.f_max),
+            sensing: cfg.force_sensing,
+            t_min: cfg.tank.t_min,
+            memory: None,
+        })
+    }
+}
+
+impl<const N: usize> Controller<N> for Conventional<N> {
+    fn kind(&self) -> ControllerKind {
+        ControllerKind::Conventional
+    }
+
+    fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
+        check_inputs(s)?;
+        let prev = self.memory.as_ref();
+        let e = s.x - s.x_d;
+        let e_dot = s.v - s.v_d;
+        // (19)
+        let storage = |e: &Vector<N>, e_dot: &Vector<N>| {
+            0.5 * e_dot.dot(&(s.lambda_d * e_dot)) + 0.5 * e.dot(&(s.k_d * e))
+        };
+        let w = storage(&e, &e_dot);
+        let reference = reference::follow(prev, s, &e, &e_dot, w, storage, self.t_min)?;
+        // (18) solved for e'', Lambda_d(t) used as given.
+        let e_dd = solve_unprotected(
+            &s.lambda_d,
+            &impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext),
+        );
+        let h = horizon_or_zero(horizon);
+        let a_ff = feedforward(s, &reference.jerk, h);
+        let f_tau = self.robot.force(s, &a_ff, &e_dd);
+        if f_tau.iter().any(|f| !f.is_finite()) {
+            return Err(ControlError::NonFiniteForce { t: s.t });
+        }
+        let (port_work, w0) = carried(prev, self.sensing, s, &reference.departure.e, w);
+        Ok(Step {
+            memory: Memory {
+                t: s.t,
+                e,
+                e_dot,
+                v: s.v,
+                f_ext: s.f_ext,
+                impedance_energy: w,
+                port_work,
+                w0,
+                reference: reference.remember(s),
+                tank: None,
+            },
+            f_tau,
+            tank: None,
+            valve: 1.0,
+            p_tank: 0.0,
+            recovery: 0.0,
+            model_error_force: Vector::<N>::zeros(),
+            reference_jump: reference.departure.jump,
+            tank_low_started: None,
+            inertia_limited: false,
+            reference_jump_started: reference.started,
+            repeated_sample: reference.departure.repeated,
+            horizon: h,
+        })
+    }
+
+    fn commit(&mut self, step: &Step<N>) {
+        self.memory = Some(step.memory);
+    }
+
+    fn state(&self) -> ControllerState<N> {
+        self.memory
+    }
+
+    fn set_state(&mut self, state: ControllerState<N>) -> Result<(), StateError> {
+        StateError::check(&state, Keeper::Conventional)?;
+        self.memory = state;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        self.memory = None;
+    }
+}

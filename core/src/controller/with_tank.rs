@@ -1,0 +1,424 @@
+//! The tank controllers: the constant impedance (22) is always realised; the
+//! tank pays for the time-varying part through the valve, eqs. (25)-(29) with
+//! the sign of (26) corrected (docs/controller.md §1-§6).
+
+use super::law::{Booked, TankLaw};
+use super::step::TankReading;
+use super::{
+    carried, check_inputs, feedforward, horizon_or_zero, ControlError, Controller, ControllerKind,
+    ControllerState, Memory, Sample, StateError, Step, TankLow, TankMemory,
+};
+use crate::config::{ConfigError, ControllerConfig, ForceSensing, TankParams};
+use crate::impedance::{impedance_rhs, ConstantImpedance, InertiaFloor, Newmark};
+use crate::model_error::{ModelErrorCompensation, Observation};
+use crate::reference::{self, Followed};
+use crate::robot::RobotDynamics;
+use crate::tank::TankFunction;
+use crate::Vector;
+
+/// A time-varying impedance controller with an energy tank. How the tank is
+/// booked and when the valve opens is its [`TankLaw`]: the exact bookkeeping
+/// or the paper's own ODE.
+#[derive(Clone, Debug)]
+pub struct TankController<const N: usize, L> {
+    imp: ConstantImpedance<N>,
+    floor: InertiaFloor<N>,
+    robot: RobotDynamics<N>,
+    tank: TankParams,
+    tank_fn: TankFunction,
+    /// The longest step the master may take: the force is planned for it.
+    h_max: f64,
+    sensing: ForceSensing,
+    /// The model-error observer, reserve and recovery (§13).
+    model_error: ModelErrorCompensation,
+    memory: ControllerState<N>,
+    /// The closed valve's factor for the step length last committed.
+    newmark: Option<Newmark<N>>,
+    law: core::marker::PhantomData<L>,
+}
+
+/// What the valve's search needs to predict the tank over the next step.
+pub(crate) struct Plan<'a, const N: usize> {
+    pub s: &'a Sample<N>,
+    pub e: Vector<N>,
+    pub e_dot: Vector<N>,
+    pub v_c: f64,
+    pub tank: f64,
+    pub h: f64,
+    /// Jerk of the reference, extrapolated from the previous sample, and the
+    /// interval it was measured over.
+    pub jerk: (Vector<N>, f64),
+    /// Feedforward acceleration held over the step.
+    pub a_ff: Vector<N>,
+    /// What the force law asks the model for besides `e''`: `a_ff` less the
+    /// model error it cancels.
+    pub a_cmd: Vector<N>,
+    /// `e''` of the constant impedance (22) (the closed valve) and of the
+    /// desired one (18) (the open valve).
+    pub e_dd_closed: Vector<N>,
+    pub e_dd_open: Vector<N>,
+}
+
+/// The commanded error acceleration for valve `v`: the constant impedance plus
+/// the fraction `v` of the tank force `F_w = Lambda_c (e''_open - e''_closed)`.
+/// `v = 1` gives `e''_open` bit for bit, i.e. exactly (18).
+fn blend<const N: usize>(closed: &Vector<N>, open: &Vector<N>, v: f64) -> Vector<N> {
+    closed * (1.0 - v) + open * v
+}
+
+/// What step 2 chose: the force, the valve, the tank it predicts for the
+/// next sample, and the recovery damping (0 when none was needed).
+struct Force<const N: usize> {
+    f_tau: Vector<N>,
+    valve: f64,
+    predicted: f64,
+    recovery: f64,
+}
+
+impl<const N: usize, L: TankLaw> TankController<N, L> {
+    /// Step 2's plan: the constant impedance (22) and the desired one (18),
+    /// each as the error acceleration it commands, planned for the longest
+    /// step `h` the master may take, and the feedforward. Also whether the
+    /// inertia floor limited `Lambda_d`.
+    #[allow(clippy::too_many_arguments)]
+    fn plan<'a>(
+        &self,
+        s: &'a Sample<N>,
+        e: Vector<N>,
+        e_dot: Vector<N>,
+        v_c: f64,
+        tank: f64,
+        h: f64,
+        reference: &Followed<N>,
+        observed: &Observation<N>,
+    ) -> (Plan<'a, N>, bool) {
+        let e_dd_closed = self
+            .imp
+            .acceleration(&e, &e_dot, &s.f_ext, h, self.newmark.as_ref());
+        let rhs = impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext);
+        let (e_dd_open, inertia_limited) = self.floor.solve(&s.lambda_d, &rhs);
+        let a_ff = feedforward(s, &reference.jerk, h);
+        let plan = Plan {
+            s,
+            e,
+            e_dot,
+            v_c,
+            tank,
+            h,
+            jerk: reference.jerk,
+            a_ff,
+            a_cmd: a_ff - observed.disturbance,
+            e_dd_closed,
+            e_dd_open,
+        };
+        (plan, inertia_limited)
+    }
+
+    /// Step 2's choice: the valve the law opens for `plan`, keeping what
+    /// model error may take (§13); a closed valve that cannot keep it injects
+    /// damping that refills the tank. The force (29) through the robot model.
+    fn force(
+        &self,
+        plan: &Plan<N>,
+        booked: &Booked,
+        observed: &Observation<N>,
+    ) -> Result<Force<N>, ControlError> {
+        let (s, e, e_dot, h) = (plan.s, &plan.e, &plan.e_dot, plan.h);
+        let kept = observed.kept(h, &self.imp.lambda, e_dot);
+        let (valve, predicted) = L::valve(self, plan, booked, kept);
+        let e_dd = blend(&plan.e_dd_closed, &plan.e_dd_open, valve);
+        let (recovery, e_dd, predicted) = observed
+            .recover(kept, valve, predicted, self.tank.t_min + kept, h, |b| {
+                let damped = self
+                    .imp
+                    .acceleration_damped(e, e_dot, &s.f_ext, h, 2.0 * b / h);
+                (damped, self.predict(plan, damped))
+            })
+            .unwrap_or((0.0, e_dd, predicted));
+        let f_tau = self.robot.force(s, &plan.a_cmd, &e_dd);
+        if f_tau.iter().any(|f| !f.is_finite()) {
+            return Err(ControlError::NonFiniteForce { t: s.t });
+        }
+        Ok(Force {
+            f_tau,
+            valve,
+            predicted,
+            recovery,
+        })
+    }
+
+    /// Step 3: the step's report, and the memory the next sample books from:
+    /// the law's tank, the storage (27), the port's work, the reference and
+    /// the model error.
+    #[allow(clippy::too_many_arguments)]
+    fn record(
+        &self,
+        plan: &Plan<N>,
+        prev: Option<(&Memory<N>, &TankMemory<N>)>,
+        reference: Followed<N>,
+        booked: Booked,
+        observed: Observation<N>,
+        force: Force<N>,
+        inertia_limited: bool,
+    ) -> Result<Step<N>, ControlError> {
+        let (s, tank) = (plan.s, booked.tank);
+        let Force {
+            f_tau,
+            valve,
+            predicted,
+            recovery,
+        } = force;
+        let before = prev.map(|(_, t)| t.stored.energy(self.tank_fn));
+        let tank_low_started = self.why_low(prev, before, tank, observed.unplanned);
+        let stored = L::remember(self, plan, &booked, valve)?;
+        let w = plan.v_c + tank; // (27)
+        let (port_work, w0) = carried(
+            prev.map(|p| p.0),
+            self.sensing,
+            s,
+            &reference.departure.e,
+            w,
+        );
+        let dt = prev.map_or(0.0, |(m, _)| s.t - m.t);
+        let p_tank = match before {
+            Some(before) if dt > 0.0 => (before - tank) / dt,
+            _ => 0.0,
+        };
+        Ok(Step {
+            memory: Memory {
+                t: s.t,
+                e: plan.e,
+                e_dot: plan.e_dot,
+                v: s.v,
+                f_ext: s.f_ext,
+                impedance_energy: plan.v_c,
+                port_work,
+                w0,
+                reference: reference.remember(s),
+                tank: Some(TankMemory {
+                    stored,
+                    predicted,
+                    model_error: observed.remember(self.robot.acceleration(&f_tau, s)),
+                }),
+            },
+            f_tau,
+            tank: Some(TankReading {
+                energy: tank,
+                sigma: booked.sigma,
+                function: self.tank_fn,
+            }),
+            valve,
+            p_tank,
+            recovery,
+            model_error_force: observed.force(&self.robot),
+            reference_jump: reference.departure.jump,
+            tank_low_started,
+            inertia_limited,
+            reference_jump_started: reference.started,
+            repeated_sample: reference.departure.repeated,
+            horizon: plan.h,
+        })
+    }
+
+    pub fn new(cfg: &ControllerConfig<N>, tank_fn: TankFunction) -> Result<Self, ConfigError> {
+        cfg.validate()?;
+        let imp = cfg.constant_impedance();
+        let floor = InertiaFloor {
+            floor: cfg.inertia_floor * imp.min_inertia(),
+        };
+        Ok(Self {
+            imp,
+            floor,
+            robot: RobotDynamics::new(cfg.robot, cfg.f_max),
+            tank: cfg.tank,
+            tank_fn,
+            h_max: cfg.h_max,
+            sensing: cfg.force_sensing,
+            model_error: ModelErrorCompensation::new(
+                cfg.model_error_gain,
+                cfg.overdraw_recovery,
+                cfg.force_sensing,
+                cfg.tank.t_min,
+            ),
+            memory: None,
+            newmark: None,
+            law: core::marker::PhantomData,
+        })
+    }
+
+    pub(crate) fn tank_params(&self) -> &TankParams {
+        &self.tank
+    }
+    pub(crate) fn tank_function(&self) -> TankFunction {
+        self.tank_fn
+    }
+    pub(crate) fn sensing(&self) -> ForceSensing {
+        self.sensing
+    }
+    pub(crate) fn impedance(&self) -> &ConstantImpedance<N> {
+        &self.imp
+    }
+
+    /// Tank energy predicted at the end of the next step for a commanded
+    /// error acceleration `e_dd`: the same bookkeeping as
+    /// [`Controller::evaluate`] applies afterwards, on the predicted error.
+    /// With the robot model exact, the plant follows `x'' = a_ff + e''_cmd`
+    /// up to the drift of `mu v`, while the reference accelerates as `a_d +
+    /// jerk tau`, so over the step `e''(tau) = e''_cmd + jerk (h/2 - tau) - m
+    /// tau`, `m = Lambda^{-1} mu x''`. What this leaves out (the reference's
+    /// snap, model errors) is the undershoot bound of docs/controller.md.
+    fn predict(&self, p: &Plan<N>, mut e_dd: Vector<N>) -> f64 {
+        if self.robot.f_max.is_finite() {
+            let commanded = self.robot.unlimited_force(p.s, &p.a_cmd, &e_dd);
+            let limited = self.robot.limit(commanded);
+            e_dd += self.robot.lambda_inv * (limited - commanded);
+        }
+        let m = self.robot.drift * (p.a_ff + e_dd);
+        let h = p.h;
+        let (h2, h3) = (h * h, h * h * h);
+        let de = p.e_dot * h + e_dd * (0.5 * h2) + p.jerk.0 * (h3 / 12.0) - m * (h3 / 6.0);
+        let e_dot_next = p.e_dot + e_dd * h - m * (0.5 * h2);
+        let dv = self.imp.energy(&(p.e + de), &e_dot_next) - p.v_c;
+        p.tank + p.s.f_ext.dot(&de) - dv
+    }
+
+    /// The largest valve in [0, 1] that keeps the predicted tank at or above
+    /// `need` (0 when even a closed valve cannot), and the prediction for it
+    /// (§6).
+    pub(crate) fn choose_valve(&self, p: &Plan<N>, need: f64) -> (f64, f64) {
+        let at = |v: f64| self.predict(p, blend(&p.e_dd_closed, &p.e_dd_open, v));
+        let open = at(1.0);
+        if open >= need {
+            return (1.0, open);
+        }
+        // closed when even a closed valve cannot keep T_min, and when the
+        // prediction is not a number (an absurd horizon)
+        let closed = at(0.0);
+        match closed.partial_cmp(&need) {
+            Some(core::cmp::Ordering::Less) | None => return (0.0, closed),
+            _ => {}
+        }
+        let (mut lo, mut hi, mut at_lo) = (0.0, 1.0, closed);
+        for _ in 0..48 {
+            let mid = 0.5 * (lo + hi);
+            let t = at(mid);
+            if t >= need {
+                (lo, at_lo) = (mid, t);
+            } else {
+                hi = mid;
+            }
+        }
+        (lo, at_lo)
+    }
+
+    /// Why `T` (`tank`, booked at `s`) fell below `T_min` here, if it did and
+    /// was not below it at the previous sample (where it was `before`).
+    fn why_low(
+        &self,
+        prev: Option<(&Memory<N>, &TankMemory<N>)>,
+        before: Option<f64>,
+        tank: f64,
+        unplanned: f64,
+    ) -> Option<TankLow> {
+        let low = |t: f64| t < self.tank.t_min * (1.0 - 1e-6);
+        if !low(tank) || before.is_some_and(low) {
+            return None;
+        }
+        Some(match prev {
+            None => TankLow::StartsBelow,
+            Some((_, t)) if t.predicted.is_nan() => TankLow::PaperGate,
+            Some((_, t)) if low(t.predicted) => TankLow::Unavoidable {
+                predicted: t.predicted,
+            },
+            Some(_) => TankLow::Unplanned { taken: -unplanned },
+        })
+    }
+}
+
+impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
+    fn kind(&self) -> ControllerKind {
+        match self.tank_fn {
+            TankFunction::Quadratic => ControllerKind::Quadratic,
+            TankFunction::Exponential => ControllerKind::Exponential,
+        }
+    }
+
+    fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
+        check_inputs(s)?;
+        // (a memory without a tank, another controller's, counts as none)
+        let prev = self
+            .memory
+            .as_ref()
+            .and_then(|m| Some((m, m.tank.as_ref()?)));
+        let e = s.x - s.x_d;
+        let e_dot = s.v - s.v_d;
+        let v_c = self.imp.energy(&e, &e_dot); // (23)
+
+        // 1. Book the step that just ended (§5), as if the reference had done
+        // what the step assumed: a jump of it is not the controller's
+        // spending (§14); and what the step says about the robot model (§13).
+        let storage = |e: &Vector<N>, e_dot: &Vector<N>| self.imp.energy(e, e_dot);
+        let reference = reference::follow(
+            prev.map(|p| p.0),
+            s,
+            &e,
+            &e_dot,
+            v_c,
+            storage,
+            self.tank.t_min,
+        )?;
+        let booked = L::book(
+            self,
+            prev,
+            s,
+            &reference.departure.e,
+            reference.departure.storage,
+        )?;
+        let dt = prev.map_or(0.0, |(m, _)| s.t - m.t);
+        let tank_low = booked.tank < self.tank.t_min * (1.0 - 1e-6);
+        let observed =
+            self.model_error
+                .observe(&self.robot, prev, s, dt, booked.uncapped, tank_low);
+
+        // 2. The force for the next step: the valve (26) opened as far as the
+        // tank can pay, through the robot model (29).
+        let h = horizon_or_zero(horizon).max(self.h_max);
+        let (plan, inertia_limited) =
+            self.plan(s, e, e_dot, v_c, booked.tank, h, &reference, &observed);
+        let force = self.force(&plan, &booked, &observed)?;
+
+        // 3. What the next sample books from.
+        self.record(
+            &plan,
+            prev,
+            reference,
+            booked,
+            observed,
+            force,
+            inertia_limited,
+        )
+    }
+
+    /// Accept an evaluation, and keep the closed valve's factor for its step
+    /// length (the next step is likely as long).
+    fn commit(&mut self, step: &Step<N>) {
+        self.memory = Some(step.memory);
+        if self.newmark.is_none_or(|n| n.h() != step.horizon) {
+            self.newmark = self.imp.newmark(step.horizon);
+        }
+    }
+
+    fn state(&self) -> ControllerState<N> {
+        self.memory
+    }
+
+    fn set_state(&mut self, state: ControllerState<N>) -> Result<(), StateError> {
+        StateError::check(&state, L::KEEPER)?;
+        self.memory = state;
+        Ok(())
+    }
+
+    fn reset(&mut self) {
+        self.memory = None;
+    }
+}

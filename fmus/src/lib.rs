@@ -1,0 +1,43 @@
+//! The tank-impedance FMUs: one shared library (this crate's cdylib) holds
+//! every model, for FMI 2.0 and FMI 3.0 co-simulation alike.
+//!
+//! | model | adapter | what it is |
+//! |---|---|---|
+//! | `TankImpedanceController` (`…3` for N = 3) | [`ControllerFmu`] | the controller of `tank-impedance-core` |
+//! | `ImpedancePlant` (`…3`) | [`PlantFmu`] | the point-mass robot (11), with friction and a wall |
+//! | `ImpedanceScenario` (`…3`) | [`ScenarioFmu`] | the paper's experiments as a source |
+//! | `NullModel` | [`NullFmu`] | does nothing: a master's own cost |
+//!
+//! Each adapter maps a core type onto its variable table (the one source of
+//! both XMLs and of the value-reference dispatch); the FMI layer
+//! (`fmi-layer`) serves the tables and knows no tanks. [`experiment`] is the
+//! paper's experiment as data: the SSP package and the study's FMU runs.
+
+mod adapter;
+mod controller;
+pub mod experiment;
+mod null;
+mod plant;
+mod scenario;
+pub mod variables;
+
+use adapter::factory;
+pub use controller::{ControllerFmu, NO_FORCE_LIMIT};
+use fmi_layer::ModelFactory;
+pub use null::NullFmu;
+pub use plant::PlantFmu;
+pub use scenario::ScenarioFmu;
+
+/// Every model in the shared library; `fmi2Instantiate` picks one by GUID,
+/// `fmi3InstantiateCoSimulation` by instantiation token.
+pub const FACTORIES: &[ModelFactory] = &[
+    factory::<ControllerFmu<1>>(),
+    factory::<PlantFmu<1>>(),
+    factory::<ScenarioFmu<1>>(),
+    factory::<ControllerFmu<3>>(),
+    factory::<PlantFmu<3>>(),
+    factory::<ScenarioFmu<3>>(),
+    factory::<NullFmu>(),
+];
+
+fmi_layer::models!(FACTORIES);

@@ -1,0 +1,430 @@
+//! The sampled-data closed loop, exactly as a co-simulation runs it: at each
+//! communication point t_k the controller is evaluated once, its force is held
+//! over [t_k, t_k+1), and the plant integrates exactly under it. The external
+//! force is sampled and held the same way.
+
+use crate::scenario::{ForceProfile, Scenario};
+use crate::ConfigError;
+use rand_chacha::rand_core::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::Serialize;
+use std::io::Write;
+use tank_impedance_core::{
+    build_controller, AnyController, Choice, ControllerConfig, ControllerKind, ForceSensing, Plant,
+    Sample, Step, TankUpdate, Vector,
+};
+
+/// `|e|` beyond this (m) counts as diverged.
+pub const DIVERGENCE_LIMIT: f64 = 1000.0;
+
+/// The `--json` summary: exactly these keys.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Summary {
+    pub controller: String,
+    pub scenario: String,
+    pub dt: f64,
+    pub t_end: f64,
+    pub diverged: bool,
+    pub t_diverged: Option<f64>,
+    pub rms_error: f64,
+    pub max_abs_error: f64,
+    pub tank_energy_min: Option<f64>,
+    pub tank_energy_max: Option<f64>,
+    pub tank_energy_final: Option<f64>,
+    pub passivity_margin_min: f64,
+    /// Why the run diverged (null when it did not).
+    pub reason: Option<String>,
+    /// Tank energy the plant took beyond what the valve predicted, J, at the end.
+    pub model_error_energy: Option<f64>,
+    /// Times `T` fell below `T_min` (each one warned once by the FMU).
+    pub tank_low_episodes: Option<u64>,
+    /// The smallest tank a perfect observer of the port would have booked:
+    /// `T` with the port's work taken from the plant's own continuous states
+    /// instead of the sampled, held force (they differ only when a wall
+    /// changes the force within a step), J.
+    pub true_tank_min: Option<f64>,
+    /// Energy the reference's jumps added to the error's storage, J, at the
+    /// end (docs/controller.md §14).
+    pub reference_energy: f64,
+    /// Discontinuities of the reference (each told once by the FMU).
+    pub reference_jumps: u64,
+}
+
+/// A run's summary (with why it stopped early, if it did: `summary.reason`),
+/// and diagnostics that are not part of the summary's fixed schema.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunResult {
+    pub summary: Summary,
+    pub samples: usize,
+    /// Smallest valve opening seen.
+    pub valve_min: f64,
+    /// Samples at which the desired inertia was raised to the floor.
+    pub inertia_limited: usize,
+    /// Largest `|F_tau|` component, N.
+    pub max_abs_force: f64,
+}
+
+/// What to run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunSpec {
+    pub kind: ControllerKind,
+    pub update: TankUpdate,
+    pub f_max: f64,
+    /// The controllers' `model_error_gain` (1: cancel the measured model error).
+    pub model_error_gain: f64,
+    /// Override of the `h_max` the controller is told (default: the
+    /// scenario's `dt_max`, else 0).
+    pub h_max: Option<f64>,
+    /// The controllers' `overdraw_recovery`.
+    pub recovery: bool,
+    /// Override of the scenario's force sensing (held; continuous with a wall).
+    pub sensing: Option<ForceSensing>,
+}
+
+impl RunSpec {
+    pub fn new(kind: ControllerKind) -> Self {
+        Self {
+            kind,
+            update: TankUpdate::Exact,
+            f_max: f64::INFINITY,
+            model_error_gain: ControllerConfig::<1>::DEFAULT_MODEL_ERROR_GAIN,
+            h_max: None,
+            recovery: true,
+            sensing: None,
+        }
+    }
+
+    /// The controller without its model-error handling: assumes its robot
+    /// model is exact, plans each step for the previous one, books the force
+    /// as held and only closes the valve when the tank is overdrawn (what the
+    /// controller was before docs/controller.md §13; for comparisons).
+    pub fn assuming_exact_model(self) -> Self {
+        Self {
+            model_error_gain: 0.0,
+            h_max: Some(0.0),
+            recovery: false,
+            sensing: Some(ForceSensing::Held),
+            ..self
+        }
+    }
+}
+
+/// Step lengths of a run: `dt` (the last one shortened to end at `t_end`),
+/// or, with `dt_max`, uniform in `[dt, dt_max]` from a seeded stream.
+struct Steps {
+    dt: f64,
+    dt_max: Option<f64>,
+    rng: ChaCha8Rng,
+    t_end: f64,
+    steps: usize,
+}
+
+impl Steps {
+    fn new(scenario: &Scenario) -> Self {
+        Self {
+            dt: scenario.dt,
+            dt_max: scenario.dt_max.filter(|&m| m > scenario.dt),
+            rng: ChaCha8Rng::seed_from_u64(scenario.dt_seed),
+            t_end: scenario.t_end,
+            steps: step_count(scenario.t_end, scenario.dt),
+        }
+    }
+
+    /// Length of step `k` starting at `t`, or `None` when the run is over.
+    fn next(&mut self, k: usize, t: f64) -> Option<f64> {
+        match self.dt_max {
+            None => (k < self.steps).then(|| step_length(k, self.steps, self.t_end, self.dt)),
+            Some(max) => {
+                let left = self.t_end - t;
+                if left <= 1e-9 * self.dt {
+                    return None;
+                }
+                let unit = (self.rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64);
+                let h = self.dt + (max - self.dt) * unit;
+                Some(if h >= left * (1.0 - 1e-9) { left } else { h })
+            }
+        }
+    }
+}
+
+/// Number of communication steps from 0 to `t_end` with step `dt` (the last
+/// one shortened when `t_end` is not a multiple of `dt`).
+pub fn step_count(t_end: f64, dt: f64) -> usize {
+    ((t_end / dt) * (1.0 - 1e-12)).ceil() as usize
+}
+
+/// Length of step `k` (0-based) of `steps`: `dt`, except a shorter last step
+/// that ends the run at `t_end`. Masters that want to reproduce a native run
+/// bit for bit use the same rule (`tank_impedance_study.master`).
+pub fn step_length(k: usize, steps: usize, t_end: f64, dt: f64) -> f64 {
+    if k + 1 < steps {
+        return dt;
+    }
+    let last = t_end - (steps - 1) as f64 * dt;
+    if (last - dt).abs() <= 1e-9 * dt {
+        dt
+    } else {
+        last
+    }
+}
+
+fn finite<const N: usize>(v: &Vector<N>) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// The controller's configuration, the controller and the plant of a run:
+/// every check a run makes before its first step.
+fn configure<const N: usize>(
+    scenario: &Scenario,
+    spec: RunSpec,
+) -> Result<(ControllerConfig<N>, AnyController<N>, Plant<N>), ConfigError> {
+    scenario.validate()?;
+    let mut cfg = scenario.controller_config::<N>();
+    cfg.update = spec.update;
+    cfg.f_max = spec.f_max;
+    cfg.model_error_gain = spec.model_error_gain;
+    cfg.overdraw_recovery = spec.recovery;
+    if let Some(sensing) = spec.sensing {
+        cfg.force_sensing = sensing;
+    }
+    if let Some(h_max) = spec.h_max {
+        cfg.h_max = h_max;
+    }
+    let controller = build_controller(spec.kind, &cfg)?;
+    let plant = Plant::new(
+        scenario.plant_params::<N>(),
+        Vector::<N>::repeat(scenario.plant.x0),
+        Vector::<N>::repeat(scenario.plant.v0),
+    )?
+    .with_environment(scenario.environment())?;
+    Ok((cfg, controller, plant))
+}
+
+/// Whether [`run`] would start: the scenario and `spec` pass every check,
+/// with `N` axes (the error names the key).
+pub fn check<const N: usize>(scenario: &Scenario, spec: RunSpec) -> Result<(), ConfigError> {
+    configure::<N>(scenario, spec).map(|_| ())
+}
+
+/// Runs `scenario` with `spec` on `N` identical axes; `observe` sees every
+/// sample and the controller's output for it.
+pub fn run<const N: usize>(
+    scenario: &Scenario,
+    scenario_name: &str,
+    spec: RunSpec,
+    mut observe: impl FnMut(&Sample<N>, &Step<N>),
+) -> Result<RunResult, ConfigError> {
+    let (cfg, mut controller, mut plant) = configure::<N>(scenario, spec)?;
+    let sensed_contact = scenario.wall.is_some();
+    let force = ForceProfile::new(&scenario.force, N);
+    let (dt, t_end) = (scenario.dt, scenario.t_end);
+    let mut steps = Steps::new(scenario);
+
+    let has_tank = spec.kind.tank_function().is_some();
+    let mut sum_sq = 0.0;
+    let mut result = RunResult {
+        summary: Summary {
+            controller: spec.kind.name().into(),
+            scenario: scenario_name.into(),
+            dt,
+            t_end,
+            diverged: false,
+            t_diverged: None,
+            rms_error: 0.0,
+            max_abs_error: 0.0,
+            tank_energy_min: None,
+            tank_energy_max: None,
+            tank_energy_final: None,
+            passivity_margin_min: f64::INFINITY,
+            reason: None,
+            model_error_energy: None,
+            tank_low_episodes: has_tank.then_some(0),
+            true_tank_min: None,
+            reference_energy: 0.0,
+            reference_jumps: 0,
+        },
+        samples: 0,
+        valve_min: 1.0,
+        inertia_limited: 0,
+        max_abs_force: 0.0,
+    };
+    let summary = &mut result.summary;
+    // time is the running sum of the steps, as in a co-simulation master
+    let mut t = 0.0;
+    // what the port did according to the plant's states, less what the
+    // controller booked from the held force (the true tank's correction)
+    let mut port_correction = 0.0;
+    // the port's true work over the step that ended, and the sensed force and
+    // error at its start
+    let mut last_step: Option<(f64, Vector<N>, Vector<N>)> = None;
+    let sensing = cfg.force_sensing;
+    let mut previous_step = dt;
+    for k in 0.. {
+        let h = steps.next(k, t);
+        let mut sample = scenario.sample::<N>(t, plant.x, plant.v, &force);
+        let applied = sample.f_ext;
+        if sensed_contact {
+            sample.f_ext += plant.contact_force();
+        }
+        // a master that varies its steps cannot tell the FMU the next one:
+        // the controller plans for the previous step (and h_max)
+        let horizon = if scenario.dt_max.is_some() {
+            previous_step
+        } else {
+            h.unwrap_or(previous_step)
+        };
+        let step = match controller.evaluate(&sample, horizon) {
+            Ok(step) => step,
+            Err(err) => {
+                summary.diverged = true;
+                summary.t_diverged = Some(t);
+                summary.reason = Some(err.to_string());
+                break;
+            }
+        };
+        let out = &step;
+        if let Some((true_port, f_before, e_before)) = last_step.take() {
+            let booked = sensing
+                .mean(&f_before, &sample.f_ext)
+                .dot(&(out.e() - e_before));
+            port_correction += true_port - booked;
+        }
+        observe(&sample, &step);
+        result.samples += 1;
+        sum_sq += out.e().norm_squared();
+        summary.max_abs_error = summary.max_abs_error.max(out.e().amax());
+        summary.passivity_margin_min = summary.passivity_margin_min.min(out.passivity_margin());
+        result.valve_min = result.valve_min.min(out.valve());
+        result.inertia_limited += out.inertia_limited() as usize;
+        result.max_abs_force = result.max_abs_force.max(out.f_tau().amax());
+        summary.reference_energy = out.reference_energy();
+        summary.reference_jumps += out.reference_jump_started() as u64;
+        if let Some(tank) = out.tank_energy().filter(|_| has_tank) {
+            summary.tank_energy_min = Some(summary.tank_energy_min.map_or(tank, |m| m.min(tank)));
+            summary.tank_energy_max = Some(summary.tank_energy_max.map_or(tank, |m| m.max(tank)));
+            summary.tank_energy_final = Some(tank);
+            summary.model_error_energy = Some(out.model_error_energy());
+            let true_tank = tank + port_correction;
+            summary.true_tank_min = Some(
+                summary
+                    .true_tank_min
+                    .map_or(true_tank, |m| m.min(true_tank)),
+            );
+            if out.tank_low_started().is_some() {
+                *summary.tank_low_episodes.get_or_insert(0) += 1;
+            }
+        }
+        let all_finite = finite(out.e())
+            && finite(out.f_tau())
+            && finite(&sample.x)
+            && finite(&sample.v)
+            && out.passivity_margin().is_finite()
+            && out.tank_energy().is_none_or(f64::is_finite);
+        if !all_finite || out.e().amax() > DIVERGENCE_LIMIT {
+            summary.diverged = true;
+            summary.t_diverged = Some(t);
+            summary.reason = Some(if all_finite {
+                format!(
+                    "|e| = {:.4e} m exceeds {DIVERGENCE_LIMIT} m at t = {t} s",
+                    out.e().amax()
+                )
+            } else {
+                format!("a state or output became non-finite at t = {t} s")
+            });
+            break;
+        }
+        let Some(h) = h else { break };
+        let port_before = plant.work.external + plant.work.contact;
+        let (xd_before, vd_before, _) = scenario.trajectory.at(t);
+        plant.step(out.f_tau(), &applied, h);
+        controller.commit(&step);
+        if has_tank {
+            let (xd_after, vd_after, _) = scenario.trajectory.at(t + h);
+            let dx_d = Vector::<N>::repeat(xd_after - xd_before);
+            let v_d_mean = Vector::<N>::repeat(0.5 * (vd_before + vd_after));
+            let true_port = plant.work.external + plant.work.contact
+                - port_before
+                - applied.dot(&dx_d)
+                - plant.work.contact_impulse.dot(&v_d_mean);
+            last_step = Some((true_port, sample.f_ext, *out.e()));
+        }
+        previous_step = h;
+        t += h;
+    }
+    summary.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
+    if !summary.passivity_margin_min.is_finite() {
+        summary.passivity_margin_min = 0.0;
+    }
+    Ok(result)
+}
+
+/// Writes one CSV row per sample: `time,x,v,x_d,v_d,e,F_tau,F_ext,T,x_t,sigma,valve`
+/// (vectors as `x[1]..x[N]` when N > 1). Numbers are printed at full
+/// round-trip precision; a controller without a tank leaves `T`, `x_t` and
+/// `sigma` empty.
+pub struct CsvSink<W: Write> {
+    writer: csv::Writer<W>,
+    fields: Vec<String>,
+    /// Write every `every`-th sample (1: all); the last one is always written.
+    every: usize,
+    seen: usize,
+    /// The last sample, when it was skipped.
+    pending: bool,
+}
+
+impl<W: Write> CsvSink<W> {
+    pub fn new(out: W, n: usize) -> csv::Result<Self> {
+        let mut writer = csv::Writer::from_writer(out);
+        let mut header = vec!["time".to_string()];
+        for name in ["x", "v", "x_d", "v_d", "e", "F_tau", "F_ext"] {
+            if n == 1 {
+                header.push(name.into());
+            } else {
+                header.extend((1..=n).map(|i| format!("{name}[{i}]")));
+            }
+        }
+        header.extend(["T", "x_t", "sigma", "valve"].map(String::from));
+        writer.write_record(&header)?;
+        Ok(Self {
+            writer,
+            fields: Vec::with_capacity(header.len()),
+            every: 1,
+            seen: 0,
+            pending: false,
+        })
+    }
+
+    /// Keeps only every `every`-th row (and the last), for smaller files.
+    pub fn every(mut self, every: usize) -> Self {
+        self.every = every.max(1);
+        self
+    }
+
+    pub fn row<const N: usize>(&mut self, s: &Sample<N>, o: &Step<N>) -> csv::Result<()> {
+        fn num(v: f64) -> String {
+            format!("{v:?}") // shortest representation that parses back to the same f64
+        }
+        self.fields.clear();
+        self.fields.push(num(s.t));
+        for v in [&s.x, &s.v, &s.x_d, &s.v_d, o.e(), o.f_tau(), &s.f_ext] {
+            self.fields.extend(v.iter().map(|&x| num(x)));
+        }
+        for v in [o.tank_energy(), o.x_t(), o.sigma()] {
+            self.fields.push(v.map(num).unwrap_or_default());
+        }
+        self.fields.push(num(o.valve()));
+        self.seen += 1;
+        self.pending = (self.seen - 1) % self.every != 0;
+        if self.pending {
+            return Ok(());
+        }
+        self.writer.write_record(&self.fields)
+    }
+
+    pub fn finish(mut self) -> std::io::Result<()> {
+        if self.pending {
+            self.writer.write_record(&self.fields)?;
+        }
+        self.writer.flush()
+    }
+}
