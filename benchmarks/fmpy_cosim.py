@@ -6,13 +6,10 @@ the same number of values exchanged per step. Prints medians and the ratio.
 """
 
 import argparse
-import os
 import statistics
-import sys
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "python"))
-from cosim import Fmu, Loop, step_count, step_length  # noqa: E402
+from tank_impedance_study.master import Fmu, Loop
 
 
 class NullLoop(Loop):

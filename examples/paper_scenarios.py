@@ -1,7 +1,7 @@
 """The paper's nine section-5 runs in fmpy, with plots like its figures.
 
 Couples ImpedanceScenario + TankImpedanceController + ImpedancePlant in a
-scripted master (tests/python/cosim.py) for the presets free, step and random
+scripted master (tank_impedance_study.master.Loop) for the presets free, step and random
 and the controllers conventional, quadratic and exponential; writes one PNG per
 preset (tracking, error, tank energy) and prints a summary.
 
@@ -18,8 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tests", "python"))
-from cosim import Loop  # noqa: E402
+from tank_impedance_study.master import Loop  # noqa: E402
 
 CONTROLLERS = ["conventional", "quadratic", "exponential"]
 STYLE = {"conventional": ("tab:green", "-"), "quadratic": ("tab:blue", "-"), "exponential": ("tab:red", "--")}

@@ -1,6 +1,6 @@
 """`tank-impedance-study STUDY.toml --out RESULTS.parquet`: every run of a
 parameter study on dask.distributed, one Parquet row per run, and a
-stability map. See the README's "Parameter studies" and src/study.rs.
+stability map. See docs/pipelines.md and src/study.rs.
 """
 
 from __future__ import annotations
@@ -10,8 +10,10 @@ import json
 import logging
 import os
 import shutil
+import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -89,8 +91,36 @@ def connect(scheduler: str | None, workers: int | None):
     return Client(cluster), cluster
 
 
-def distribute(client, todo: list[dict], plan: dict, engine: str, payload: dict, store, progress: bool) -> int:
-    """Runs `todo` on the cluster, keeping rows as they finish; returns how many ran."""
+class CtrlC:
+    """Ctrl-C while the runs are distributed: remembered, and raised as
+    KeyboardInterrupt. A library on the way (dask, pyarrow, tqdm) could catch
+    and drop that exception; the flag stays set, and `distribute` checks it
+    at every finished run and at the end, so an interrupt is never lost."""
+
+    def __init__(self):
+        self.event = threading.Event()
+        self.previous = None
+
+    def __enter__(self):
+        self.previous = signal.signal(signal.SIGINT, self._handle)
+        return self
+
+    def __exit__(self, *exc):
+        signal.signal(signal.SIGINT, self.previous)
+        return False
+
+    def _handle(self, signum, frame):
+        self.event.set()
+        raise KeyboardInterrupt
+
+    def check(self):
+        if self.event.is_set():
+            raise KeyboardInterrupt
+
+
+def distribute(client, todo: list[dict], plan: dict, engine: str, payload: dict, store, progress: bool, ctrl_c: CtrlC) -> int:
+    """Runs `todo` on the cluster, keeping rows as they finish; returns how
+    many ran. Raises KeyboardInterrupt on Ctrl-C, after keeping what finished."""
     import cloudpickle
     from distributed import as_completed
     from tqdm import tqdm
@@ -110,12 +140,14 @@ def distribute(client, todo: list[dict], plan: dict, engine: str, payload: dict,
     bar = tqdm(total=len(todo), unit="run", disable=not progress, file=sys.stderr, dynamic_ncols=True)
     try:
         for future in as_completed(futures):
+            ctrl_c.check()
             kept.append(future.result())
             ran += 1
             bar.update()
             if len(kept) >= 64 or time.monotonic() - last > 1.0:
                 store.add(kept)
                 kept, last = [], time.monotonic()
+        ctrl_c.check()
     finally:
         store.add(kept)
         bar.close()
@@ -165,16 +197,19 @@ def main(argv: list[str] | None = None) -> int:
         file=sys.stderr,
     )
     if todo:
-        client, cluster = connect(args.scheduler, args.workers)
-        try:
-            ran = distribute(client, todo, plan, args.engine, payload, store, not args.no_progress)
-        except KeyboardInterrupt:
-            print(f"tank-impedance-study: interrupted; the finished runs are kept ({store.parts}): run the same command to finish", file=sys.stderr)
-            return 130
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+        with CtrlC() as ctrl_c:
+            try:
+                client, cluster = connect(args.scheduler, args.workers)
+                try:
+                    ran = distribute(client, todo, plan, args.engine, payload, store, not args.no_progress, ctrl_c)
+                finally:
+                    client.close()
+                    if cluster is not None:
+                        cluster.close()
+                ctrl_c.check()
+            except KeyboardInterrupt:
+                print(f"tank-impedance-study: interrupted; the finished runs are kept ({store.parts}): run the same command to finish", file=sys.stderr)
+                return 130
         print(f"tank-impedance-study: ran {ran} runs", file=sys.stderr)
     table = store.finish(keys)
     picture = args.map or str(Path(args.out).with_suffix(".png"))

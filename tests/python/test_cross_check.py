@@ -13,7 +13,7 @@ from fmpy.cross_check import validate_result
 from fmpy.cross_check.validate_vendor_repo import read_csv, validate_repo
 from fmpy.util import read_ref_opt_file
 
-from cosim import dist_dir
+from tank_impedance_study.master import dist_dir
 
 ROOT = os.path.join(dist_dir(), "cross-check")
 MODELS = ["ImpedanceScenario", "TankImpedanceController", "ImpedancePlant"]

@@ -13,7 +13,7 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from cosim import CONTROLLERS, Fmu, Loop, dist_dir, fmu_path
+from tank_impedance_study.master import CONTROLLERS, Fmu, Loop, dist_dir, fmu_path
 
 FMI2 = sorted(glob.glob(os.path.join(dist_dir(2), "*.fmu")))
 FMI3 = sorted(glob.glob(os.path.join(dist_dir(3), "*.fmu")))

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from cosim import fmu_path
+from tank_impedance_study.master import fmu_path
 
 FMI_SIM = os.environ.get("FMI_SIM")
 pytestmark = pytest.mark.skipif(

@@ -11,7 +11,7 @@ from fmpy.validation import validate_fmu
 
 from fmpy.fmi1 import FMICallException
 
-from cosim import COLUMNS, CONTROLLERS, FORCES, UPDATES, Fmu, Loop, dist_dir
+from tank_impedance_study.master import CONTROLLERS, FORCES, UPDATES, Fmu, Loop, dist_dir
 
 FMUS = sorted(glob.glob(os.path.join(dist_dir(), "*.fmu")))
 
@@ -55,9 +55,9 @@ def test_cosimulation_matches_native_runner(native, preset, controller):
         assert rows[:, -1].min() >= -1e-9  # passivity margin
 
 
-def test_paper_update_through_fmpy_matches_the_native_runner_and_the_readme(native):
+def test_paper_update_through_fmpy_matches_the_native_runner_and_the_results(native):
     """tank_update = 2, the paper's own ODE: from T_0 = 1 J the quadratic tank
-    reproduces the native runner and the README's passivity margin (-0.720 J);
+    reproduces the native runner and the passivity margin of docs/results.md (-0.720 J);
     from T_0 = 1e-6 J the exponential tank's update overflows at t = 1 ms, and
     the FMU says so with fmi2Error instead of returning a number."""
     params = {"tank_update": UPDATES["paper"], "T_0": 1.0}

@@ -2,8 +2,8 @@
 
 As a user of a robot would try it: the controller and the plant FMUs at
 their defaults, `x_d` held at 0 and changed to a new goal at t = 1 s. The
-README's table is what fmpy measures; the controller tells the jump once, as
-an info, and warns of nothing. And the scenario FMU's goal change, while the
+table of docs/results.md is what fmpy measures; the controller tells the
+jump once, as an info, and warns of nothing. And the scenario FMU's goal change, while the
 gains vary, equals the native runner bit for bit.
 """
 
@@ -13,14 +13,14 @@ import subprocess
 
 import numpy as np
 import pytest
-from cosim import CONTROLLERS, Fmu, Loop
+from tank_impedance_study.master import CONTROLLERS, Fmu, Loop
 
 from conftest import NATIVE, ROOT
 
 
-def readme_goal_table() -> dict:
+def published_goal_table() -> dict:
     """{goal: (min T, final T, final x, reference_energy)} as printed."""
-    text = open(os.path.join(ROOT, "README.md"), encoding="utf-8").read()
+    text = open(os.path.join(ROOT, "docs", "results.md"), encoding="utf-8").read()
     rows = {}
     header = text.index("| new goal A | min T after the jump (J) |")
     for line in text[header:].splitlines()[2:]:
@@ -58,10 +58,10 @@ def run_goal_change(goal: float, controller: str, logger) -> dict:
     return {"min T": lowest, "final T": tank, "final x": x, "reference": reference}
 
 
-def test_a_new_goal_in_fmpy_is_the_readmes_table():
+def test_a_new_goal_in_fmpy_is_the_published_table():
     from tank_impedance_study import master
 
-    for goal, printed in readme_goal_table().items():
+    for goal, printed in published_goal_table().items():
         name = f"goal-controller-{goal}-exponential"
         messages = master.SINKS.setdefault(name, [])
         messages.clear()

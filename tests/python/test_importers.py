@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 
-from cosim import Fmu, dist_dir, run_like_libcosim
+from tank_impedance_study.master import Fmu, dist_dir, run_like_libcosim
 
 FMUS = sorted(glob.glob(os.path.join(dist_dir(), "*.fmu")))
 STEPS, DT = 30_000, 1e-3

@@ -11,7 +11,7 @@ import json
 import subprocess
 
 import numpy as np
-from cosim import CONTROLLERS, PRESETS, Fmu, enumeration_codes, step_count
+from tank_impedance_study.master import CONTROLLERS, PRESETS, Fmu, enumeration_codes, step_count
 
 from conftest import NATIVE
 

@@ -20,7 +20,7 @@ import pytest
 from fmpy.ssp.ssd import read_ssd, read_ssv
 from fmpy.ssp.simulation import simulate_ssp
 
-from cosim import Fmu, dist_dir, run_like_libcosim
+from tank_impedance_study.master import Fmu, dist_dir, run_like_libcosim
 
 SSP = os.path.join(dist_dir(), "PaperExperiment.ssp")
 NS = {

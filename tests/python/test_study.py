@@ -149,22 +149,56 @@ def test_a_worker_killed_in_the_middle_loses_no_row_and_repeats_none(tmp_path, r
     assert table.equals(pq.read_table(reference))
 
 
-def test_an_interrupted_study_finishes_only_the_missing_runs(tmp_path, reference):
+GATED_RUNNER = """#!/bin/sh
+# the native runner, letting {passed} simulate runs through and holding every
+# later one until {release} exists: the study cannot finish before the test
+# lets it, however fast or loaded the machine is
+if [ "$1" = simulate ]; then
+    mktemp {started}/run.XXXXXX > /dev/null
+    if [ "$(ls {started} | wc -l)" -gt {passed} ]; then
+        while [ ! -e {release} ]; do sleep 0.05; done
+    fi
+fi
+exec {native} "$@"
+"""
+
+
+def test_an_interrupted_study_finishes_only_the_missing_runs(tmp_path):
+    """Ctrl-C stops a study, deterministically: the runs after the fifth are
+    held by the runner until the client has been interrupted, so the client
+    cannot finish first. The interrupted client exits 130 with at most the
+    five finished runs kept, and the rerun runs only the missing ones and
+    gives the uninterrupted study's rows."""
+    started, release = tmp_path / "started", tmp_path / "release"
+    started.mkdir()
+    gated = tmp_path / "gated-runner"
+    gated.write_text(GATED_RUNNER.format(passed=5, started=started, release=release, native=NATIVE))
+    gated.chmod(0o755)
     out = tmp_path / "interrupted.parquet"
-    client = study(tmp_path, out, "--workers", "1", wait=False)
-    wait_for_rows(out, 5, client)
+    client = study(tmp_path, out, "--workers", "1", "--engine", "native", "--runner", str(gated), wait=False)
+    end = time.monotonic() + 120
+    while len(os.listdir(started)) <= 5:  # five ran, the sixth is held
+        assert client.poll() is None, client.communicate()
+        assert time.monotonic() < end, "no run started"
+        time.sleep(0.05)
     client.send_signal(signal.SIGINT)
-    _, err = client.communicate(timeout=120)
+    try:
+        _, err = client.communicate(timeout=120)
+    finally:
+        release.touch()
     assert client.returncode == 130, err
+    assert "interrupted; the finished runs are kept" in err
     kept = parts_rows(out)
-    assert 5 <= kept < RUNS, err
-    done = study(tmp_path, out, "--workers", "2")
+    assert kept <= 5, err
+    done = study(tmp_path, out, "--workers", "2", "--engine", "native")
     assert done.returncode == 0, done.stderr
     assert f"{kept} already in {out}, {RUNS - kept} to run" in done.stderr, done.stderr
     assert f"ran {RUNS - kept} runs" in done.stderr
-    assert pq.read_table(out).equals(pq.read_table(reference))
+    whole = study(tmp_path, tmp_path / "whole.parquet", "--workers", "2", "--engine", "native")
+    assert whole.returncode == 0, whole.stderr
+    assert pq.read_table(out).equals(pq.read_table(tmp_path / "whole.parquet"))
     # and a third time there is nothing left to run
-    again = study(tmp_path, out, "--workers", "1")
+    again = study(tmp_path, out, "--workers", "1", "--engine", "native")
     assert f"{RUNS} already in {out}, 0 to run" in again.stderr, again.stderr
 
 
