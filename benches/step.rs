@@ -16,16 +16,16 @@ fn controller_step<const N: usize>(c: &mut Criterion) {
         let mut plant =
             Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::zeros()).unwrap();
         // a realistic state: 10 s into the step scenario
-        let mut samples = Vec::new();
         for k in 0..=10_000 {
             let s = sc.sample::<N>(k as f64 * sc.dt, plant.x, plant.v, &force);
             let step = ctrl.evaluate(&s, sc.dt).unwrap();
             plant.step(step.f_tau(), &s.f_ext, sc.dt);
             ctrl.commit(&step);
-            samples.push(s);
         }
+        // the bench's step: the next sample, from the state after 10 s (a
+        // step of dt, not a master's re-read of the same sample)
         let state = ctrl.state();
-        let s = *samples.last().unwrap();
+        let s = sc.sample::<N>(10_001.0 * sc.dt, plant.x, plant.v, &force);
         group.bench_function(BenchmarkId::from_parameter(kind.name()), |b| {
             b.iter(|| {
                 ctrl.set_state(state).unwrap();

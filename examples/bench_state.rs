@@ -9,15 +9,14 @@ fn main() {
     let mut ctrl =
         build_controller(ControllerKind::Exponential, &sc.controller_config::<1>()).unwrap();
     let mut plant = Plant::new(sc.plant_params::<1>(), Vector::zeros(), Vector::zeros()).unwrap();
-    let mut last = None;
     for k in 0..=10_000 {
         let s = sc.sample::<1>(k as f64 * sc.dt, plant.x, plant.v, &force);
         let step = ctrl.evaluate(&s, sc.dt).unwrap();
         plant.step(step.f_tau(), &s.f_ext, sc.dt);
         ctrl.commit(&step);
-        last = Some(s);
     }
-    let s = last.unwrap();
+    // the next sample: a step of dt from the state after 10 s
+    let s = sc.sample::<1>(10_001.0 * sc.dt, plant.x, plant.v, &force);
     let state = ctrl.state();
     let n: usize = std::env::args().nth(1).map_or(1, |v| v.parse().unwrap());
     for _ in 0..n {
