@@ -1,5 +1,10 @@
 #!/usr/bin/env bash
 # Runs every test of the repository on a fresh machine. `.ci/run` calls exactly this.
+#
+#   ./run-tests.sh           everything (what CI runs; about 40 min cold on 2 cores)
+#   ./run-tests.sh --quick   the fast loop: fmt, clippy, the core's, the FMI layer's and the
+#                            FMUs' Rust tests, the linux64 FMUs and pytest (no cross builds,
+#                            no Wine, qemu, valgrind or fuzzing). docs/testing.md has the parts.
 # Installs what it needs (scripts/setup.sh): libclang (Debian) for fmi-sys's
 # bindgen, valgrind, the cross toolchains (Debian's rustc-web with
 # rust-web-src, MinGW and aarch64 gcc, llvm-lipo), Wine and qemu-user to run
@@ -7,11 +12,35 @@
 # libcosimpy, fmu-manipulation-toolbox and cargo-zigbuild (with zig).
 set -euo pipefail
 cd "$(dirname "$0")"
+quick=0
+case "${1:-}" in
+    "") ;;
+    --quick) quick=1 ;;
+    *)
+        echo "run-tests.sh: unknown option $1 (--quick)" >&2
+        exit 2
+        ;;
+esac
+if [ "$quick" = 1 ]; then export SETUP_CROSS=0; fi
 source scripts/setup.sh
 
 # the house rules: formatted, and clippy-clean with warnings as errors
 cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
+if [ "$quick" = 1 ]; then
+    cargo run -p fmu-build --release --locked -- --out dist --platforms linux64
+    cargo test --release --locked -p tank-impedance-core -p tank-impedance-fmus -p fmi-layer
+    # (not the cross-check tree, which holds win64 too, nor fmi-sim, which takes 5 min to build)
+    .venv/bin/python -m pytest tests/python -q -k "not fmi_sim" --ignore=tests/python/test_cross_check.py
+    exit 0
+fi
+# the control core without std, for a microcontroller (no_std proof): Debian's
+# rustc builds core for thumbv7em-none-eabihf from rust-web-src
+RUSTC=/usr/bin/rustc RUSTC_BOOTSTRAP=1 /usr/bin/cargo build --locked -p tank-impedance-core \
+    --no-default-features --target thumbv7em-none-eabihf -Zbuild-std=core --release \
+    --target-dir target/no-std
+# and the crate packages as crates.io would take it
+cargo package --locked --no-verify --allow-dirty -p tank-impedance-core
 # the FMUs for every platform (a cross-build of std and the library per
 # target: the longest step on a fresh machine), the native runner, and the
 # FMI Cross-Check tree the Python tests validate
@@ -34,3 +63,7 @@ if [ ! -x target/fmi-sim/bin/fmi-sim ]; then
 fi
 export FMI_SIM="$PWD/target/fmi-sim/bin/fmi-sim"
 .venv/bin/python -m pytest tests/python -q
+# what a user runs first: ./run-paper.sh, in its short mode (2 s of each run,
+# the plots included), its outputs checked
+./run-paper.sh --smoke | tee target/paper-smoke.txt
+.venv/bin/python scripts/check_paper_smoke.py dist/smoke target/paper-smoke.txt

@@ -1,0 +1,67 @@
+"""Checks what `./run-paper.sh --smoke` wrote, as ./run-tests.sh runs it.
+
+    python scripts/check_paper_smoke.py DIR LOG
+
+DIR is the smoke output (dist/smoke), LOG its standard output. Every run the
+paper command makes must have its CSV (one row per step, plus the header) and
+its JSON summary; each preset's plot must be a PNG; and the fmpy
+co-simulation's table must equal the native runner's, cell for cell (the two
+masters are the same loop, bit for bit, so their printed digits agree).
+"""
+
+import json
+import sys
+from pathlib import Path
+
+PRESETS = ["free", "step", "random"]
+CONTROLLERS = ["conventional", "quadratic", "exponential"]
+
+
+def table(lines: list[str], header: str) -> dict:
+    """{(scenario, controller): cells} of the markdown table under `header`."""
+    start = next(i for i, line in enumerate(lines) if line.startswith(header))
+    rows = {}
+    for line in lines[start + 2 :]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        rows[(cells[0], cells[1])] = cells
+    return rows
+
+
+def main(out: Path, log: Path) -> list[str]:
+    problems = []
+    lines = log.read_text().splitlines()
+    native = table(lines, "| scenario | controller | diverged at |")
+    fmpy = table(lines, "| scenario | controller | end (s) |")
+    for p in PRESETS:
+        for c in CONTROLLERS:
+            base = out / "paper" / f"{p}-{c}"
+            summary = json.loads(base.with_suffix(".json").read_text())
+            rows = base.with_suffix(".csv").read_text().splitlines()
+            steps = round(summary["t_end"] / summary["dt"])
+            if len(rows) != steps + 2 and not summary["diverged"]:
+                problems.append(f"{base}.csv: {len(rows)} lines for {steps} steps")
+            n, f = native.get((p, c)), fmpy.get((p, c))
+            if n is None or f is None:
+                problems.append(f"{p} {c}: missing from the native or the fmpy table")
+            elif n[3:7] != f[3:7]:
+                problems.append(f"{p} {c}: native {n[3:7]} but fmpy {f[3:7]}")
+            if c != "conventional" and (summary["diverged"] or summary["tank_energy_min"] < 0):
+                problems.append(f"{p} {c}: a tank run diverged or overdrew its tank: {summary}")
+        png = out / "plots" / f"{p}.png"
+        if not png.read_bytes().startswith(b"\x89PNG"):
+            problems.append(f"{png}: not a PNG")
+    for tank in ["quadratic", "exponential"]:
+        if not (out / "paper" / f"paper-step-{tank}-T0_1e0.json").exists():
+            problems.append(f"the paper update's {tank} run left no summary")
+    return problems
+
+
+if __name__ == "__main__":
+    found = main(Path(sys.argv[1]), Path(sys.argv[2]))
+    for p in found:
+        print(f"check_paper_smoke: {p}", file=sys.stderr)
+    if found:
+        sys.exit(1)
+    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs, their CSVs, summaries and plots; fmpy equals the native runner")
