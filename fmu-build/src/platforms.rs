@@ -173,6 +173,16 @@ impl Builder {
             .unwrap_or_else(|| self.root.join("target"))
     }
 
+    /// The linux64 library's own target directory. With `--target` equal to
+    /// the host, cargo applies the target's linker (fmu-build) to build
+    /// scripts and proc macros too; in the host's directory they would
+    /// flip-flop between that and the plain linker of every other build,
+    /// and each would rebuild all of them (measured: 70 crates, about a
+    /// minute, for every FMU build the harness makes).
+    fn linux64_target_dir(&self) -> PathBuf {
+        self.host_target_dir().join("linux64")
+    }
+
     /// The cross builds' own target directory, beside the host's.
     fn cross_target_dir(&self) -> PathBuf {
         self.host_target_dir().join("cross")
@@ -186,7 +196,7 @@ impl Builder {
     fn library(&self, t: Target) -> PathBuf {
         match t {
             Target::X86_64Linux => self
-                .host_target_dir()
+                .linux64_target_dir()
                 .join(t.triple())
                 .join("release")
                 .join(t.file_name()),
@@ -246,9 +256,8 @@ impl Builder {
             run(Command::new(&cargo)
                 .args(["build", "--release", "--locked", "-p", "tank-impedance"])
                 .current_dir(&self.root))?;
-            // the library, linked through fmu-build for its export list. An
-            // explicit --target keeps the build scripts and proc macros on
-            // the plain linker, and the library out of target/release.
+            // the library, linked through fmu-build for its export list, in
+            // a target directory of its own (see linux64_target_dir)
             let var = Target::X86_64Linux
                 .triple()
                 .replace('-', "_")
@@ -263,6 +272,8 @@ impl Builder {
                     "--lib",
                 ])
                 .args(["--target", Target::X86_64Linux.triple()])
+                .arg("--target-dir")
+                .arg(self.linux64_target_dir())
                 .env(
                     format!("CARGO_TARGET_{var}_LINKER"),
                     exports::linker(&self.linker_dir(), Path::new("cc"))?,

@@ -354,26 +354,20 @@ def run_like_libcosim(f: dict, wires: list, record: list, steps: int, dt: float)
     return np.array(rows)
 
 
-def _names(component: Fmu, base: str, n: int) -> list[str]:
-    if base in component.vr:
-        return [base]
-    return [f"{base}[{i + 1}]" for i in range(n)]
-
-
-def _component(spec: dict, path: str, unzipped: str, tag: str, messages: list) -> Fmu:
-    """One component of an experiment, its parameters set, initialized."""
+def _component(spec: dict, n: int, path: str, unzipped: str, tag: str, messages: list) -> Fmu:
+    """One component of an experiment with `n` axes, its parameters set, initialized."""
     name = spec["name"]
     # logging on for the controller's info on reference jumps (logEvents)
     c = Fmu(
         name,
         f"{name}-{tag}-{id(messages):x}",
+        n,
         path=path,
         unzipped=unzipped,
         messages=messages,
         logging_on=True,
         validate=False,
     )
-    c.name = name
     values = {}
     for p in spec["parameters"]:
         values[p["name"]] = float(p["value"]["real"]) if "real" in p["value"] else int(p["value"]["integer"])
@@ -392,7 +386,7 @@ def run(experiment: dict, fmus: dict[str, tuple[str, str]], controller: str, sce
     try:
         for spec in experiment["components"]:
             path, unzipped = fmus[spec["model_identifier"]]
-            comps[spec["name"]] = _component(spec, path, unzipped, tag, messages)
+            comps[spec["name"]] = _component(spec, n, path, unzipped, tag, messages)
         sc, ctrl, plant = comps["scenario"], comps["controller"], comps["plant"]
         # each destination's inputs, grouped by source: (source, source vrs, destination vrs)
         feeds = {}
@@ -405,10 +399,10 @@ def run(experiment: dict, fmus: dict[str, tuple[str, str]], controller: str, sce
                     src.append(comps[a].vr[va])
                     dst.append(comps[b].vr[vb])
             feeds[dest] = [(comps[a], s, d) for a, (s, d) in by_source.items()]
-        e_vr = [ctrl.vr[v] for v in _names(ctrl, "e", n)]
-        f_vr = [ctrl.vr[v] for v in _names(ctrl, "F_tau", n)]
-        mon_vr = [ctrl.vr[v] for v in ["T", "passivity_margin", "model_error_energy", "reference_energy"]]
-        xv_vr = [plant.vr[v] for v in _names(plant, "x", n) + _names(plant, "v", n)]
+        e_vr = ctrl.vrs("e")
+        f_vr = ctrl.vrs("F_tau")
+        mon_vr = ctrl.vrs("T", "passivity_margin", "model_error_energy", "reference_energy")
+        xv_vr = plant.vrs("x", "v")
         has_tank = controller != "conventional"
         summary = {
             "controller": controller,
