@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the repository on a fresh machine. `.ci/run` calls exactly this.
 #
-#   ./run-tests.sh           everything (what CI runs; about 40 min cold on 2 cores)
+#   ./run-tests.sh           everything (what CI runs; CHANGELOG.md has the cold times)
 #   ./run-tests.sh --quick   the fast loop: fmt, clippy, the core's, the FMI layer's and the
 #                            FMUs' Rust tests, the linux64 FMUs and pytest (no cross builds,
 #                            no Wine, qemu, valgrind or fuzzing). docs/testing.md has the parts.
