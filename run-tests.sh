@@ -46,8 +46,10 @@ cargo package --locked --no-verify --allow-dirty -p tank-impedance-core
 # FMI Cross-Check tree the Python tests validate
 cargo run -p fmu-build --release --locked -- --out dist --cross-check dist/cross-check
 # the Rust tests, in the release profile that ./run-paper.sh builds too (one
-# build of the dependencies for both); fmu-harness builds the linux64 FMUs it loads
-cargo test --workspace --release --locked
+# build of the dependencies for both). fmu-harness loads the FMUs just built
+# into dist/ (alone, each of its test binaries builds them again: about 40 s
+# apiece)
+FMU_HARNESS_DIST="$PWD/dist" cargo test --workspace --release --locked
 # every platform's binaries: exports, Mach-O architectures and minimum macOS,
 # and the C importer's closed loop under Wine and qemu, bit for bit against linux64
 FMU_HARNESS_DIST="$PWD/dist" cargo test -p fmu-harness --release --locked --test platforms -- --ignored
