@@ -4,7 +4,7 @@
 //! its own introduction; the rows come from the same [`Table`] as the XML.
 
 use crate::numbers::Human;
-use crate::table::{Causality, Group, Kind, Table};
+use crate::table::{Causality, Group, Kind, Table, VarSpec};
 use std::fmt::Write;
 
 /// `## <model>`: the model's description and its variables, in table order.
@@ -66,13 +66,7 @@ fn row(t: &Table, k: usize, g: &Group) -> String {
     };
     let starts: Vec<String> = g
         .scalars()
-        .map(|vr| {
-            start(
-                t,
-                &t.variables[vr as usize].kind,
-                t.variables[vr as usize].causality,
-            )
-        })
+        .map(|vr| start(t, &t.variables[vr as usize]))
         .collect();
     let start = if starts.iter().all(|s| s == &starts[0]) {
         starts[0].clone()
@@ -127,11 +121,13 @@ fn row(t: &Table, k: usize, g: &Group) -> String {
     )
 }
 
-fn start(t: &Table, kind: &Kind, causality: Causality) -> String {
-    if causality == Causality::Output {
+/// A variable's start value as a person reads it (`0.1`, `1e300`,
+/// `3 (exponential)`); empty for an output, which has none.
+pub fn start(t: &Table, v: &VarSpec) -> String {
+    if v.causality == Causality::Output {
         return String::new();
     }
-    match kind {
+    match &v.kind {
         Kind::Real { start, .. } => Human(*start).to_string(),
         Kind::Integer { start, .. } => start.to_string(),
         Kind::Enumeration { type_index, start } => {

@@ -2,7 +2,7 @@
 //! enumeration codes, an example.
 
 use crate::package::FmiVersion;
-use fmi_layer::{Causality, Kind, Table, VarSpec, TIME_REFERENCE};
+use fmi_layer::{Kind, Table, VarSpec, TIME_REFERENCE};
 
 fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -24,30 +24,14 @@ struct Row {
     description: String,
 }
 
-/// A scalar's unit and start as the table shows them.
+/// A scalar's unit and start as the table shows them (the start as
+/// docs/variables.md writes it).
 fn unit_and_start(t: &Table, v: &VarSpec) -> (&'static str, String) {
-    match &v.kind {
-        Kind::Real { unit, start, .. } => (
-            unit.unwrap_or(""),
-            if v.causality == Causality::Output {
-                String::new()
-            } else {
-                format!("{start}")
-            },
-        ),
-        Kind::Integer { start, .. } => ("", start.to_string()),
-        Kind::Enumeration { type_index, start } => {
-            let e = &t.enums[*type_index];
-            (
-                "",
-                format!(
-                    "{} ({})",
-                    start,
-                    e.items.get(*start as usize - 1).map(|i| i.0).unwrap_or("?")
-                ),
-            )
-        }
-    }
+    let unit = match &v.kind {
+        Kind::Real { unit, .. } => unit.unwrap_or(""),
+        _ => "",
+    };
+    (unit, fmi_layer::listing::start(t, v))
 }
 
 /// FMI 2.0: every scalar with its own value reference.
