@@ -53,6 +53,7 @@ fn sample(cfg: &ControllerConfig<1>, t: f64, p: &Plant<1>, x_d: f64) -> Sample<1
         d_d: cfg.d_c,
         k_d: cfg.k_c,
         f_g: Vector::<1>::zeros(),
+        robot: None,
     }
 }
 

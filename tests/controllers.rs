@@ -41,6 +41,7 @@ fn hand_sample(t: f64) -> Sample<1> {
         d_d: m(2.0),
         k_d: m(4.0),
         f_g: s(2.0),
+        robot: None,
     }
 }
 

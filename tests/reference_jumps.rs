@@ -83,6 +83,7 @@ fn run<const N: usize>(
             d_d: cfg.d_c,
             k_d: cfg.k_c,
             f_g: Vector::<N>::zeros(),
+            robot: None,
         };
         let step = c.evaluate(&s, DT).unwrap();
         out.outputs.push(step);
@@ -420,6 +421,7 @@ fn absurd(g: &Garbage) -> Result<(), TestCaseError> {
             d_d: cfg.d_c,
             k_d: cfg.k_c + Matrix::<1>::new(k_v),
             f_g: Vector::<1>::zeros(),
+            robot: None,
         };
         let step = match c.evaluate(&s, DT) {
             Ok(step) => step,
@@ -487,6 +489,7 @@ fn a_sample_read_again_after_a_step_is_not_a_jump() {
             d_d: cfg.d_c,
             k_d: cfg.k_c,
             f_g: Vector::<1>::zeros(),
+            robot: None,
         };
         let first = c.evaluate(&s, DT).unwrap();
         c.commit(&first);

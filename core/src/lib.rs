@@ -91,6 +91,7 @@ pub use model_error::{JUMP_FACTOR, RECOVERY_B_MAX, RESERVE_FACTOR, RESERVE_MEMOR
 #[cfg(feature = "std")]
 pub use plant::{Environment, Plant, PlantParams, Wall, Work, MAX_SUBSTEP};
 pub use reference::{ReferenceJump, JUMP_TOLERANCE, SURPRISE_TOLERANCE};
+pub use robot::{ModelProblem, MODEL_SYMMETRY_TOLERANCE};
 pub use tank::{TankFunction, TankUpdate};
 
 /// An `N`-vector of `f64` (positions, velocities, forces).

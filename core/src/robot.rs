@@ -3,8 +3,25 @@
 //! and the acceleration the model expects under a held force.
 
 use crate::config::RobotModel;
-use crate::controller::Sample;
+use crate::controller::{ControlError, Sample};
+use crate::impedance::min_eigenvalue;
 use crate::{Matrix, Vector};
+
+/// A model input's `Lambda` may be asymmetric by this much, relative to its
+/// largest entry (a model computed in floating point is symmetric to
+/// rounding, not exactly); beyond it the input is refused.
+pub const MODEL_SYMMETRY_TOLERANCE: f64 = 1e-9;
+
+/// Why a robot model given with a sample ([`Sample::robot`]) is refused.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ModelProblem {
+    /// `Lambda` is asymmetric by `asymmetry` (the largest `|Lambda -
+    /// Lambda^T|`, relative to the largest `|Lambda|`), beyond
+    /// [`MODEL_SYMMETRY_TOLERANCE`].
+    Asymmetric { asymmetry: f64 },
+    /// `Lambda` is not positive definite: its smallest eigenvalue.
+    NotPositiveDefinite { smallest_eigenvalue: f64 },
+}
 
 /// [`RobotModel`] with `Lambda^{-1}` computed once, and the actuator limit.
 #[derive(Clone, Debug)]
@@ -31,6 +48,42 @@ impl<const N: usize> RobotDynamics<N> {
             drift: lambda_inv * model.mu,
             f_max,
         }
+    }
+
+    /// The dynamics of a model given with a sample (eq. 11 with a
+    /// configuration-dependent `Lambda(x)`, `mu(x, x')`), with this
+    /// controller's actuator limit. `Lambda` is checked (finite entries are
+    /// checked with the other inputs), then used as `(Lambda + Lambda^T)/2`,
+    /// which is `Lambda` bit for bit when it is exactly symmetric.
+    pub fn at_sample(&self, model: &RobotModel<N>) -> Result<Self, ControlError> {
+        let lambda = model.lambda;
+        let scale = lambda.amax();
+        let asymmetry = (lambda - lambda.transpose()).amax() / scale;
+        if asymmetry > MODEL_SYMMETRY_TOLERANCE {
+            return Err(ControlError::BadModel {
+                name: "Lambda_m",
+                problem: ModelProblem::Asymmetric { asymmetry },
+            });
+        }
+        let lambda = (lambda + lambda.transpose()) * 0.5;
+        let Some(chol) = nalgebra::Cholesky::new(lambda) else {
+            return Err(ControlError::BadModel {
+                name: "Lambda_m",
+                problem: ModelProblem::NotPositiveDefinite {
+                    smallest_eigenvalue: min_eigenvalue(&lambda),
+                },
+            });
+        };
+        let lambda_inv = chol.inverse();
+        Ok(Self {
+            model: RobotModel {
+                lambda,
+                mu: model.mu,
+            },
+            lambda_inv,
+            drift: lambda_inv * model.mu,
+            f_max: self.f_max,
+        })
     }
 
     /// Force of (13)/(29): the robot model accelerated to `a + e''`, with its

@@ -461,6 +461,7 @@ impl<const N: usize> ControllerFmu<N> {
             d_d: v.matrix(w.d_c) + v.matrix(w.d_v),
             k_d: v.matrix(w.k_c) + v.matrix(w.k_v),
             f_g: v.vector(w.f_g),
+            robot: None,
         }
     }
 }

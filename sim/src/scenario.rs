@@ -561,6 +561,7 @@ impl Scenario {
             d_d: i * imp.damping.at(t),
             k_d: i * imp.stiffness.at(t),
             f_g: Vector::<N>::repeat(self.plant.f_g),
+            robot: None,
         }
     }
 }

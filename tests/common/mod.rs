@@ -109,6 +109,7 @@ impl<const N: usize> Loop<N> {
             d_d: (self.d_d)(t),
             k_d: (self.k_d)(t),
             f_g: self.plant.f_g,
+            robot: None,
         }
     }
 

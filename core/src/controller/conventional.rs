@@ -57,7 +57,10 @@ impl<const N: usize> Controller<N> for Conventional<N> {
         );
         let h = horizon_or_zero(horizon);
         let a_ff = feedforward(s, &reference.jerk, h);
-        let f_tau = self.robot.force(s, &a_ff, &e_dd);
+        let f_tau = match &s.robot {
+            None => self.robot.force(s, &a_ff, &e_dd),
+            Some(model) => self.robot.at_sample(model)?.force(s, &a_ff, &e_dd),
+        };
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }

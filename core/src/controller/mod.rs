@@ -25,8 +25,9 @@ pub(crate) use step::{StoredTank, TankMemory};
 pub use with_tank::TankController;
 
 use crate::choice::Choice;
-use crate::config::{ConfigError, ControllerConfig, ForceSensing};
+use crate::config::{ConfigError, ControllerConfig, ForceSensing, RobotModel};
 use crate::numbers::Human;
+use crate::robot::{ModelProblem, MODEL_SYMMETRY_TOLERANCE};
 use crate::tank::{TankFunction, TankUpdate};
 use crate::{Matrix, Vector};
 use core::fmt;
@@ -105,6 +106,12 @@ pub struct Sample<const N: usize> {
     pub k_d: Matrix<N>,
     /// Gravity compensation force `F_g` of (11).
     pub f_g: Vector<N>,
+    /// The robot's model at this sample, `Lambda(x)` and `mu(x, x')` of
+    /// (11), for a robot whose dynamics change with its configuration: every
+    /// use of the model in this step (the force (29), the valve's prediction,
+    /// the model-error measurement and its reserve) takes it. `None`: the
+    /// configuration's constant [`ControllerConfig::robot`].
+    pub robot: Option<RobotModel<N>>,
 }
 
 impl<const N: usize> Sample<N> {
@@ -125,6 +132,7 @@ impl<const N: usize> Sample<N> {
             d_d: cfg.d_c,
             k_d: cfg.k_c,
             f_g: Vector::<N>::zeros(),
+            robot: None,
         }
     }
 
@@ -149,7 +157,10 @@ impl<const N: usize> Sample<N> {
             + residue(self.f_g.as_slice())
             + residue(self.lambda_d.as_slice())
             + residue(self.d_d.as_slice())
-            + residue(self.k_d.as_slice());
+            + residue(self.k_d.as_slice())
+            + self.robot.as_ref().map_or(0.0, |m| {
+                residue(m.lambda.as_slice()) + residue(m.mu.as_slice())
+            });
         if all == 0.0 {
             return None;
         }
@@ -162,10 +173,14 @@ impl<const N: usize> Sample<N> {
             ("a_d", &self.a_d),
             ("F_g", &self.f_g),
         ];
+        let none = Matrix::<N>::zeros();
+        let model = self.robot.as_ref();
         let matrices = [
             ("Lambda_d", &self.lambda_d),
             ("D_d", &self.d_d),
             ("K_d", &self.k_d),
+            ("Lambda_m", model.map_or(&none, |m| &m.lambda)),
+            ("mu_m", model.map_or(&none, |m| &m.mu)),
         ];
         if !self.t.is_finite() {
             return Some(("time", self.t));
@@ -196,6 +211,12 @@ pub enum ControlError {
     NonFiniteForce { t: f64 },
     /// A jump of the reference whose storage overflows.
     AbsurdReference { t: f64 },
+    /// The robot model given with the sample ([`Sample::robot`]) cannot be
+    /// used (named as users name it).
+    BadModel {
+        name: &'static str,
+        problem: ModelProblem,
+    },
 }
 
 impl fmt::Display for ControlError {
@@ -213,6 +234,20 @@ impl fmt::Display for ControlError {
                 "at t = {t} s the reference jumped so far that the error's storage is not finite \
                  (x_d, v_d and a_d as the step assumed them overflow): refused"
             ),
+            Self::BadModel { name, problem } => match problem {
+                ModelProblem::Asymmetric { asymmetry } => write!(
+                    f,
+                    "input {name} must be symmetric: it is asymmetric by {asymmetry:.3e} of its \
+                     largest entry (tolerance {MODEL_SYMMETRY_TOLERANCE:e})"
+                ),
+                ModelProblem::NotPositiveDefinite {
+                    smallest_eigenvalue,
+                } => write!(
+                    f,
+                    "input {name} must be positive definite: its smallest eigenvalue is \
+                     {smallest_eigenvalue:.4e}"
+                ),
+            },
         }
     }
 }

@@ -40,6 +40,8 @@ pub struct TankController<const N: usize, L> {
 /// What the valve's search needs to predict the tank over the next step.
 pub(crate) struct Plan<'a, const N: usize> {
     pub s: &'a Sample<N>,
+    /// The robot model of this step (the sample's, or the configuration's).
+    pub robot: &'a RobotDynamics<N>,
     pub e: Vector<N>,
     pub e_dot: Vector<N>,
     pub v_c: f64,
@@ -84,6 +86,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     fn plan<'a>(
         &self,
         s: &'a Sample<N>,
+        robot: &'a RobotDynamics<N>,
         e: Vector<N>,
         e_dot: Vector<N>,
         v_c: f64,
@@ -100,6 +103,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         let a_ff = feedforward(s, &reference.jerk, h);
         let plan = Plan {
             s,
+            robot,
             e,
             e_dot,
             v_c,
@@ -135,7 +139,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
                 (damped, self.predict(plan, damped))
             })
             .unwrap_or((0.0, e_dd, predicted));
-        let f_tau = self.robot.force(s, &plan.a_cmd, &e_dd);
+        let f_tau = plan.robot.force(s, &plan.a_cmd, &e_dd);
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }
@@ -198,7 +202,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
                 tank: Some(TankMemory {
                     stored,
                     predicted,
-                    model_error: observed.remember(self.robot.acceleration(&f_tau, s)),
+                    model_error: observed.remember(plan.robot.acceleration(&f_tau, s)),
                 }),
             },
             f_tau,
@@ -210,7 +214,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             valve,
             p_tank,
             recovery,
-            model_error_force: observed.force(&self.robot),
+            model_error_force: observed.force(plan.robot),
             reference_jump: reference.departure.jump,
             tank_low_started,
             inertia_limited,
@@ -268,12 +272,12 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// tau`, `m = Lambda^{-1} mu x''`. What this leaves out (the reference's
     /// snap, model errors) is the undershoot bound of docs/controller.md.
     fn predict(&self, p: &Plan<N>, mut e_dd: Vector<N>) -> f64 {
-        if self.robot.f_max.is_finite() {
-            let commanded = self.robot.unlimited_force(p.s, &p.a_cmd, &e_dd);
-            let limited = self.robot.limit(commanded);
-            e_dd += self.robot.lambda_inv * (limited - commanded);
+        if p.robot.f_max.is_finite() {
+            let commanded = p.robot.unlimited_force(p.s, &p.a_cmd, &e_dd);
+            let limited = p.robot.limit(commanded);
+            e_dd += p.robot.lambda_inv * (limited - commanded);
         }
-        let m = self.robot.drift * (p.a_ff + e_dd);
+        let m = p.robot.drift * (p.a_ff + e_dd);
         let h = p.h;
         let (h2, h3) = (h * h, h * h * h);
         let de = p.e_dot * h + e_dd * (0.5 * h2) + p.jerk.0 * (h3 / 12.0) - m * (h3 / 6.0);
@@ -353,6 +357,14 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
         let v_c = self.imp.energy(&e, &e_dot); // (23)
+        let stepped;
+        let robot = match &s.robot {
+            None => &self.robot,
+            Some(model) => {
+                stepped = self.robot.at_sample(model)?;
+                &stepped
+            }
+        };
 
         // 1. Book the step that just ended (§5), as if the reference had done
         // what the step assumed: a jump of it is not the controller's
@@ -376,15 +388,24 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         )?;
         let dt = prev.map_or(0.0, |(m, _)| s.t - m.t);
         let tank_low = booked.tank < self.tank.t_min * (1.0 - 1e-6);
-        let observed =
-            self.model_error
-                .observe(&self.robot, prev, s, dt, booked.uncapped, tank_low);
+        let observed = self
+            .model_error
+            .observe(robot, prev, s, dt, booked.uncapped, tank_low);
 
         // 2. The force for the next step: the valve (26) opened as far as the
         // tank can pay, through the robot model (29).
         let h = horizon_or_zero(horizon).max(self.h_max);
-        let (plan, inertia_limited) =
-            self.plan(s, e, e_dot, v_c, booked.tank, h, &reference, &observed);
+        let (plan, inertia_limited) = self.plan(
+            s,
+            robot,
+            e,
+            e_dot,
+            v_c,
+            booked.tank,
+            h,
+            &reference,
+            &observed,
+        );
         let force = self.force(&plan, &booked, &observed)?;
 
         // 3. What the next sample books from.
