@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{634d8a90-38d6-5f07-aabd-327fdbb23ee0}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController" guid="{278eb8d2-7804-5ad5-b438-a9ba264891ec}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -51,6 +51,12 @@
       <Enumeration>
         <Item name="held" value="1" description="F_ext is held by the plant over each step (the paper's experiment)"/>
         <Item name="continuous" value="2" description="F_ext is a contact force sampled while it changes: its work is booked by the trapezoid"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RobotModelSource" description="Where the controller takes its robot model from">
+      <Enumeration>
+        <Item name="parameters" value="1" description="The constant parameters Lambda and mu"/>
+        <Item name="inputs" value="2" description="The inputs Lambda_m and mu_m, read every step: a robot whose dynamics change with its configuration"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -181,33 +187,45 @@
     <ScalarVariable name="reference_energy" valueReference="39" description="Energy the reference's jumps added to the error's storage (&lt; 0: took), summed since the start: a new goal, a jump of v_d or a master's first step. Booked here, not charged to the tank; passivity_margin counts it as supplied (docs/controller.md 14)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="robot_model" valueReference="40" description="Robot model used for compensation: the constant parameters Lambda and mu, or the inputs Lambda_m and mu_m read every step (a robot whose dynamics change with its configuration, eq. 11)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RobotModelSource" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot_model_code" valueReference="41" description="Where the controller takes its robot model from as an Integer, for importers without Enumerations: 1 = parameters, 2 = inputs; 0 uses robot_model" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m" valueReference="42" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m" valueReference="43" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="24" dependencies="14 15 16 17 18 19 23 20 21 22"/>
+      <Unknown index="24" dependencies="14 15 16 17 18 19 23 20 21 22 43 44"/>
       <Unknown index="25" dependencies="14 17"/>
       <Unknown index="26" dependencies="14 15 17 18 19 16 20 22"/>
       <Unknown index="27" dependencies="14 15 17 18 19 16 20 22"/>
       <Unknown index="28" dependencies="14 15 17 18 19 16 20 22"/>
-      <Unknown index="29" dependencies="14 15 16 17 18 19 23 20 21 22"/>
+      <Unknown index="29" dependencies="14 15 16 17 18 19 23 20 21 22 43 44"/>
       <Unknown index="30" dependencies="14 15 17 18 19 16 20 22"/>
       <Unknown index="31" dependencies="14 15 17 18 19 16 20 22"/>
       <Unknown index="34" dependencies="14 15 17 18 19 16 20 22"/>
-      <Unknown index="35" dependencies="14 15 17 18 19 16 20 22"/>
+      <Unknown index="35" dependencies="14 15 17 18 19 16 20 22 43 44"/>
       <Unknown index="40" dependencies="14 15 17 18 19 16 20 22"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 17 32 33 36 37 38 39"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 17 32 33 36 37 38 39 41 42"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 43 44"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

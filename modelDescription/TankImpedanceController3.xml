@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{e4283a39-a64d-52a8-a662-d6e7732980ec}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="TankImpedanceController3" guid="{64bc6be2-9b27-56d5-be44-f3c8d787f7fd}" description="Time-varying impedance controller with an energy tank (3 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="TankImpedanceController3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -51,6 +51,12 @@
       <Enumeration>
         <Item name="held" value="1" description="F_ext is held by the plant over each step (the paper's experiment)"/>
         <Item name="continuous" value="2" description="F_ext is a contact force sampled while it changes: its work is booked by the trapezoid"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RobotModelSource" description="Where the controller takes its robot model from">
+      <Enumeration>
+        <Item name="parameters" value="1" description="The constant parameters Lambda and mu"/>
+        <Item name="inputs" value="2" description="The inputs Lambda_m and mu_m, read every step: a robot whose dynamics change with its configuration"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -433,45 +439,105 @@
     <ScalarVariable name="reference_energy" valueReference="123" description="Energy the reference's jumps added to the error's storage (&lt; 0: took), summed since the start: a new goal, a jump of v_d or a master's first step. Booked here, not charged to the tank; passivity_margin counts it as supplied (docs/controller.md 14)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="robot_model" valueReference="124" description="Robot model used for compensation: the constant parameters Lambda and mu, or the inputs Lambda_m and mu_m read every step (a robot whose dynamics change with its configuration, eq. 11)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RobotModelSource" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="robot_model_code" valueReference="125" description="Where the controller takes its robot model from as an Integer, for importers without Enumerations: 1 = parameters, 2 = inputs; 0 uses robot_model" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[1,1]" valueReference="126" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 1, column 1)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[1,2]" valueReference="127" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 1, column 2)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[1,3]" valueReference="128" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 1, column 3)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[2,1]" valueReference="129" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 2, column 1)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[2,2]" valueReference="130" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 2, column 2)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[2,3]" valueReference="131" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 2, column 3)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[3,1]" valueReference="132" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 3, column 1)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[3,2]" valueReference="133" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 3, column 2)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Lambda_m[3,3]" valueReference="134" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite (row 3, column 3)" causality="input" variability="continuous">
+      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[1,1]" valueReference="135" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 1, column 1)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[1,2]" valueReference="136" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 1, column 2)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[1,3]" valueReference="137" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 1, column 3)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[2,1]" valueReference="138" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 2, column 1)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[2,2]" valueReference="139" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 2, column 2)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[2,3]" valueReference="140" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 2, column 3)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[3,1]" valueReference="141" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 3, column 1)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[3,2]" valueReference="142" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 3, column 2)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu_m[3,3]" valueReference="143" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11) (row 3, column 3)" causality="input" variability="continuous">
+      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="102" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98"/>
-      <Unknown index="103" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98"/>
-      <Unknown index="104" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98"/>
+      <Unknown index="102" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="103" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="104" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="105" dependencies="54 55 56 63 64 65"/>
       <Unknown index="106" dependencies="54 55 56 63 64 65"/>
       <Unknown index="107" dependencies="54 55 56 63 64 65"/>
       <Unknown index="108" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
       <Unknown index="109" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
       <Unknown index="110" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
-      <Unknown index="111" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98"/>
+      <Unknown index="111" dependencies="54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 99 100 101 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="112" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
       <Unknown index="113" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
       <Unknown index="116" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
-      <Unknown index="117" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
-      <Unknown index="118" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
-      <Unknown index="119" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
+      <Unknown index="117" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="118" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="119" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
       <Unknown index="124" dependencies="54 55 56 57 58 59 63 64 65 66 67 68 69 70 71 60 61 62 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123"/>
-      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123"/>
-      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 63 64 65 114 115 120 121 122 123"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 63 64 65 114 115 120 121 122 123"/>
-      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 63 64 65 114 115 120 121 122 123"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 63 64 65 114 115 120 121 122 123 125 126"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 63 64 65 114 115 120 121 122 123 125 126"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 63 64 65 114 115 120 121 122 123 125 126"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 114 115 120 121 122 123 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 90 91 92 93 94 95 96 97 98 114 115 120 121 122 123 125 126"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

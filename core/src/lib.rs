@@ -80,7 +80,9 @@ mod robot;
 mod tank;
 
 pub use choice::Choice;
-pub use config::{ConfigError, ControllerConfig, ForceSensing, RobotModel, TankParams};
+pub use config::{
+    ConfigError, ControllerConfig, ForceSensing, RobotModel, RobotModelSource, TankParams,
+};
 pub use controller::{
     build_controller, AnyController, ControlError, Controller, ControllerKind, ControllerState,
     Conventional, ExactBookkeeping, Memory, PaperOde, Sample, StateError, Step, TankController,

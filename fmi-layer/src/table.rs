@@ -252,6 +252,17 @@ impl Table {
         (k > 0 && self.groups[k - 1].scalars().contains(&vr)).then(|| k - 1)
     }
 
+    /// Adds `inputs` to what each of `outputs` depends on: for inputs
+    /// declared after the outputs (appended, so that earlier value references
+    /// stay what they were).
+    pub fn add_dependencies(&mut self, outputs: impl IntoIterator<Item = u32>, inputs: &[u32]) {
+        for vr in outputs {
+            self.variables[vr as usize]
+                .depends_on
+                .extend_from_slice(inputs);
+        }
+    }
+
     /// A scalar variable called `name`.
     pub fn scalar(&mut self, name: &str, spec: VarSpec) -> Var {
         self.add(VarSpec {

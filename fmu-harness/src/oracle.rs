@@ -117,13 +117,13 @@ fn ok(s: fmi2Status) -> bool {
 /// every combination valid, plus the risky ones that may make the model fail.
 fn parameter_choices(name: &str) -> &'static [f64] {
     match name {
-        "Lambda_c" | "Lambda" => &[5.0, 10.0],
+        "Lambda_c" | "Lambda" | "Lambda_m" => &[5.0, 10.0],
         "D_c" => &[0.5, 1.0],
         "K_c" => &[5.0, 12.0],
         "T_max" => &[20.0, 30.0],
         "T_min" => &[0.05, 0.1],
         "T_0" => &[0.5, 1.0, 1e-6, 0.0],
-        "mu" => &[0.0, 0.05],
+        "mu" | "mu_m" => &[0.0, 0.05],
         "F_max" => &[50.0, f64::INFINITY],
         "inertia_floor" => &[0.1, 0.5],
         "step_size_hint" => &[1e-3, 2e-3],

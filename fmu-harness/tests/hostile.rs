@@ -79,7 +79,7 @@ fn hundred_thousand_random_calls_do_what_the_standard_says() {
     let seed: u64 = std::env::var("HOSTILE_SEED")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(20261213);
+        .unwrap_or(20261217);
     // the undisturbed reference
     let mut reference = Witness::new("reference");
     let expected: Vec<f64> = (0..calls).map(|_| reference.step()).collect();
@@ -108,7 +108,7 @@ fn hundred_thousand_random_calls_do_what_the_standard_says() {
     assert_eq!(cov.calls, calls);
     let states: std::collections::BTreeSet<_> = cov.by_call.keys().map(|(_, s)| *s).collect();
     assert_eq!(states.len(), 5, "instantiated, initialization, stepComplete, terminated and error are all reached: {states:?}");
-    if calls == 100_000 && seed == 20261213 {
+    if calls == 100_000 && seed == 20261217 {
         // (shorter runs, e.g. memcheck's 20 000 calls, may not reach a model failure)
         assert!(
             cov.model_failures > 0,

@@ -267,3 +267,123 @@ fn absurd_steps_end_cleanly_on_every_model() {
         }
     }
 }
+
+/// `robot_model = inputs`: the controller's model is `Lambda_m`, `mu_m`,
+/// read every step. A bad one is refused by name at the step, nothing is
+/// committed, and fmi2Reset recovers.
+#[test]
+fn the_robot_model_from_the_inputs_is_used_and_a_bad_one_refused_by_name() {
+    let id = "TankImpedanceController3";
+    let start = |name: &str, reals: &[(&str, f64)], code: i32| {
+        let c = instantiate(id, name, false);
+        let lib = c.lib();
+        unsafe {
+            assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
+            assert_eq!(
+                lib.fmi2SetInteger(c.c, &c.vr("robot_model_code"), 1, &code),
+                OK
+            );
+            for (n, v) in reals {
+                assert_eq!(lib.fmi2SetReal(c.c, &c.vr(n), 1, v), OK, "{n}");
+            }
+            assert_eq!(lib.fmi2ExitInitializationMode(c.c), OK);
+        }
+        c
+    };
+    let f_tau = |c: Handle| -> Vec<f64> {
+        let vrs: Vec<u32> = (1..=3).map(|i| c.vr(&format!("F_tau[{i}]"))).collect();
+        let mut out = vec![0.0; 3];
+        assert_eq!(
+            unsafe { c.lib().fmi2GetReal(c.c, vrs.as_ptr(), 3, out.as_mut_ptr()) },
+            OK
+        );
+        out
+    };
+    // a run: x moves away from x_d = 0, the robot model 2.5 times heavier
+    // than the default on one axis
+    let run = |c: Handle, model_input: bool| -> Vec<u64> {
+        let mut bits = vec![];
+        for k in 0..200 {
+            let t = k as f64 * 1e-3;
+            let x = 0.1 * (3.0 * t).sin();
+            let v = 0.3 * (3.0 * t).cos();
+            for (n, val) in [("x[1]", x), ("v[1]", v), ("x[2]", -x), ("v[2]", -v)] {
+                assert_eq!(unsafe { c.lib().fmi2SetReal(c.c, &c.vr(n), 1, &val) }, OK);
+            }
+            if model_input {
+                let m = 25.0 + x; // configuration-dependent
+                assert_eq!(
+                    unsafe { c.lib().fmi2SetReal(c.c, &c.vr("Lambda_m[2,2]"), 1, &m) },
+                    OK
+                );
+            }
+            bits.extend(f_tau(c).iter().map(|f| f.to_bits()));
+            assert_eq!(unsafe { c.lib().fmi2DoStep(c.c, t, 1e-3, 1) }, OK);
+        }
+        bits
+    };
+    // the inputs' model is the one used: parameters mode with the same
+    // model as a constant differs, the inputs mode follows Lambda_m
+    let once = |name: &str, reals: &[(&str, f64)], code: i32, model_input: bool| {
+        let c = start(name, reals, code);
+        let bits = run(c, model_input);
+        c.free();
+        bits
+    };
+    let inputs = once("model-inputs", &[], 2, true);
+    let constant = once("model-constant", &[("Lambda[2,2]", 25.0)], 1, false);
+    assert_ne!(inputs, constant);
+    let still = once("model-inputs-still", &[("Lambda_m[2,2]", 25.0)], 2, false);
+    assert_eq!(
+        still, constant,
+        "a constant model input is the parameter, bit for bit"
+    );
+
+    // bad models: each refused at the step, by name, with why
+    let name = "model-bad";
+    let c = start(name, &[], 2);
+    let lib = c.lib();
+    let fresh = f_tau(c);
+    for (set, why) in [
+        (vec![("Lambda_m[1,2]", 1e-6)], "symmetric"),
+        (
+            vec![("Lambda_m[1,2]", 30.0), ("Lambda_m[2,1]", 30.0)],
+            "smallest eigenvalue is -2.0000e1",
+        ),
+        (vec![("Lambda_m[3,3]", 0.0)], "positive definite"),
+    ] {
+        unsafe {
+            for (n, v) in &set {
+                assert_eq!(lib.fmi2SetReal(c.c, &c.vr(n), 1, v), OK, "{n}");
+            }
+            assert_eq!(lib.fmi2DoStep(c.c, 0.0, 1e-3, 1), ERROR, "{set:?}");
+        }
+        let msg = last_message(name);
+        assert!(msg.contains("Lambda_m") && msg.contains(why), "{msg}");
+        // out of the error state: reset, and the instance starts afresh
+        unsafe {
+            assert_eq!(lib.fmi2Reset(c.c), OK);
+            assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
+            assert_eq!(
+                lib.fmi2SetInteger(c.c, &c.vr("robot_model_code"), 1, &2),
+                OK
+            );
+            assert_eq!(lib.fmi2ExitInitializationMode(c.c), OK);
+        }
+        assert_eq!(f_tau(c), fresh);
+        assert_eq!(unsafe { lib.fmi2DoStep(c.c, 0.0, 1e-3, 1) }, OK);
+        unsafe {
+            assert_eq!(lib.fmi2Reset(c.c), OK);
+            assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
+            assert_eq!(
+                lib.fmi2SetInteger(c.c, &c.vr("robot_model_code"), 1, &2),
+                OK
+            );
+            assert_eq!(lib.fmi2ExitInitializationMode(c.c), OK);
+        }
+    }
+    c.free();
+}

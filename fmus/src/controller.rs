@@ -10,7 +10,7 @@ use std::collections::VecDeque;
 use tank_impedance_core::numbers::Human;
 use tank_impedance_core::{
     build_controller, AnyController, ControllerConfig, ControllerKind, ControllerState,
-    ForceSensing, RobotModel, Sample, Step, TankLow, TankParams, TankUpdate,
+    ForceSensing, RobotModel, RobotModelSource, Sample, Step, TankLow, TankParams, TankUpdate,
 };
 
 /// Value references of the controller FMU.
@@ -56,6 +56,10 @@ pub(super) struct Vars<const N: usize> {
     tank_update_code: Var,
     force_sensing_code: Var,
     reference_energy: Var,
+    robot_model: Var,
+    robot_model_code: Var,
+    lambda_m: MatVar<N>,
+    mu_m: MatVar<N>,
 }
 
 /// The paper's section 5 values are the start values.
@@ -312,6 +316,43 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         "Energy the reference's jumps added to the error's storage (< 0: took), summed since the start: a new goal, a jump of v_d or a master's first step. Booked here, not charged to the tank; passivity_margin counts it as supplied (docs/controller.md 14)",
         &booked,
     );
+    // appended: a robot whose model changes with its configuration (eq. 11)
+    let sources = t.enum_type(enum_type::<RobotModelSource>());
+    let robot_model = t.scalar(
+        "robot_model",
+        VarSpec::enumeration(
+            sources,
+            1,
+            "Robot model used for compensation: the constant parameters Lambda and mu, or the inputs Lambda_m and mu_m read every step (a robot whose dynamics change with its configuration, eq. 11)",
+        ),
+    );
+    let robot_model_code = choice_code::<RobotModelSource>(&mut t, "robot_model");
+    // start values: the default parameters, so an unconnected model input
+    // is the default constant model
+    let model_in = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
+        t.matrix::<N>(name, |i, j| {
+            input(unit, diagonal(i, j, d), &entry(desc, N, i, j))
+        })
+    };
+    let lambda_m = model_in(
+        &mut t,
+        "Lambda_m",
+        Some("kg"),
+        10.0,
+        "Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite",
+    );
+    let mu_m = model_in(
+        &mut t,
+        "mu_m",
+        Some("N.s/m"),
+        0.05,
+        "Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11)",
+    );
+    let model: Vec<u32> = lambda_m.vrs().chain(mu_m.vrs()).collect();
+    t.add_dependencies(
+        f_tau.vrs().chain([valve.0]).chain(model_error_force.vrs()),
+        &model,
+    );
     let vars = Vars {
         controller,
         tank_update,
@@ -353,6 +394,10 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         tank_update_code,
         force_sensing_code,
         reference_energy,
+        robot_model,
+        robot_model_code,
+        lambda_m,
+        mu_m,
     };
     (t, vars)
 }
@@ -361,6 +406,8 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
 pub struct ControllerFmu<const N: usize> {
     vars: Vars<N>,
     controller: Option<AnyController<N>>,
+    /// Where the robot model comes from (read at initialization).
+    model_source: RobotModelSource,
     hint: f64,
     last_step: Option<f64>,
     pending: Option<Step<N>>,
@@ -404,6 +451,7 @@ impl<const N: usize> Adapter for ControllerFmu<N> {
         Self {
             vars,
             controller: None,
+            model_source: RobotModelSource::Parameters,
             hint: 1e-3,
             last_step: None,
             pending: None,
@@ -461,7 +509,13 @@ impl<const N: usize> ControllerFmu<N> {
             d_d: v.matrix(w.d_c) + v.matrix(w.d_v),
             k_d: v.matrix(w.k_c) + v.matrix(w.k_v),
             f_g: v.vector(w.f_g),
-            robot: None,
+            robot: match self.model_source {
+                RobotModelSource::Parameters => None,
+                RobotModelSource::Inputs => Some(RobotModel {
+                    lambda: v.matrix(w.lambda_m),
+                    mu: v.matrix(w.mu_m),
+                }),
+            },
         }
     }
 }
@@ -531,7 +585,11 @@ impl<const N: usize> ControllerFmu<N> {
 impl<const N: usize> Model for ControllerFmu<N> {
     fn initialize(&mut self, values: &Values, _start_time: f64) -> Result<(), ModelError> {
         let (kind, cfg) = self.config(values)?;
+        let w = &self.vars;
+        let source =
+            choose::<RobotModelSource>(values, w.robot_model, w.robot_model_code, "robot_model")?;
         self.controller = Some(build_controller(kind, &cfg)?);
+        self.model_source = source;
         self.hint = values.real(self.vars.step_size_hint);
         self.last_step = None;
         self.pending = None;
@@ -579,6 +637,7 @@ impl<const N: usize> Model for ControllerFmu<N> {
         *self = Self {
             vars,
             controller: None,
+            model_source: RobotModelSource::Parameters,
             hint: 1e-3,
             last_step: None,
             pending: None,

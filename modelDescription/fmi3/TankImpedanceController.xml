@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TankImpedanceController" instantiationToken="{14c2a34b-6ba5-540e-a318-811d3115f198}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TankImpedanceController" instantiationToken="{5644b1fa-1753-51aa-a77c-5a9f22b2271d}" description="Time-varying impedance controller with an energy tank (1 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TankImpedanceController" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -57,6 +57,10 @@
       <Item name="held" value="1" description="F_ext is held by the plant over each step (the paper's experiment)"/>
       <Item name="continuous" value="2" description="F_ext is a contact force sampled while it changes: its work is booked by the trapezoid"/>
     </EnumerationType>
+    <EnumerationType name="RobotModelSource" description="Where the controller takes its robot model from">
+      <Item name="parameters" value="1" description="The constant parameters Lambda and mu"/>
+      <Item name="inputs" value="2" description="The inputs Lambda_m and mu_m, read every step: a robot whose dynamics change with its configuration"/>
+    </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Calls that return fmi3Error or fmi3Fatal, and why"/>
@@ -106,29 +110,33 @@
     <Int32 name="tank_update_code" valueReference="38" description="How the tank is updated between communication points as an Integer, for importers without Enumerations: 1 = exact, 2 = paper; 0 uses tank_update" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
     <Int32 name="force_sensing_code" valueReference="39" description="What the measured external force does within a step as an Integer, for importers without Enumerations: 1 = held, 2 = continuous; 0 uses force_sensing" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
     <Float64 name="reference_energy" valueReference="40" description="Energy the reference's jumps added to the error's storage (&lt; 0: took), summed since the start: a new goal, a jump of v_d or a master's first step. Booked here, not charged to the tank; passivity_margin counts it as supplied (docs/controller.md 14)" causality="output" variability="continuous" declaredType="Energy"/>
+    <Enumeration name="robot_model" valueReference="41" description="Robot model used for compensation: the constant parameters Lambda and mu, or the inputs Lambda_m and mu_m read every step (a robot whose dynamics change with its configuration, eq. 11)" causality="parameter" variability="fixed" initial="exact" declaredType="RobotModelSource" start="1"/>
+    <Int32 name="robot_model_code" valueReference="42" description="Where the controller takes its robot model from as an Integer, for importers without Enumerations: 1 = parameters, 2 = inputs; 0 uses robot_model" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Float64 name="Lambda_m" valueReference="43" description="Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite" causality="input" variability="continuous" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="mu_m" valueReference="44" description="Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11)" causality="input" variability="continuous" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="0.05"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="24" dependencies="14 15 16 17 18 19 20 21 22 23"/>
+    <Output valueReference="24" dependencies="14 15 16 17 18 19 20 21 22 23 43 44"/>
     <Output valueReference="25" dependencies="14 17"/>
     <Output valueReference="26" dependencies="14 15 16 17 18 19 20 22"/>
     <Output valueReference="27" dependencies="14 15 16 17 18 19 20 22"/>
     <Output valueReference="28" dependencies="14 15 16 17 18 19 20 22"/>
-    <Output valueReference="29" dependencies="14 15 16 17 18 19 20 21 22 23"/>
+    <Output valueReference="29" dependencies="14 15 16 17 18 19 20 21 22 23 43 44"/>
     <Output valueReference="30" dependencies="14 15 16 17 18 19 20 22"/>
     <Output valueReference="31" dependencies="14 15 16 17 18 19 20 22"/>
     <Output valueReference="34" dependencies="14 15 16 17 18 19 20 22"/>
-    <Output valueReference="35" dependencies="14 15 16 17 18 19 20 22"/>
+    <Output valueReference="35" dependencies="14 15 16 17 18 19 20 22 43 44"/>
     <Output valueReference="40" dependencies="14 15 16 17 18 19 20 22"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 17 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
-    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 17 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 43 44"/>
+    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
   </ModelStructure>
 </fmiModelDescription>
