@@ -9,6 +9,7 @@ use tank_impedance_core::{Choice, ControllerKind, TankUpdate};
 use tank_impedance_sim::scenario::{Preset, Scenario};
 use tank_impedance_sim::{self as sim, CsvSink, RunResult, RunSpec};
 
+mod arm;
 mod study;
 
 #[derive(Parser)]
@@ -125,6 +126,10 @@ enum Command {
         #[arg(long, default_value_t = 100.0)]
         t_end: f64,
     },
+    /// The Panda model's rigid-body quantities (M, C, g, the flange's
+    /// Jacobian, the forward dynamics) for each JSON line of stdin
+    /// (`{"q": [7], "dq": [7], "tau": [7]}`), one JSON line each on stdout.
+    Arm,
 }
 
 /// A clap parser for a [`Choice`]: its names are the possible values.
@@ -377,6 +382,7 @@ fn main() -> ExitCode {
             csv_every,
             t_end,
         } => paper(&out, csv_every, t_end),
+        Command::Arm => arm::run(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

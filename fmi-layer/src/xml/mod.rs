@@ -21,6 +21,13 @@ const UNITS: &[(&str, i32, i32, i32)] = &[
     ("s", 0, 0, 1),
     ("Hz", 0, 0, -1),
     ("rad/s", 0, 0, -1),
+    // a joint's angle, its rates, torques and inertias (the radian is
+    // dimensionless, as in rad/s)
+    ("rad", 0, 0, 0),
+    ("rad/s2", 0, 0, -2),
+    ("N.m", 1, 2, -2),
+    ("kg.m2", 1, 2, 0),
+    ("N.m.s/rad", 1, 2, -1),
 ];
 
 /// A unit's SI base-unit exponents `(kg, m, s)`, for other formats that
@@ -47,6 +54,11 @@ const UNIT_TYPES: &[(&str, &str)] = &[
     ("s", "Time"),
     ("Hz", "Frequency"),
     ("rad/s", "AngularVelocity"),
+    ("rad", "Angle"),
+    ("rad/s2", "AngularAcceleration"),
+    ("N.m", "Torque"),
+    ("kg.m2", "Inertia"),
+    ("N.m.s/rad", "RotationalDamping"),
 ];
 
 /// The name of the type that carries `unit`.

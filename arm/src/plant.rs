@@ -1,0 +1,125 @@
+//! An arm as a plant: `M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - B q'`
+//! integrated over a held step, with its own energy books.
+
+use crate::chain::{Chain, JointVector};
+
+/// The longest integration sub-step, s: a communication step is cut into
+/// equal sub-steps of at most this.
+pub const MAX_SUBSTEP: f64 = 1e-4;
+
+/// The arm's state and its energy books since the start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmState<const N: usize> {
+    pub q: JointVector<N>,
+    pub dq: JointVector<N>,
+    /// Work of `tau + tau_ext` on the joints, J.
+    pub port_work: f64,
+    /// Energy the viscous friction took, J.
+    pub dissipated: f64,
+}
+
+/// The arm the plant integrates: its chain (which may differ from the model
+/// a controller is given, e.g. by an unmodelled payload) and its friction.
+#[derive(Clone, Debug)]
+pub struct ArmPlant<const N: usize> {
+    pub chain: Chain<N>,
+    /// Viscous friction per joint, N m s/rad.
+    pub friction: JointVector<N>,
+    pub state: ArmState<N>,
+    /// Kinetic plus potential energy at the start, J.
+    start_energy: f64,
+}
+
+/// The state's derivative: (q', q'', the port's power, the friction's).
+type Rate<const N: usize> = (JointVector<N>, JointVector<N>, f64, f64);
+
+impl<const N: usize> ArmPlant<N> {
+    pub fn new(
+        chain: Chain<N>,
+        friction: JointVector<N>,
+        q0: JointVector<N>,
+        dq0: JointVector<N>,
+    ) -> Self {
+        let state = ArmState {
+            q: q0,
+            dq: dq0,
+            port_work: 0.0,
+            dissipated: 0.0,
+        };
+        let mut plant = Self {
+            chain,
+            friction,
+            state,
+            start_energy: 0.0,
+        };
+        plant.start_energy = plant.energy();
+        plant
+    }
+
+    /// Continues from `state` (a restored one), keeping the start energy.
+    pub fn restore(&mut self, state: ArmState<N>, start_energy: f64) {
+        self.state = state;
+        self.start_energy = start_energy;
+    }
+
+    pub fn start_energy(&self) -> f64 {
+        self.start_energy
+    }
+
+    /// Kinetic plus potential energy now, J.
+    pub fn energy(&self) -> f64 {
+        let k = self.chain.kinematics(&self.state.q);
+        self.chain.kinetic_energy(&k, &self.state.dq) + self.chain.potential_energy(&k)
+    }
+
+    /// How far the books are from balancing: `E - E_0 - W + D`, J (0 up to
+    /// the integration error).
+    pub fn energy_residual(&self) -> f64 {
+        self.energy() - self.start_energy - self.state.port_work + self.state.dissipated
+    }
+
+    fn rate(&self, q: &JointVector<N>, dq: &JointVector<N>, applied: &JointVector<N>) -> Rate<N> {
+        let k = self.chain.joints(q);
+        let friction = self.friction.component_mul(dq);
+        let ddq = self.chain.forward_dynamics(&k, dq, &(applied - friction));
+        (*dq, ddq, applied.dot(dq), friction.dot(dq))
+    }
+
+    /// `q''` now under `applied = tau + tau_ext`.
+    pub fn acceleration(&self, applied: &JointVector<N>) -> JointVector<N> {
+        self.rate(&self.state.q, &self.state.dq, applied).1
+    }
+
+    /// Holds `applied = tau + tau_ext` for `h` seconds: classical RK4 in
+    /// equal sub-steps of at most [`MAX_SUBSTEP`], the energy books
+    /// integrated with the state.
+    pub fn step(&mut self, applied: &JointVector<N>, h: f64) {
+        if h <= 0.0 {
+            return;
+        }
+        let n = (h / MAX_SUBSTEP).ceil().max(1.0) as usize;
+        let dt = h / n as f64;
+        for _ in 0..n {
+            let s = self.state;
+            let k1 = self.rate(&s.q, &s.dq, applied);
+            let k2 = self.rate(
+                &(s.q + k1.0 * (dt / 2.0)),
+                &(s.dq + k1.1 * (dt / 2.0)),
+                applied,
+            );
+            let k3 = self.rate(
+                &(s.q + k2.0 * (dt / 2.0)),
+                &(s.dq + k2.1 * (dt / 2.0)),
+                applied,
+            );
+            let k4 = self.rate(&(s.q + k3.0 * dt), &(s.dq + k3.1 * dt), applied);
+            let w = dt / 6.0;
+            self.state = ArmState {
+                q: s.q + (k1.0 + k2.0 * 2.0 + k3.0 * 2.0 + k4.0) * w,
+                dq: s.dq + (k1.1 + k2.1 * 2.0 + k3.1 * 2.0 + k4.1) * w,
+                port_work: s.port_work + (k1.2 + 2.0 * k2.2 + 2.0 * k3.2 + k4.2) * w,
+                dissipated: s.dissipated + (k1.3 + 2.0 * k2.3 + 2.0 * k3.3 + k4.3) * w,
+            };
+        }
+    }
+}

@@ -1,0 +1,132 @@
+//! The Panda's rigid-body quantities agree with each other: the ABA with the
+//! RNEA and the CRBA, `g` with the potential energy, the Jacobian with the
+//! flange's motion, `M' - 2C` skew-symmetric. (Against Pinocchio:
+//! tests/python/test_panda_dynamics.py.)
+
+use tank_impedance_arm::{nalgebra, panda, Chain, JointVector};
+
+/// Deterministic pseudo-random states within the joint limits.
+fn states(count: usize) -> Vec<(JointVector<7>, JointVector<7>, JointVector<7>)> {
+    let mut s: u64 = 0x2026_1217;
+    let mut next = move || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    (0..count)
+        .map(|_| {
+            let q = JointVector::<7>::from_fn(|i, _| {
+                let (lo, hi) = panda::LIMITS[i];
+                lo + (hi - lo) * next()
+            });
+            let dq = JointVector::<7>::from_fn(|_, _| 4.0 * next() - 2.0);
+            let tau = JointVector::<7>::from_fn(|_, _| 60.0 * next() - 30.0);
+            (q, dq, tau)
+        })
+        .collect()
+}
+
+fn arm() -> Chain<7> {
+    panda::panda(panda::GRAVITY.into()).unwrap()
+}
+
+#[test]
+fn the_forward_dynamics_inverts_the_inverse_dynamics() {
+    let arm = arm();
+    for (q, dq, tau) in states(200) {
+        let k = arm.kinematics(&q);
+        let ddq = arm.forward_dynamics(&k, &dq, &tau);
+        let back = arm.inverse_dynamics(&k, &dq, &ddq, true);
+        assert!((back - tau).amax() < 1e-9 * tau.amax(), "{back} {tau}");
+        // M q'' + C q' + g = tau
+        let m = arm.mass_matrix(&k);
+        let c = arm.coriolis_matrix(&k, &dq);
+        let g = arm.gravity_torque(&k);
+        let sum = m * ddq + c * dq + g;
+        assert!((sum - tau).amax() < 1e-9 * tau.amax());
+        assert_eq!(m, m.transpose());
+        assert!(m.cholesky().is_some());
+        assert!((0.5 * dq.dot(&(m * dq)) - arm.kinetic_energy(&k, &dq)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn m_dot_minus_2c_is_skew_symmetric() {
+    let arm = arm();
+    let eps = 1e-6;
+    for (q, dq, _) in states(200) {
+        let m = |q: JointVector<7>| arm.mass_matrix(&arm.kinematics(&q));
+        let m_dot = (m(q + dq * eps) - m(q - dq * eps)) / (2.0 * eps);
+        let n = m_dot - arm.coriolis_matrix(&arm.kinematics(&q), &dq) * 2.0;
+        assert!(
+            (n + n.transpose()).amax() < 1e-7,
+            "{}",
+            (n + n.transpose()).amax()
+        );
+    }
+}
+
+#[test]
+fn gravity_is_the_gradient_of_the_potential_and_the_jacobian_moves_the_flange() {
+    let arm = arm();
+    let eps = 1e-6;
+    for (q, dq, _) in states(50) {
+        let k = arm.kinematics(&q);
+        let g = arm.gravity_torque(&k);
+        let jac = arm.tip_jacobian(&k);
+        for i in 0..7 {
+            let mut d = JointVector::<7>::zeros();
+            d[i] = eps;
+            let (kp, km) = (arm.kinematics(&(q + d)), arm.kinematics(&(q - d)));
+            let grad = (arm.potential_energy(&kp) - arm.potential_energy(&km)) / (2.0 * eps);
+            assert!((grad - g[i]).abs() < 1e-6, "{i}: {grad} {}", g[i]);
+            let moved = (kp.tip_origin - km.tip_origin) / (2.0 * eps);
+            assert!((moved - jac.fixed_view::<3, 1>(0, i)).amax() < 1e-8);
+        }
+        let v = jac * dq;
+        assert!(v.amax() < 100.0);
+    }
+}
+
+#[test]
+fn a_payload_adds_its_mass_at_the_flange() {
+    let arm = arm();
+    let loaded = arm.with_tip_mass(1.0);
+    assert!((loaded.mass() - arm.mass() - 1.0).abs() < 1e-12);
+    let q = panda::ready();
+    let (k, kl) = (arm.kinematics(&q), loaded.kinematics(&q));
+    // the extra weight at the flange: J^T (0, 0, 9.81)
+    let jac = arm.tip_jacobian(&k);
+    let extra = jac.fixed_rows::<3>(0).transpose() * nalgebra::Vector3::new(0.0, 0.0, 9.81);
+    let diff = loaded.gravity_torque(&kl) - arm.gravity_torque(&k);
+    assert!((diff - extra).amax() < 1e-12, "{diff} {extra}");
+}
+
+/// 10 s under gravity compensation plus torques that change every 1 ms,
+/// with friction and a payload: kinetic plus potential energy change equals
+/// the port's work less the friction's, to 1e-6 J.
+#[test]
+fn the_arm_books_balance_over_ten_seconds() {
+    use tank_impedance_arm::ArmPlant;
+    let model = arm();
+    let chain = model.with_tip_mass(1.0);
+    let friction = JointVector::<7>::repeat(0.5);
+    let mut plant = ArmPlant::new(chain, friction, panda::ready(), JointVector::zeros());
+    let h = 1e-3;
+    let mut worst: f64 = 0.0;
+    for k in 0..10_000 {
+        let t = k as f64 * h;
+        let kin = model.kinematics(&plant.state.q);
+        let tau = model.gravity_torque(&kin)
+            + JointVector::<7>::from_fn(|i, _| 3.0 * (t * (1.0 + i as f64)).sin());
+        plant.step(&tau, h);
+        worst = worst.max(plant.energy_residual().abs());
+    }
+    println!(
+        "residual {worst:.2e} J, work {:.3} J, dissipated {:.3} J",
+        plant.state.port_work, plant.state.dissipated
+    );
+    assert!(plant.state.dissipated > 0.1 && plant.state.port_work.abs() > 0.1);
+    assert!(worst < 1e-6, "{worst}");
+}
