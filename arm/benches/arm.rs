@@ -30,7 +30,7 @@ fn arm(c: &mut Criterion) {
     c.bench_function("panda plant step 1 ms", |b| {
         b.iter(|| {
             plant.state = start;
-            plant.step(black_box(&tau), 1e-3);
+            plant.step(black_box(&tau), 1e-3).unwrap();
         })
     });
 }

@@ -32,5 +32,5 @@ pub mod urdf;
 
 pub use chain::{Chain, JointMatrix, JointVector, Joints, Kinematics};
 pub use nalgebra;
-pub use plant::{ArmPlant, ArmState, MAX_SUBSTEP};
+pub use plant::{ArmPlant, ArmState, StepTooLong, MAX_STEP, MAX_SUBSTEP};
 pub use urdf::UrdfError;

@@ -7,6 +7,28 @@ use crate::chain::{Chain, JointVector};
 /// equal sub-steps of at most this.
 pub const MAX_SUBSTEP: f64 = 1e-4;
 
+/// The longest step [`ArmPlant::step`] takes at once, s (100 000 sub-steps):
+/// a longer one is refused rather than integrated for minutes.
+pub const MAX_STEP: f64 = 10.0;
+
+/// A step [`ArmPlant::step`] refuses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepTooLong {
+    pub h: f64,
+}
+
+impl core::fmt::Display for StepTooLong {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "a step of {} s is longer than the {MAX_STEP} s the arm integrates at once (in sub-steps of at most {MAX_SUBSTEP} s)",
+            self.h
+        )
+    }
+}
+
+impl std::error::Error for StepTooLong {}
+
 /// The arm's state and its energy books since the start.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ArmState<const N: usize> {
@@ -92,10 +114,14 @@ impl<const N: usize> ArmPlant<N> {
 
     /// Holds `applied = tau + tau_ext` for `h` seconds: classical RK4 in
     /// equal sub-steps of at most [`MAX_SUBSTEP`], the energy books
-    /// integrated with the state.
-    pub fn step(&mut self, applied: &JointVector<N>, h: f64) {
+    /// integrated with the state. A step beyond [`MAX_STEP`] (or not a
+    /// number) is refused, and nothing moves; `h <= 0` does nothing.
+    pub fn step(&mut self, applied: &JointVector<N>, h: f64) -> Result<(), StepTooLong> {
+        if h.is_nan() || h > MAX_STEP {
+            return Err(StepTooLong { h });
+        }
         if h <= 0.0 {
-            return;
+            return Ok(());
         }
         let n = (h / MAX_SUBSTEP).ceil().max(1.0) as usize;
         let dt = h / n as f64;
@@ -121,5 +147,6 @@ impl<const N: usize> ArmPlant<N> {
                 dissipated: s.dissipated + (k1.3 + 2.0 * k2.3 + 2.0 * k3.3 + k4.3) * w,
             };
         }
+        Ok(())
     }
 }

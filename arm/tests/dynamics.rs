@@ -120,7 +120,7 @@ fn the_arm_books_balance_over_ten_seconds() {
         let kin = model.kinematics(&plant.state.q);
         let tau = model.gravity_torque(&kin)
             + JointVector::<7>::from_fn(|i, _| 3.0 * (t * (1.0 + i as f64)).sin());
-        plant.step(&tau, h);
+        plant.step(&tau, h).unwrap();
         worst = worst.max(plant.energy_residual().abs());
     }
     println!(

@@ -6,6 +6,8 @@
 //! | `TankImpedanceController` (`…3` for N = 3) | [`ControllerFmu`] | the controller of `tank-impedance-core` |
 //! | `ImpedancePlant` (`…3`) | [`PlantFmu`] | the point-mass robot (11), with friction and a wall |
 //! | `ImpedanceScenario` (`…3`) | [`ScenarioFmu`] | the paper's experiments as a source |
+//! | `TankImpedanceController7`, `ImpedanceScenario7` | the same, N = 7 | joint-space control of a 7-joint arm |
+//! | `PandaJoints` | [`PandaJointsFmu`] | the Franka Emika Panda in joint space (`tank-impedance-arm`) |
 //! | `NullModel` | [`NullFmu`] | does nothing: a master's own cost |
 //!
 //! Each adapter maps a core type onto its variable table (the one source of
@@ -17,6 +19,7 @@ mod adapter;
 mod controller;
 pub mod experiment;
 mod null;
+mod panda_joints;
 mod plant;
 mod scenario;
 pub mod variables;
@@ -25,6 +28,7 @@ use adapter::factory;
 pub use controller::{ControllerFmu, NO_FORCE_LIMIT};
 use fmi_layer::ModelFactory;
 pub use null::NullFmu;
+pub use panda_joints::PandaJointsFmu;
 pub use plant::PlantFmu;
 pub use scenario::ScenarioFmu;
 
@@ -38,6 +42,9 @@ pub const FACTORIES: &[ModelFactory] = &[
     factory::<PlantFmu<3>>(),
     factory::<ScenarioFmu<3>>(),
     factory::<NullFmu>(),
+    factory::<ControllerFmu<7>>(),
+    factory::<ScenarioFmu<7>>(),
+    factory::<PandaJointsFmu>(),
 ];
 
 fmi_layer::models!(FACTORIES);

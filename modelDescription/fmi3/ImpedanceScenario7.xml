@@ -1,0 +1,140 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="ImpedanceScenario7" instantiationToken="{b47a91bc-6c5d-56f9-9cf4-0b0b37562b41}" description="The paper's section 5 as a source (7 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+  <CoSimulation modelIdentifier="ImpedanceScenario7" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="Position" unit="m"/>
+    <Float64Type name="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration" unit="m/s2"/>
+    <Float64Type name="Mass" unit="kg"/>
+    <Float64Type name="Force" unit="N"/>
+    <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
+    <Float64Type name="Time" unit="s"/>
+    <Float64Type name="Frequency" unit="Hz"/>
+    <Float64Type name="AngularVelocity" unit="rad/s"/>
+    <EnumerationType name="ForceKind" description="External force profile">
+      <Item name="none" value="1" description="No external force (free motion)"/>
+      <Item name="step" value="2" description="force.magnitude from force.time on"/>
+      <Item name="random" value="3" description="Band-limited random force, RMS force.magnitude, up to force.bandwidth"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi3Error or fmi3Fatal, and why"/>
+    <Category name="logStatusWarning" description="Calls that return fmi3Warning or fmi3Discard, and why"/>
+    <Category name="logEvents" description="Lifecycle: instantiation, initialization, reset, state save and restore"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
+    <Float64 name="trajectory.amplitude" valueReference="1" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="trajectory.omega" valueReference="2" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
+    <Float64 name="impedance.Lambda.constant" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.Lambda.amplitude" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.Lambda.omega" valueReference="5" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
+    <Float64 name="impedance.D.constant" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="impedance.D.amplitude" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
+    <Float64 name="impedance.D.omega" valueReference="8" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="impedance.K.constant" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
+    <Float64 name="impedance.K.amplitude" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.K.omega" valueReference="11" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Enumeration name="force.kind" valueReference="12" description="External force profile: none, step or random" causality="parameter" variability="fixed" initial="exact" declaredType="ForceKind" start="2"/>
+    <Float64 name="force.magnitude" valueReference="13" description="Step height, or RMS of the random force" causality="parameter" variability="fixed" initial="exact" declaredType="Force" min="0.0" max="1000000000000000.0" start="5.0"/>
+    <Float64 name="force.time" valueReference="14" description="Step time" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1000000000000000.0" start="20.0"/>
+    <Float64 name="force.bandwidth" valueReference="15" description="Upper band edge of the random force" causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    <Int32 name="force.seed" valueReference="16" description="Seed of the random force (reproducible bit for bit)" causality="parameter" variability="fixed" initial="exact" min="0" start="0"/>
+    <Int32 name="force.components" valueReference="17" description="Number of sinusoids per axis in the random force" causality="parameter" variability="fixed" initial="exact" min="1" start="64"/>
+    <Float64 name="x_d" valueReference="18" description="Desired position" causality="output" variability="continuous" declaredType="Position">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="v_d" valueReference="19" description="Desired velocity" causality="output" variability="continuous" declaredType="Velocity">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="a_d" valueReference="20" description="Desired acceleration" causality="output" variability="continuous" declaredType="Acceleration">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="Lambda_d" valueReference="21" description="Desired inertia Lambda_c + Lambda_v, for plots" causality="output" variability="continuous" declaredType="Mass">
+      <Dimension start="7"/>
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="D_d" valueReference="22" description="Desired damping D_c + D_v, for plots" causality="output" variability="continuous" declaredType="Damping">
+      <Dimension start="7"/>
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="K_d" valueReference="23" description="Desired stiffness K_c + K_v, for plots" causality="output" variability="continuous" declaredType="Stiffness">
+      <Dimension start="7"/>
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="F_ext" valueReference="24" description="External force" causality="output" variability="continuous" declaredType="Force">
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="Lambda_v" valueReference="25" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v)" causality="output" variability="continuous" declaredType="Mass">
+      <Dimension start="7"/>
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="D_v" valueReference="26" description="Time-varying part of the desired damping (connect to the controller's D_v)" causality="output" variability="continuous" declaredType="Damping">
+      <Dimension start="7"/>
+      <Dimension start="7"/>
+    </Float64>
+    <Float64 name="K_v" valueReference="27" description="Time-varying part of the desired stiffness (connect to the controller's K_v)" causality="output" variability="continuous" declaredType="Stiffness">
+      <Dimension start="7"/>
+      <Dimension start="7"/>
+    </Float64>
+    <Int32 name="force.kind_code" valueReference="28" description="External force profile as an Integer, for importers without Enumerations: 1 = none, 2 = step, 3 = random; 0 uses force.kind" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
+    <Float64 name="trajectory.goal_offset" valueReference="29" description="A new goal at runtime: from trajectory.goal_time on, x_d is offset by this (a jump of the reference)" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="trajectory.goal_time" valueReference="30" description="When x_d jumps by trajectory.goal_offset" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1000000000000000.0" start="0.0"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
+    <Output valueReference="21" dependencies=""/>
+    <Output valueReference="22" dependencies=""/>
+    <Output valueReference="23" dependencies=""/>
+    <Output valueReference="24" dependencies=""/>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+  </ModelStructure>
+</fmiModelDescription>
