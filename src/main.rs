@@ -5,7 +5,7 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use tank_impedance_core::{Choice, ControllerKind, TankUpdate};
+use tank_impedance_core::{Choice, ControllerKind, RobotModelSource, TankUpdate};
 use tank_impedance_sim::scenario::{Preset, Scenario};
 use tank_impedance_sim::{self as sim, CsvSink, RunResult, RunSpec};
 
@@ -27,6 +27,9 @@ enum PresetArg {
     Free,
     Step,
     Random,
+    /// The Franka Emika Panda in joint space (N = 7): each joint tracks a
+    /// sinusoid about the ready pose (docs/panda.md).
+    PandaJoints,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -85,9 +88,18 @@ struct SimulateArgs {
     /// books the force as held and injects no recovery damping.
     #[arg(long, alias = "trusting")]
     assume_exact_model: bool,
-    /// Degrees of freedom (every scalar of the scenario on every axis).
+    /// Degrees of freedom (every scalar of the scenario on every axis; the
+    /// Panda's presets are N = 7 by nature).
     #[arg(long, value_enum, default_value = "1")]
     dof: Dof,
+    /// The Panda presets: where the controller's model comes from, the arm's
+    /// M(q), C(q, q') every step (inputs) or the start pose's (parameters).
+    #[arg(long, value_parser = choice::<RobotModelSource>(), default_value = "inputs")]
+    robot_model: RobotModelSource,
+    /// The Panda presets: a point mass at the flange the model does not
+    /// know, kg.
+    #[arg(long)]
+    payload: Option<f64>,
     /// Write one row per step.
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -139,11 +151,16 @@ fn choice<C: Choice + Send + Sync + Clone>() -> impl clap::builder::TypedValuePa
         .map(|s: String| C::from_name(&s).expect("a possible value"))
 }
 
-fn preset(p: PresetArg) -> Preset {
+fn preset(p: PresetArg) -> Result<Preset, Failure> {
     match p {
-        PresetArg::Free => Preset::Free,
-        PresetArg::Step => Preset::Step,
-        PresetArg::Random => Preset::Random,
+        PresetArg::Free => Ok(Preset::Free),
+        PresetArg::Step => Ok(Preset::Step),
+        PresetArg::Random => Ok(Preset::Random),
+        PresetArg::PandaJoints => Err(
+            "panda-joints is an experiment on the Panda arm, not a point-mass scenario file \
+             (its settings: docs/panda.md)"
+                .into(),
+        ),
     }
 }
 
@@ -208,11 +225,38 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         model_error_gain,
         assume_exact_model,
         dof,
+        robot_model,
+        payload,
         csv,
         json,
     } = args;
+    if let Some(PresetArg::PandaJoints) = scenario {
+        let mut ex = sim::panda::JointExperiment {
+            model: robot_model,
+            ..Default::default()
+        };
+        if let Some(dt) = dt {
+            ex.dt = dt;
+        }
+        if let Some(t) = t_end {
+            ex.t_end = t;
+        }
+        if let Some(t0) = t0 {
+            ex.tank.t_0 = t0;
+        }
+        if let Some(m) = payload {
+            ex.payload = m;
+        }
+        let run = sim::panda::JointRun {
+            kind: controller,
+            model_error_gain: model_error_gain.unwrap_or(0.0),
+        };
+        let r = panda_to_files(&ex, run, csv.as_deref(), json.as_deref())?;
+        report(&r);
+        return Ok(());
+    }
     let (mut sc, name) = match (scenario, scenario_file) {
-        (Some(p), _) => (preset(p).scenario(), preset(p).name().to_string()),
+        (Some(p), _) => (preset(p)?.scenario(), preset(p)?.name().to_string()),
         (None, Some(path)) => {
             let text =
                 std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -253,9 +297,14 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         Dof::Three => run_to_files::<3>(&sc, &name, spec, csv, json, 1),
         Dof::Seven => run_to_files::<7>(&sc, &name, spec, csv, json, 1),
     }?;
+    report(&r);
+    Ok(())
+}
+
+fn report(r: &RunResult) {
     let s = &r.summary;
     eprintln!(
-        "{} on {}: rms error {:.6} m, max error {:.6} m, passivity margin min {:.3e} J{}",
+        "{} on {}: rms error {:.6}, max error {:.6}, passivity margin min {:.3e} J{}",
         s.controller,
         s.scenario,
         s.rms_error,
@@ -267,7 +316,55 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
             .map(|m| format!("; diverged: {m}"))
             .unwrap_or_default()
     );
+}
+
+/// Creates `p` (and its directory) for writing.
+fn create(p: &Path) -> Result<BufWriter<File>, Failure> {
+    if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    }
+    File::create(p)
+        .map(BufWriter::new)
+        .map_err(|e| format!("{}: {e}", p.display()))
+}
+
+fn write_summary(result: &RunResult, json: Option<&Path>) -> Result<(), Failure> {
+    if let Some(p) = json {
+        let text = serde_json::to_string_pretty(&result.summary).expect("summary serializes");
+        std::fs::write(p, text + "\n").map_err(|e| format!("{}: {e}", p.display()))?;
+    }
     Ok(())
+}
+
+/// The Panda's joint-space experiment, with the same CSV and JSON as the
+/// other presets.
+fn panda_to_files(
+    ex: &sim::panda::JointExperiment,
+    run: sim::panda::JointRun,
+    csv: Option<&Path>,
+    json: Option<&Path>,
+) -> Result<RunResult, Failure> {
+    let mut sink = match csv {
+        Some(p) => Some(CsvSink::new(create(p)?, 7).map_err(|e| e.to_string())?),
+        None => None,
+    };
+    let mut io_error = None;
+    let result = sim::panda::run_joints(ex, run, |s, o| {
+        if let Some(sink) = sink.as_mut() {
+            if let Err(e) = sink.row(s, o) {
+                io_error.get_or_insert(e.to_string());
+            }
+        }
+    })
+    .map_err(|e| e.to_string())?;
+    if let Some(e) = io_error {
+        return Err(e);
+    }
+    if let Some(sink) = sink {
+        sink.finish().map_err(|e| e.to_string())?;
+    }
+    write_summary(&result, json)?;
+    Ok(result)
 }
 
 fn opt(v: Option<f64>, prec: usize) -> String {
@@ -372,10 +469,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Simulate(args) => simulate(args),
-        Command::Scenario { print } => {
-            print!("{}", preset(print).scenario().to_toml());
-            Ok(())
-        }
+        Command::Scenario { print } => preset(print).map(|p| print!("{}", p.scenario().to_toml())),
         Command::Plan { study, engine } => plan(&study, engine),
         Command::Paper {
             out,

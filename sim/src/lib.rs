@@ -8,6 +8,7 @@
 //!   CSV rows.
 //! * [`studies`]: the named studies docs/results.md publishes.
 
+pub mod panda;
 pub mod runner;
 pub mod scenario;
 pub mod studies;

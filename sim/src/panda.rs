@@ -1,0 +1,289 @@
+//! The joint-space experiment on the Franka Emika Panda (eq. 11 with a
+//! configuration-dependent model): each joint tracks a sinusoid about the
+//! ready pose under the paper's time-varying impedance scaled to a joint,
+//! the controller told the arm's `M(q)`, `C(q, q')` every step (or a model
+//! frozen at the start pose), the arm possibly carrying a payload the model
+//! does not know.
+
+use crate::runner::{RunResult, Summary, DIVERGENCE_LIMIT};
+use crate::scenario::Schedule;
+use crate::ConfigError;
+use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector};
+use tank_impedance_core::{
+    build_controller, Choice, ControllerConfig, ControllerKind, Matrix, RobotModel,
+    RobotModelSource, Sample, Step, TankParams,
+};
+
+const N: usize = panda::DOF;
+
+/// The experiment, as data: what the native runner, the FMUs' wiring and
+/// the docs share.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointExperiment {
+    pub t_end: f64,
+    pub dt: f64,
+    /// `q_d,i = q_ready,i + amplitude sin(omega_i t)`, `omega_i = omega +
+    /// omega_step i` (rad, rad/s).
+    pub amplitude: f64,
+    pub omega: f64,
+    pub omega_step: f64,
+    /// The paper's schedules (eq. 22), scaled to a joint: inertia 1 kg m^2,
+    /// stiffness 120 N m/rad (natural frequency 11 rad/s), damping 10 N m s/rad.
+    pub lambda: Schedule,
+    pub damping: Schedule,
+    pub stiffness: Schedule,
+    pub tank: TankParams,
+    /// An external torque on every joint from `disturbance_time` on, N m
+    /// (the paper's step force, scaled): sensed, and held over each step.
+    pub disturbance: f64,
+    pub disturbance_time: f64,
+    /// A point mass at the flange the model does not know, kg.
+    pub payload: f64,
+    /// Where the controller's model comes from: the arm's `M`, `C` at every
+    /// step (`inputs`), or `M(q0)` and `C = 0` (`parameters`: frozen).
+    pub model: RobotModelSource,
+}
+
+impl Default for JointExperiment {
+    fn default() -> Self {
+        Self {
+            t_end: 10.0,
+            dt: 1e-3,
+            amplitude: 0.2,
+            omega: 1.0,
+            omega_step: 0.15,
+            // the paper's 10 + 10 sin(0.1 t), 1 + 0.6 sin t, 12 + 10 sin t:
+            // the same relative amplitudes and frequencies
+            lambda: Schedule {
+                constant: 1.0,
+                amplitude: 1.0,
+                omega: 0.1,
+            },
+            damping: Schedule {
+                constant: 10.0,
+                amplitude: 6.0,
+                omega: 1.0,
+            },
+            stiffness: Schedule {
+                constant: 120.0,
+                amplitude: 100.0,
+                omega: 1.0,
+            },
+            tank: TankParams {
+                t_max: 20.0,
+                t_min: 0.1,
+                t_0: 1.0,
+            },
+            disturbance: 5.0,
+            disturbance_time: 2.0,
+            payload: 0.0,
+            model: RobotModelSource::Inputs,
+        }
+    }
+}
+
+impl JointExperiment {
+    /// The reference of joint `i` at `t`: position, velocity, acceleration.
+    pub fn reference(&self, t: f64) -> (JointVector<N>, JointVector<N>, JointVector<N>) {
+        let ready = panda::ready();
+        let w = |i: usize| self.omega + self.omega_step * i as f64;
+        let a = self.amplitude;
+        (
+            JointVector::from_fn(|i, _| ready[i] + a * (w(i) * t).sin()),
+            JointVector::from_fn(|i, _| a * w(i) * (w(i) * t).cos()),
+            JointVector::from_fn(|i, _| -a * w(i) * w(i) * (w(i) * t).sin()),
+        )
+    }
+
+    /// The external joint torque at `t`.
+    pub fn tau_ext(&self, t: f64) -> JointVector<N> {
+        JointVector::repeat(if t >= self.disturbance_time {
+            self.disturbance
+        } else {
+            0.0
+        })
+    }
+
+    /// The controller's configuration: the schedules' constant parts, the
+    /// paper's tank, and the model of the start pose (what a constant model
+    /// would be).
+    pub fn controller_config(&self, model: &Chain<N>) -> ControllerConfig<N> {
+        let eye = Matrix::<N>::identity();
+        let k = model.kinematics(&panda::ready());
+        ControllerConfig::<N> {
+            lambda_c: eye * self.lambda.constant,
+            d_c: eye * self.damping.constant,
+            k_c: eye * self.stiffness.constant,
+            tank: self.tank,
+            robot: RobotModel {
+                lambda: model.mass_matrix(&k),
+                mu: Matrix::<N>::zeros(),
+            },
+            ..Default::default()
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(ConfigError::new(name, format!("must be positive, got {v}")))
+            }
+        };
+        positive("dt", self.dt)?;
+        positive("t_end", self.t_end)?;
+        if !(self.payload.is_finite() && self.payload >= 0.0) {
+            return Err(ConfigError::new("payload", "must be >= 0 kg"));
+        }
+        Ok(())
+    }
+}
+
+/// What to run on the experiment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointRun {
+    pub kind: ControllerKind,
+    pub model_error_gain: f64,
+}
+
+/// Runs the joint-space experiment: at each sample the controller is told
+/// the arm's state, the reference, the impedance, `g(q)` and (with
+/// `model = inputs`) `M(q)`, `C(q, q')` of the arm without its payload; its
+/// torque is held over the step while the arm (with its payload) is
+/// integrated. `observe` sees every sample and step.
+pub fn run_joints(
+    ex: &JointExperiment,
+    run: JointRun,
+    mut observe: impl FnMut(&Sample<N>, &Step<N>),
+) -> Result<RunResult, ConfigError> {
+    ex.validate()?;
+    let gravity = panda::GRAVITY.into();
+    let model = panda::panda(gravity).map_err(|e| ConfigError::new("urdf", e.to_string()))?;
+    let mut cfg = ex.controller_config(&model);
+    cfg.model_error_gain = run.model_error_gain;
+    let mut controller = build_controller(run.kind, &cfg)?;
+    let mut arm = ArmPlant::new(
+        model.with_tip_mass(ex.payload),
+        JointVector::zeros(),
+        panda::ready(),
+        JointVector::zeros(),
+    );
+    let eye = Matrix::<N>::identity();
+    let has_tank = run.kind.tank_function().is_some();
+    let scenario = match ex.model {
+        RobotModelSource::Inputs => "panda-joints",
+        RobotModelSource::Parameters => "panda-joints-frozen",
+    };
+    let mut result = RunResult {
+        summary: Summary {
+            controller: run.kind.name().into(),
+            scenario: scenario.into(),
+            dt: ex.dt,
+            t_end: ex.t_end,
+            diverged: false,
+            t_diverged: None,
+            rms_error: 0.0,
+            max_abs_error: 0.0,
+            tank_energy_min: None,
+            tank_energy_max: None,
+            tank_energy_final: None,
+            passivity_margin_min: f64::INFINITY,
+            reason: None,
+            model_error_energy: None,
+            tank_low_episodes: has_tank.then_some(0),
+            true_tank_min: None,
+            reference_energy: 0.0,
+            reference_jumps: 0,
+        },
+        samples: 0,
+        valve_min: 1.0,
+        inertia_limited: 0,
+        max_abs_force: 0.0,
+    };
+    let s = &mut result.summary;
+    let steps = (ex.t_end / ex.dt).round() as usize;
+    let mut sum_sq = 0.0;
+    for k in 0..=steps {
+        let t = k as f64 * ex.dt;
+        let (q, dq) = (arm.state.q, arm.state.dq);
+        let kin = model.kinematics(&q);
+        let (x_d, v_d, a_d) = ex.reference(t);
+        let tau_ext = ex.tau_ext(t);
+        let sample = Sample {
+            x: q,
+            f_ext: tau_ext,
+            v: dq,
+            x_d,
+            v_d,
+            a_d,
+            lambda_d: eye * ex.lambda.at(t),
+            d_d: eye * ex.damping.at(t),
+            k_d: eye * ex.stiffness.at(t),
+            f_g: model.gravity_torque(&kin),
+            robot: match ex.model {
+                RobotModelSource::Inputs => Some(RobotModel {
+                    lambda: model.mass_matrix(&kin),
+                    mu: model.coriolis_matrix(&kin, &dq),
+                }),
+                RobotModelSource::Parameters => None,
+            },
+            ..Sample::new(t, &cfg, q, dq)
+        };
+        let step = match controller.evaluate(&sample, ex.dt) {
+            Ok(step) => step,
+            Err(err) => {
+                s.diverged = true;
+                s.t_diverged = Some(t);
+                s.reason = Some(err.to_string());
+                break;
+            }
+        };
+        observe(&sample, &step);
+        result.samples += 1;
+        sum_sq += step.e().norm_squared();
+        s.max_abs_error = s.max_abs_error.max(step.e().amax());
+        s.passivity_margin_min = s.passivity_margin_min.min(step.passivity_margin());
+        result.valve_min = result.valve_min.min(step.valve());
+        result.inertia_limited += step.inertia_limited() as usize;
+        result.max_abs_force = result.max_abs_force.max(step.f_tau().amax());
+        s.reference_energy = step.reference_energy();
+        s.reference_jumps += step.reference_jump_started() as u64;
+        if let Some(tank) = step.tank_energy().filter(|_| has_tank) {
+            s.tank_energy_min = Some(s.tank_energy_min.map_or(tank, |m| m.min(tank)));
+            s.tank_energy_max = Some(s.tank_energy_max.map_or(tank, |m| m.max(tank)));
+            s.tank_energy_final = Some(tank);
+            s.model_error_energy = Some(step.model_error_energy());
+            if step.tank_low_started().is_some() {
+                *s.tank_low_episodes.get_or_insert(0) += 1;
+            }
+        }
+        let finite = step
+            .e()
+            .iter()
+            .chain(step.f_tau().iter())
+            .all(|v| v.is_finite());
+        if !finite || step.e().amax() > DIVERGENCE_LIMIT {
+            s.diverged = true;
+            s.t_diverged = Some(t);
+            s.reason = Some(format!(
+                "the arm left the finite numbers or |e| > {DIVERGENCE_LIMIT} rad at t = {t} s"
+            ));
+            break;
+        }
+        if k == steps {
+            break;
+        }
+        if let Err(e) = arm.step(&(step.f_tau() + tau_ext), ex.dt) {
+            s.diverged = true;
+            s.reason = Some(e.to_string());
+            break;
+        }
+        controller.commit(&step);
+    }
+    s.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
+    if !s.passivity_margin_min.is_finite() {
+        s.passivity_margin_min = 0.0;
+    }
+    Ok(result)
+}
