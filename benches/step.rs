@@ -8,9 +8,21 @@ use tank_impedance_core::{build_controller, ControllerKind, Plant, Vector};
 use tank_impedance_sim::scenario::{ForceProfile, Preset};
 
 fn controller_step<const N: usize>(c: &mut Criterion) {
+    controller_step_with::<N>(c, false);
+}
+
+/// `model_inputs`: the sample carries the robot model (`robot_model =
+/// inputs`), here the configuration's own, so the step does the same work
+/// plus checking and factoring the model.
+fn controller_step_with<const N: usize>(c: &mut Criterion, model_inputs: bool) {
     let sc = Preset::Step.scenario();
     let force = ForceProfile::new(&sc.force, N);
-    let mut group = c.benchmark_group(format!("controller_step/N={N}"));
+    let name = if model_inputs {
+        format!("controller_step_model_inputs/N={N}")
+    } else {
+        format!("controller_step/N={N}")
+    };
+    let mut group = c.benchmark_group(name);
     for kind in ControllerKind::ALL {
         let mut ctrl = build_controller(kind, &sc.controller_config::<N>()).unwrap();
         let mut plant =
@@ -25,7 +37,10 @@ fn controller_step<const N: usize>(c: &mut Criterion) {
         // the bench's step: the next sample, from the state after 10 s (a
         // step of dt, not a master's re-read of the same sample)
         let state = ctrl.state();
-        let s = sc.sample::<N>(10_001.0 * sc.dt, plant.x, plant.v, &force);
+        let mut s = sc.sample::<N>(10_001.0 * sc.dt, plant.x, plant.v, &force);
+        if model_inputs {
+            s.robot = Some(sc.controller_config::<N>().robot);
+        }
         group.bench_function(BenchmarkId::from_parameter(kind.name()), |b| {
             b.iter(|| {
                 ctrl.set_state(state).unwrap();
@@ -56,6 +71,7 @@ fn all(c: &mut Criterion) {
     controller_step::<1>(c);
     controller_step::<3>(c);
     controller_step::<7>(c);
+    controller_step_with::<7>(c, true);
     plant_step::<1>(c);
     plant_step::<3>(c);
     plant_step::<7>(c);

@@ -1,6 +1,8 @@
 //! Spatial (6D) vectors in Featherstone's convention ("Rigid Body Dynamics
 //! Algorithms", 2008, ch. 2): a motion `[w; v]` (angular first), a force
-//! `[n; f]`, each in the coordinates of one frame.
+//! `[n; f]`, each in the coordinates of one frame. Sines and cosines come
+//! from the `libm` crate, not the platform's C library, so that every
+//! platform computes the same bits (as the controller does).
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
@@ -46,7 +48,7 @@ impl Transform {
 
     /// A rotation by `q` about A's z axis (a revolute joint's motion).
     pub fn rot_z(q: f64) -> Self {
-        let (s, c) = q.sin_cos();
+        let (s, c) = libm::sincos(q);
         Self {
             e: Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0),
             r: Vector3::zeros(),
@@ -154,9 +156,9 @@ pub fn inertia_back(x: &Transform, inertia_b: &Matrix6) -> Matrix6 {
 
 /// The rotation of URDF's `rpy`: `Rz(yaw) Ry(pitch) Rx(roll)`.
 pub fn rpy(roll: f64, pitch: f64, yaw: f64) -> Matrix3<f64> {
-    let (sr, cr) = roll.sin_cos();
-    let (sp, cp) = pitch.sin_cos();
-    let (sy, cy) = yaw.sin_cos();
+    let (sr, cr) = libm::sincos(roll);
+    let (sp, cp) = libm::sincos(pitch);
+    let (sy, cy) = libm::sincos(yaw);
     let rx = Matrix3::new(1.0, 0.0, 0.0, 0.0, cr, -sr, 0.0, sr, cr);
     let ry = Matrix3::new(cp, 0.0, sp, 0.0, 1.0, 0.0, -sp, 0.0, cp);
     let rz = Matrix3::new(cy, -sy, 0.0, sy, cy, 0.0, 0.0, 0.0, 1.0);

@@ -10,7 +10,7 @@ use crate::scenario::Schedule;
 use crate::ConfigError;
 use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector};
 use tank_impedance_core::{
-    build_controller, Choice, ControllerConfig, ControllerKind, Matrix, RobotModel,
+    build_controller, elementary, Choice, ControllerConfig, ControllerKind, Matrix, RobotModel,
     RobotModelSource, Sample, Step, TankParams,
 };
 
@@ -89,9 +89,9 @@ impl JointExperiment {
         let w = |i: usize| self.omega + self.omega_step * i as f64;
         let a = self.amplitude;
         (
-            JointVector::from_fn(|i, _| ready[i] + a * (w(i) * t).sin()),
-            JointVector::from_fn(|i, _| a * w(i) * (w(i) * t).cos()),
-            JointVector::from_fn(|i, _| -a * w(i) * w(i) * (w(i) * t).sin()),
+            JointVector::from_fn(|i, _| ready[i] + a * elementary::sin(w(i) * t)),
+            JointVector::from_fn(|i, _| a * w(i) * elementary::cos(w(i) * t)),
+            JointVector::from_fn(|i, _| -a * w(i) * w(i) * elementary::sin(w(i) * t)),
         )
     }
 
