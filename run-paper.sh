@@ -9,6 +9,9 @@
 #   ./run-paper.sh --all-platforms  the FMUs for every platform (cross toolchains, Wine and
 #                                   qemu are installed; much longer on a fresh machine)
 #   ./run-paper.sh --smoke          2 s of each run, into dist/smoke/ (what ./run-tests.sh checks)
+#
+# Then the Panda's joint-space experiment (docs/panda.md), natively, into
+# dist/panda/, with its plots.
 set -euo pipefail
 cd "$(dirname "$0")"
 every=10 t_end=100 out=dist platforms=linux64
@@ -30,3 +33,20 @@ source scripts/setup.sh
 cargo run --release --locked -p fmu-build -- --out "$out" ${platforms:+--platforms "$platforms"}
 ./target/release/tank-impedance paper --out "$out/paper" --csv-every "$every" --t-end "$t_end"
 FMU_DIR="$out" .venv/bin/python examples/paper_scenarios.py --out "$out/plots" --t-end "$t_end"
+
+# The Panda in joint space (docs/panda.md): the three controllers, the model
+# from the inputs and frozen at the start pose, no payload and an unknown
+# 1 kg one; 10 s (2 s with --smoke)
+panda_end=$([ "$t_end" = 100 ] && echo 10 || echo "$t_end")
+for c in conventional quadratic exponential; do
+    for model in inputs frozen; do
+        source_flag=$([ "$model" = inputs ] && echo inputs || echo parameters)
+        for payload in 0 1; do
+            name="$out/panda/$c-$model-payload$payload"
+            ./target/release/tank-impedance simulate --controller "$c" --scenario panda-joints \
+                --robot-model "$source_flag" --payload "$payload" --model-error-gain 0.5 \
+                --t-end "$panda_end" --csv "$name.csv" --json "$name.json"
+        done
+    done
+done
+.venv/bin/python examples/panda_joints.py --csv "$out/panda" --out "$out/plots"

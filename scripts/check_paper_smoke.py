@@ -4,7 +4,8 @@
 
 DIR is the smoke output (dist/smoke), LOG its standard output. Every run the
 paper command makes must have its CSV (one row per step, plus the header) and
-its JSON summary; each preset's plot must be a PNG; and the fmpy
+its JSON summary; each preset's plot must be a PNG (and the Panda
+experiment's runs and plots must be there, none diverged); and the fmpy
 co-simulation's table must equal the native runner's, cell for cell (the two
 masters are the same loop, bit for bit, so their printed digits agree).
 """
@@ -50,6 +51,21 @@ def main(out: Path, log: Path) -> list[str]:
             if c != "conventional" and (summary["diverged"] or summary["tank_energy_min"] < 0):
                 problems.append(f"{p} {c}: a tank run diverged or overdrew its tank: {summary}")
         png = out / "plots" / f"{p}.png"
+        if not png.read_bytes().startswith(b"\x89PNG"):
+            problems.append(f"{png}: not a PNG")
+    for c in CONTROLLERS:
+        for model in ["inputs", "frozen"]:
+            for payload in [0, 1]:
+                base = out / "panda" / f"{c}-{model}-payload{payload}"
+                summary = json.loads(base.with_suffix(".json").read_text())
+                rows = base.with_suffix(".csv").read_text().splitlines()
+                steps = round(summary["t_end"] / summary["dt"])
+                if summary["diverged"] or len(rows) != steps + 2:
+                    problems.append(f"{base}: diverged, or {len(rows)} lines for {steps} steps")
+                if c != "conventional" and summary["tank_energy_min"] < 0:
+                    problems.append(f"{base}: the tank was overdrawn: {summary}")
+    for model in ["inputs", "frozen"]:
+        png = out / "plots" / f"panda-joints-{model}.png"
         if not png.read_bytes().startswith(b"\x89PNG"):
             problems.append(f"{png}: not a PNG")
     for tank in ["quadratic", "exponential"]:
