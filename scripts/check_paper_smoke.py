@@ -80,4 +80,4 @@ if __name__ == "__main__":
         print(f"check_paper_smoke: {p}", file=sys.stderr)
     if found:
         sys.exit(1)
-    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs, their CSVs, summaries and plots; fmpy equals the native runner")
+    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs and 12 Panda runs, their CSVs, summaries and plots; fmpy equals the native runner")
