@@ -171,6 +171,7 @@ class Fmu:
         self.md = read_model_description(path, validate=validate)
         self.unzipped = unzipped or extract(path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self._elements: dict[str, list[str]] = {}
         self.types = {v.name: v.type for v in self.md.modelVariables}
         # values per value reference (FMI 3.0 arrays hold several)
         self.size = {
@@ -193,11 +194,14 @@ class Fmu:
             self.slave.instantiate(loggingOn=logging_on, logMessage=logger)
 
     def names(self, base: str) -> list[str]:
-        if self.n == 1 or base in self.vr:
+        """`base` itself (a scalar, or an FMI 3.0 array), else its elements
+        `base[i]` / `base[i,j]` in the XML's (row-major) order, whatever their
+        number (PandaJoints has 7- and 3-vectors)."""
+        if base in self.vr:
             return [base]
-        if f"{base}[1]" in self.vr:
-            return [f"{base}[{i + 1}]" for i in range(self.n)]
-        return [f"{base}[{i + 1},{j + 1}]" for i in range(self.n) for j in range(self.n)]
+        if base not in self._elements:
+            self._elements[base] = [n for n in self.vr if n.startswith(base + "[")]
+        return self._elements[base]
 
     def vrs(self, *bases: str) -> list[int]:
         return [self.vr[name] for b in bases for name in self.names(b)]

@@ -204,8 +204,9 @@ pub fn run_joints(
     let s = &mut result.summary;
     let steps = (ex.t_end / ex.dt).round() as usize;
     let mut sum_sq = 0.0;
+    // time is the running sum of the steps, as in a co-simulation master
+    let mut t = 0.0;
     for k in 0..=steps {
-        let t = k as f64 * ex.dt;
         let (q, dq) = (arm.state.q, arm.state.dq);
         let kin = model.kinematics(&q);
         let (x_d, v_d, a_d) = ex.reference(t);
@@ -280,6 +281,7 @@ pub fn run_joints(
             break;
         }
         controller.commit(&step);
+        t += ex.dt;
     }
     s.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
     if !s.passivity_margin_min.is_finite() {
