@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PandaJoints" guid="{2f85e027-b2ae-58d0-9980-8e97879b100d}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PandaJoints" guid="{3cce3950-860c-5d07-a26b-513800dc1299}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PandaJoints" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -82,25 +82,25 @@
     <ScalarVariable name="dq0[7]" valueReference="13" description="Initial joint velocity (axis 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction[1]" valueReference="14" description="Viscous joint friction: a torque -friction q' the model outputs do not know (axis 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction[1]" valueReference="14" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know (axis 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction[2]" valueReference="15" description="Viscous joint friction: a torque -friction q' the model outputs do not know (axis 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction[2]" valueReference="15" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know (axis 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction[3]" valueReference="16" description="Viscous joint friction: a torque -friction q' the model outputs do not know (axis 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction[3]" valueReference="16" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know (axis 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction[4]" valueReference="17" description="Viscous joint friction: a torque -friction q' the model outputs do not know (axis 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction[4]" valueReference="17" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know (axis 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction[5]" valueReference="18" description="Viscous joint friction: a torque -friction q' the model outputs do not know (axis 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction[5]" valueReference="18" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know (axis 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction[6]" valueReference="19" description="Viscous joint friction: a torque -friction q' the model outputs do not know (axis 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction[6]" valueReference="19" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know (axis 6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="friction[7]" valueReference="20" description="Viscous joint friction: a torque -friction q' the model outputs do not know (axis 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="friction[7]" valueReference="20" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know (axis 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[1]" valueReference="21" description="Gravity in the base frame (axis 1)" causality="parameter" variability="fixed" initial="exact">
@@ -112,7 +112,7 @@
     <ScalarVariable name="gravity[3]" valueReference="23" description="Gravity in the base frame (axis 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="-1000000000000000.0" max="1000000000000000.0" start="-9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="payload" valueReference="24" description="A point mass at the flange the model outputs (M, C, g) do not know: it changes the arm, not what a controller is told" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="payload" valueReference="24" description="A point mass at the flange that the outputs M, C and g do not know: it changes the arm, not what a controller is told" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau[1]" valueReference="25" description="Joint torque commanded (a controller's F_tau) (axis 1)" causality="input" variability="continuous">

@@ -316,3 +316,73 @@ fn axis(rate: f64) -> Vector6 {
     s[AXIS] = rate;
     s
 }
+
+/// Khatib's operational-space quantities of the tip's translation, for
+/// `Lambda_p x'' + mu_p x' + F_g_p = F` with `x` the tip's position.
+#[derive(Clone, Copy, Debug)]
+pub struct OperationalSpace<const N: usize> {
+    /// `J`, the tip's translational Jacobian (3 x N).
+    pub jacobian: SMatrix<f64, 3, N>,
+    /// `Lambda_p = (J M^-1 J^T)^-1`.
+    pub lambda: Matrix3<f64>,
+    /// `J_bar = M^-1 J^T Lambda_p`, the dynamically consistent inverse.
+    pub j_bar: SMatrix<f64, N, 3>,
+    /// `mu_p = J_bar^T C J_bar - Lambda_p J' J_bar`: with `q' = J_bar x'`
+    /// (no null-space motion), `mu_p x'` is the task-space velocity force.
+    pub mu: Matrix3<f64>,
+    /// `F_g_p = J_bar^T g`.
+    pub gravity: Vector3<f64>,
+    /// The null-space projector of torques, `I - J^T J_bar^T`.
+    pub null_space: JointMatrix<N>,
+}
+
+impl<const N: usize> Chain<N> {
+    /// `J'`, the rate of the tip's translational Jacobian at `(q, q')`:
+    /// column `i` is `z_i' x (p - o_i) + z_i x (p' - o_i')`.
+    pub fn tip_jacobian_rate(&self, k: &Kinematics<N>, dq: &JointVector<N>) -> SMatrix<f64, 3, N> {
+        let z: [Vector3<f64>; N] = core::array::from_fn(|i| k.rotation[i].column(2).into_owned());
+        let mut rate = SMatrix::<f64, 3, N>::zeros();
+        let mut omega = Vector3::zeros();
+        // the tip's and each origin's velocity
+        let p_dot: Vector3<f64> = (0..N)
+            .map(|j| z[j].cross(&(k.tip_origin - k.origin[j])) * dq[j])
+            .sum();
+        for i in 0..N {
+            omega += z[i] * dq[i];
+            let z_dot = omega.cross(&z[i]);
+            let o_dot: Vector3<f64> = (0..i)
+                .map(|j| z[j].cross(&(k.origin[i] - k.origin[j])) * dq[j])
+                .sum();
+            let column = z_dot.cross(&(k.tip_origin - k.origin[i])) + z[i].cross(&(p_dot - o_dot));
+            rate.set_column(i, &column);
+        }
+        rate
+    }
+
+    /// The operational-space quantities at `(q, q')`, or `None` where the
+    /// translational Jacobian loses rank (a singular `J M^-1 J^T`).
+    pub fn operational_space(
+        &self,
+        k: &Kinematics<N>,
+        dq: &JointVector<N>,
+    ) -> Option<OperationalSpace<N>> {
+        let m_inv = self.mass_matrix(k).cholesky()?.inverse();
+        let jacobian: SMatrix<f64, 3, N> = self.tip_jacobian(k).fixed_rows::<3>(0).into_owned();
+        let lambda = (jacobian * m_inv * jacobian.transpose()).try_inverse()?;
+        let lambda = (lambda + lambda.transpose()) * 0.5;
+        let j_bar = m_inv * jacobian.transpose() * lambda;
+        let c = self.coriolis_matrix(k, dq);
+        let j_dot = self.tip_jacobian_rate(k, dq);
+        let mu = j_bar.transpose() * c * j_bar - lambda * j_dot * j_bar;
+        let gravity = j_bar.transpose() * self.gravity_torque(k);
+        let null_space = JointMatrix::<N>::identity() - jacobian.transpose() * j_bar.transpose();
+        Some(OperationalSpace {
+            jacobian,
+            lambda,
+            j_bar,
+            mu,
+            gravity,
+            null_space,
+        })
+    }
+}

@@ -30,7 +30,7 @@ pub mod plant;
 pub mod spatial;
 pub mod urdf;
 
-pub use chain::{Chain, JointMatrix, JointVector, Joints, Kinematics};
+pub use chain::{Chain, JointMatrix, JointVector, Joints, Kinematics, OperationalSpace};
 pub use nalgebra;
 pub use plant::{ArmPlant, ArmState, StepTooLong, MAX_STEP, MAX_SUBSTEP};
 pub use urdf::UrdfError;

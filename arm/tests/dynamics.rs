@@ -130,3 +130,41 @@ fn the_arm_books_balance_over_ten_seconds() {
     assert!(plant.state.dissipated > 0.1 && plant.state.port_work.abs() > 0.1);
     assert!(worst < 1e-6, "{worst}");
 }
+
+/// Khatib's task-space model is exact for the tip: with `q' = J_bar x'`
+/// and `tau = J^T F + N g`, `F = Lambda_p a + mu_p x' + F_g_p` accelerates
+/// the tip at exactly `a`. And `J'` is the rate of `J`.
+#[test]
+fn the_operational_space_model_accelerates_the_flange_as_asked() {
+    let arm = arm();
+    let eps = 1e-6;
+    for (q, dq, tau) in states(100) {
+        let k = arm.kinematics(&q);
+        let Some(os) = arm.operational_space(&k, &dq) else {
+            continue;
+        };
+        // J' by central differences along q'
+        let jac = |q: JointVector<7>| {
+            arm.tip_jacobian(&arm.kinematics(&q))
+                .fixed_rows::<3>(0)
+                .into_owned()
+        };
+        let fd = (jac(q + dq * eps) - jac(q - dq * eps)) / (2.0 * eps);
+        assert!((fd - arm.tip_jacobian_rate(&k, &dq)).amax() < 1e-6);
+        let m = arm.mass_matrix(&k);
+        let lam_check =
+            os.lambda * os.jacobian * m.cholesky().unwrap().inverse() * os.jacobian.transpose();
+        assert!((lam_check - nalgebra::Matrix3::identity()).amax() < 1e-9);
+        // a task-space velocity, and a wanted acceleration
+        let x_dot = os.jacobian * dq;
+        let q_dot = os.j_bar * x_dot;
+        // mu_p for that velocity
+        let os = arm.operational_space(&k, &q_dot).unwrap();
+        let a = nalgebra::Vector3::new(tau[0], tau[1], tau[2]) * 0.1;
+        let f = os.lambda * a + os.mu * x_dot + os.gravity;
+        let torque = os.jacobian.transpose() * f + os.null_space * arm.gravity_torque(&k);
+        let ddq = arm.forward_dynamics(&k, &q_dot, &torque);
+        let x_dd = os.jacobian * ddq + arm.tip_jacobian_rate(&k, &q_dot) * q_dot;
+        assert!((x_dd - a).amax() < 1e-7 * (1.0 + a.amax()), "{x_dd} {a}");
+    }
+}

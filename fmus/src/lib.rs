@@ -8,6 +8,7 @@
 //! | `ImpedanceScenario` (`…3`) | [`ScenarioFmu`] | the paper's experiments as a source |
 //! | `TankImpedanceController7`, `ImpedanceScenario7` | the same, N = 7 | joint-space control of a 7-joint arm |
 //! | `PandaJoints` | [`PandaJointsFmu`] | the Franka Emika Panda in joint space (`tank-impedance-arm`) |
+//! | `PandaCartesian` | [`PandaCartesianFmu`] | the Panda seen from its flange, with Khatib's operational-space quantities |
 //! | `NullModel` | [`NullFmu`] | does nothing: a master's own cost |
 //!
 //! Each adapter maps a core type onto its variable table (the one source of
@@ -16,9 +17,11 @@
 //! paper's experiment as data: the SSP package and the study's FMU runs.
 
 mod adapter;
+mod arm;
 mod controller;
 pub mod experiment;
 mod null;
+mod panda_cartesian;
 mod panda_joints;
 mod plant;
 mod scenario;
@@ -28,6 +31,7 @@ use adapter::factory;
 pub use controller::{ControllerFmu, NO_FORCE_LIMIT};
 use fmi_layer::ModelFactory;
 pub use null::NullFmu;
+pub use panda_cartesian::PandaCartesianFmu;
 pub use panda_joints::PandaJointsFmu;
 pub use plant::PlantFmu;
 pub use scenario::ScenarioFmu;
@@ -45,6 +49,7 @@ pub const FACTORIES: &[ModelFactory] = &[
     factory::<ControllerFmu<7>>(),
     factory::<ScenarioFmu<7>>(),
     factory::<PandaJointsFmu>(),
+    factory::<PandaCartesianFmu>(),
 ];
 
 fmi_layer::models!(FACTORIES);

@@ -2,21 +2,14 @@
 //! `M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - B q'`, with the model
 //! quantities a controller compensates with as outputs.
 
-use crate::adapter::{axis, entry, input, output, param, restore_state, save_state, Adapter};
-use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
-use serde::{Deserialize, Serialize};
-use tank_impedance_arm::nalgebra::Vector3;
-use tank_impedance_arm::{panda, ArmPlant, ArmState, Chain, JointVector};
-
-const N: usize = panda::DOF;
+use crate::adapter::{axis, entry, input, output, Adapter};
+use crate::arm::{self, Arm, ArmParams, Books, N};
+use fmi_layer::{MatVar, Model, ModelError, Table, Values, VecVar};
+use tank_impedance_arm::JointVector;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Vars {
-    q0: VecVar<N>,
-    dq0: VecVar<N>,
-    friction: VecVar<N>,
-    gravity: VecVar<3>,
-    payload: Var,
+    arm: ArmParams,
     tau: VecVar<N>,
     tau_ext: VecVar<N>,
     q: VecVar<N>,
@@ -26,10 +19,7 @@ pub(super) struct Vars {
     g: VecVar<N>,
     p: VecVar<3>,
     dp: VecVar<3>,
-    energy: Var,
-    port_work: Var,
-    dissipated: Var,
-    energy_residual: Var,
+    books: Books,
 }
 
 fn table() -> (Table, Vars) {
@@ -43,44 +33,7 @@ fn table() -> (Table, Vars) {
          controller's Lambda_m, mu_m and F_g",
     );
     t.default_experiment = (0.0, 10.0, 1e-3);
-    let q0 = t.vector::<N>("q0", |i| {
-        param(
-            Some("rad"),
-            panda::READY[i],
-            &axis("Initial joint angle (default: the ready pose)", N, i),
-        )
-    });
-    let dq0 = t.vector::<N>("dq0", |i| {
-        param(Some("rad/s"), 0.0, &axis("Initial joint velocity", N, i))
-    });
-    let friction = t.vector::<N>("friction", |i| {
-        param(
-            Some("N.m.s/rad"),
-            0.0,
-            &axis(
-                "Viscous joint friction: a torque -friction q' the model outputs do not know",
-                N,
-                i,
-            ),
-        )
-        .min(0.0)
-    });
-    let gravity = t.vector::<3>("gravity", |i| {
-        param(
-            Some("m/s2"),
-            panda::GRAVITY[i],
-            &axis("Gravity in the base frame", 3, i),
-        )
-    });
-    let payload = t.scalar(
-        "payload",
-        param(
-            Some("kg"),
-            0.0,
-            "A point mass at the flange the model outputs (M, C, g) do not know: it changes the arm, not what a controller is told",
-        )
-        .min(0.0),
-    );
+    let arm = ArmParams::declare(&mut t, "the outputs M, C and g");
     let tau = t.vector::<N>("tau", |i| {
         input(
             Some("N.m"),
@@ -134,39 +87,14 @@ fn table() -> (Table, Vars) {
             &axis("Flange velocity in the base frame", 3, i),
         )
     });
-    let energy = t.scalar(
-        "E",
-        output(
-            Some("J"),
-            "Kinetic plus potential energy of the arm (with its payload)",
-        ),
-    );
-    let port_work = t.scalar(
-        "W_port",
-        output(
-            Some("J"),
-            "Work of tau + tau_ext on the joints since the start",
-        ),
-    );
-    let dissipated = t.scalar(
-        "E_friction",
-        output(Some("J"), "Energy the joint friction took since the start"),
-    );
-    let energy_residual = t.scalar(
-        "energy_residual",
-        output(
-            Some("J"),
-            "E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)",
-        ),
+    let books = Books::declare(
+        &mut t,
+        "Work of tau + tau_ext on the joints since the start",
     );
     (
         t,
         Vars {
-            q0,
-            dq0,
-            friction,
-            gravity,
-            payload,
+            arm,
             tau,
             tau_ext,
             q,
@@ -176,33 +104,14 @@ fn table() -> (Table, Vars) {
             g,
             p,
             dp,
-            energy,
-            port_work,
-            dissipated,
-            energy_residual,
+            books,
         },
     )
-}
-
-/// The arm as it moves (with its payload) and as a controller is told it is.
-struct Arm {
-    plant: ArmPlant<N>,
-    model: Chain<N>,
 }
 
 pub struct PandaJointsFmu {
     vars: Vars,
     arm: Option<Arm>,
-}
-
-/// What an initialized arm remembers beyond its parameters.
-#[derive(Serialize, Deserialize)]
-struct Saved {
-    q: [f64; N],
-    dq: [f64; N],
-    port_work: f64,
-    dissipated: f64,
-    start_energy: f64,
 }
 
 impl Adapter for PandaJointsFmu {
@@ -215,28 +124,19 @@ impl Adapter for PandaJointsFmu {
     }
 }
 
-impl PandaJointsFmu {
-    fn arm(&self) -> Result<&Arm, ModelError> {
-        self.arm
-            .as_ref()
-            .ok_or_else(|| ModelError("not initialized".into()))
-    }
+fn not_initialized() -> ModelError {
+    ModelError("not initialized".into())
 }
 
 impl Model for PandaJointsFmu {
     fn initialize(&mut self, v: &Values, _start_time: f64) -> Result<(), ModelError> {
-        let w = &self.vars;
-        let gravity: Vector3<f64> = v.vector(w.gravity);
-        let model = panda::panda(gravity)?;
-        let chain = model.with_tip_mass(v.real(w.payload));
-        let plant = ArmPlant::new(chain, v.vector(w.friction), v.vector(w.q0), v.vector(w.dq0));
-        self.arm = Some(Arm { plant, model });
+        self.arm = Some(self.vars.arm.build(v)?);
         Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, _t: f64) -> Result<(), ModelError> {
         let w = self.vars;
-        let arm = self.arm()?;
+        let arm = self.arm.as_ref().ok_or_else(not_initialized)?;
         let s = arm.plant.state;
         let k = arm.model.kinematics(&s.q);
         let jac = arm.model.tip_jacobian(&k);
@@ -247,34 +147,17 @@ impl Model for PandaJointsFmu {
         v.set_vector(w.g, &arm.model.gravity_torque(&k));
         v.set_vector(w.p, &k.tip_origin);
         v.set_vector(w.dp, &(jac.fixed_rows::<3>(0) * s.dq));
-        let energy = arm.plant.energy();
-        v.set_real(w.energy, energy);
-        v.set_real(w.port_work, s.port_work);
-        v.set_real(w.dissipated, s.dissipated);
-        v.set_real(
-            w.energy_residual,
-            energy - arm.plant.start_energy() - s.port_work + s.dissipated,
-        );
+        w.books.write(v, arm);
         Ok(())
     }
 
     fn do_step(&mut self, v: &mut Values, _t: f64, h: f64) -> Result<(), ModelError> {
         let w = self.vars;
         let applied: JointVector<N> = v.vector(w.tau) + v.vector(w.tau_ext);
-        let arm = self
-            .arm
+        self.arm
             .as_mut()
-            .ok_or_else(|| ModelError("not initialized".into()))?;
-        let before = arm.plant.state;
-        arm.plant.step(&applied, h)?;
-        let s = arm.plant.state;
-        if s.q.iter().chain(s.dq.iter()).any(|x| !x.is_finite()) {
-            arm.plant.restore(before, arm.plant.start_energy());
-            return Err(ModelError(format!(
-                "the arm's state became non-finite over a step of {h} s (joint torques too large?)"
-            )));
-        }
-        Ok(())
+            .ok_or_else(not_initialized)?
+            .step(&applied, h)
     }
 
     fn reset(&mut self) {
@@ -282,40 +165,16 @@ impl Model for PandaJointsFmu {
     }
 
     fn save(&self) -> Vec<u8> {
-        save_state(self.arm.as_ref().map(|a| {
-            let s = a.plant.state;
-            Saved {
-                q: s.q.into(),
-                dq: s.dq.into(),
-                port_work: s.port_work,
-                dissipated: s.dissipated,
-                start_energy: a.plant.start_energy(),
-            }
-        }))
+        arm::save(self.arm.as_ref())
     }
 
     fn restore(
         &mut self,
         values: &Values,
-        start_time: f64,
+        _start_time: f64,
         bytes: &[u8],
     ) -> Result<(), ModelError> {
-        match restore_state::<Saved>("PandaJoints", bytes)? {
-            Some(saved) => {
-                self.initialize(values, start_time)?;
-                let arm = self.arm.as_mut().expect("just built");
-                arm.plant.restore(
-                    ArmState {
-                        q: saved.q.into(),
-                        dq: saved.dq.into(),
-                        port_work: saved.port_work,
-                        dissipated: saved.dissipated,
-                    },
-                    saved.start_energy,
-                );
-            }
-            None => self.reset(),
-        }
+        self.arm = arm::restore("PandaJoints", bytes, || self.vars.arm.build(values))?;
         Ok(())
     }
 }

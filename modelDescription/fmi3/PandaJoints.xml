@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{4a413aea-96bc-5bb7-bbd4-381924077799}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{020c211c-2535-5c9c-beef-9c9325d39811}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PandaJoints" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -63,13 +63,13 @@
     <Float64 name="dq0" valueReference="2" description="Initial joint velocity" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="friction" valueReference="3" description="Viscous joint friction: a torque -friction q' the model outputs do not know" causality="parameter" variability="fixed" initial="exact" declaredType="RotationalDamping" min="0.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0">
+    <Float64 name="friction" valueReference="3" description="Viscous joint friction: a torque -friction q' that the outputs M, C and g do not know" causality="parameter" variability="fixed" initial="exact" declaredType="RotationalDamping" min="0.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="7"/>
     </Float64>
     <Float64 name="gravity" valueReference="4" description="Gravity in the base frame" causality="parameter" variability="fixed" initial="exact" declaredType="Acceleration" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 -9.81">
       <Dimension start="3"/>
     </Float64>
-    <Float64 name="payload" valueReference="5" description="A point mass at the flange the model outputs (M, C, g) do not know: it changes the arm, not what a controller is told" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="0.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="payload" valueReference="5" description="A point mass at the flange that the outputs M, C and g do not know: it changes the arm, not what a controller is told" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="0.0" max="1000000000000000.0" start="0.0"/>
     <Float64 name="tau" valueReference="6" description="Joint torque commanded (a controller's F_tau)" causality="input" variability="continuous" declaredType="Torque" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0 0.0">
       <Dimension start="7"/>
     </Float64>

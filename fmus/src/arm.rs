@@ -1,0 +1,193 @@
+//! What the Panda FMUs share: the arm's parameters, its energy books as
+//! outputs, and its saved state.
+
+use crate::adapter::{axis, output, param, restore_state, save_state};
+use fmi_layer::{ModelError, Table, Values, Var, VecVar};
+use serde::{Deserialize, Serialize};
+use tank_impedance_arm::nalgebra::Vector3;
+use tank_impedance_arm::{panda, ArmPlant, ArmState, Chain, JointVector};
+
+pub(crate) const N: usize = panda::DOF;
+
+/// The arm's parameters: initial state, friction, gravity, payload.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct ArmParams {
+    q0: VecVar<N>,
+    dq0: VecVar<N>,
+    friction: VecVar<N>,
+    gravity: VecVar<3>,
+    payload: Var,
+}
+
+impl ArmParams {
+    pub fn declare(t: &mut Table, model_outputs: &str) -> Self {
+        let q0 = t.vector::<N>("q0", |i| {
+            param(
+                Some("rad"),
+                panda::READY[i],
+                &axis("Initial joint angle (default: the ready pose)", N, i),
+            )
+        });
+        let dq0 = t.vector::<N>("dq0", |i| {
+            param(Some("rad/s"), 0.0, &axis("Initial joint velocity", N, i))
+        });
+        let friction = t.vector::<N>("friction", |i| {
+            param(
+                Some("N.m.s/rad"),
+                0.0,
+                &axis(
+                    &format!("Viscous joint friction: a torque -friction q' that {model_outputs} do not know"),
+                    N,
+                    i,
+                ),
+            )
+            .min(0.0)
+        });
+        let gravity = t.vector::<3>("gravity", |i| {
+            param(
+                Some("m/s2"),
+                panda::GRAVITY[i],
+                &axis("Gravity in the base frame", 3, i),
+            )
+        });
+        let payload = t.scalar(
+            "payload",
+            param(
+                Some("kg"),
+                0.0,
+                &format!("A point mass at the flange that {model_outputs} do not know: it changes the arm, not what a controller is told"),
+            )
+            .min(0.0),
+        );
+        Self {
+            q0,
+            dq0,
+            friction,
+            gravity,
+            payload,
+        }
+    }
+
+    pub fn build(&self, v: &Values) -> Result<Arm, ModelError> {
+        let gravity: Vector3<f64> = v.vector(self.gravity);
+        let model = panda::panda(gravity)?;
+        let chain = model.with_tip_mass(v.real(self.payload));
+        let plant = ArmPlant::new(
+            chain,
+            v.vector(self.friction),
+            v.vector(self.q0),
+            v.vector(self.dq0),
+        );
+        Ok(Arm { plant, model })
+    }
+}
+
+/// The arm's energy books as outputs.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Books {
+    energy: Var,
+    port_work: Var,
+    dissipated: Var,
+    residual: Var,
+}
+
+impl Books {
+    pub fn declare(t: &mut Table, port: &str) -> Self {
+        let mut out = |name: &str, desc: &str| t.scalar(name, output(Some("J"), desc));
+        Self {
+            energy: out(
+                "E",
+                "Kinetic plus potential energy of the arm (with its payload)",
+            ),
+            port_work: out("W_port", port),
+            dissipated: out("E_friction", "Energy the joint friction took since the start"),
+            residual: out(
+                "energy_residual",
+                "E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)",
+            ),
+        }
+    }
+
+    pub fn write(&self, v: &mut Values, arm: &Arm) {
+        let s = arm.plant.state;
+        let energy = arm.plant.energy();
+        v.set_real(self.energy, energy);
+        v.set_real(self.port_work, s.port_work);
+        v.set_real(self.dissipated, s.dissipated);
+        v.set_real(
+            self.residual,
+            energy - arm.plant.start_energy() - s.port_work + s.dissipated,
+        );
+    }
+}
+
+/// The arm as it moves (with its payload) and as a controller is told it is.
+pub(crate) struct Arm {
+    pub plant: ArmPlant<N>,
+    pub model: Chain<N>,
+}
+
+impl Arm {
+    /// Holds the joint torques `applied` for `h`; a state that leaves the
+    /// finite numbers is refused and the step undone.
+    pub fn step(&mut self, applied: &JointVector<N>, h: f64) -> Result<(), ModelError> {
+        let before = self.plant.state;
+        self.plant.step(applied, h)?;
+        let s = self.plant.state;
+        if s.q.iter().chain(s.dq.iter()).any(|x| !x.is_finite()) {
+            self.plant.restore(before, self.plant.start_energy());
+            return Err(ModelError(format!(
+                "the arm's state became non-finite over a step of {h} s (torques too large?)"
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// What an initialized arm remembers beyond its parameters.
+#[derive(Serialize, Deserialize)]
+struct Saved {
+    q: [f64; N],
+    dq: [f64; N],
+    port_work: f64,
+    dissipated: f64,
+    start_energy: f64,
+}
+
+pub(crate) fn save(arm: Option<&Arm>) -> Vec<u8> {
+    save_state(arm.map(|a| {
+        let s = a.plant.state;
+        Saved {
+            q: s.q.into(),
+            dq: s.dq.into(),
+            port_work: s.port_work,
+            dissipated: s.dissipated,
+            start_energy: a.plant.start_energy(),
+        }
+    }))
+}
+
+/// Restores what [`save`] wrote into `arm` (built from the snapshot's
+/// values); `Ok(false)`: the snapshot was of an uninitialized instance.
+pub(crate) fn restore(
+    model: &str,
+    bytes: &[u8],
+    arm: impl FnOnce() -> Result<Arm, ModelError>,
+) -> Result<Option<Arm>, ModelError> {
+    match restore_state::<Saved>(model, bytes)? {
+        Some(saved) => {
+            let mut arm = arm()?;
+            arm.plant.restore(
+                ArmState {
+                    q: saved.q.into(),
+                    dq: saved.dq.into(),
+                    port_work: saved.port_work,
+                    dissipated: saved.dissipated,
+                },
+                saved.start_energy,
+            );
+            Ok(Some(arm))
+        }
+        None => Ok(None),
+    }
+}
