@@ -332,6 +332,10 @@ pub struct OperationalSpace<const N: usize> {
     pub mu: Matrix3<f64>,
     /// `F_g_p = J_bar^T g`.
     pub gravity: Vector3<f64>,
+    /// The task-space velocity force for the whole `q'`, `Lambda_p (J M^-1 C
+    /// q' - J' q')`: `Lambda_p x'' + bias + F_g_p = F` holds for any `q'`,
+    /// where `mu_p x'` equals it only without null-space motion.
+    pub bias: Vector3<f64>,
     /// The null-space projector of torques, `I - J^T J_bar^T`.
     pub null_space: JointMatrix<N>,
 }
@@ -375,6 +379,7 @@ impl<const N: usize> Chain<N> {
         let j_dot = self.tip_jacobian_rate(k, dq);
         let mu = j_bar.transpose() * c * j_bar - lambda * j_dot * j_bar;
         let gravity = j_bar.transpose() * self.gravity_torque(k);
+        let bias = lambda * (jacobian * m_inv * (c * dq) - j_dot * dq);
         let null_space = JointMatrix::<N>::identity() - jacobian.transpose() * j_bar.transpose();
         Some(OperationalSpace {
             jacobian,
@@ -382,6 +387,7 @@ impl<const N: usize> Chain<N> {
             j_bar,
             mu,
             gravity,
+            bias,
             null_space,
         })
     }

@@ -166,5 +166,14 @@ fn the_operational_space_model_accelerates_the_flange_as_asked() {
         let ddq = arm.forward_dynamics(&k, &q_dot, &torque);
         let x_dd = os.jacobian * ddq + arm.tip_jacobian_rate(&k, &q_dot) * q_dot;
         assert!((x_dd - a).amax() < 1e-7 * (1.0 + a.amax()), "{x_dd} {a}");
+        assert!((os.mu * x_dot - os.bias).amax() < 1e-9 * (1.0 + os.bias.amax()));
+        // with null-space motion (the state's own q'), mu_p x' is not the
+        // velocity force, but the bias is: F = Lambda_p a + bias + F_g_p
+        let os = arm.operational_space(&k, &dq).unwrap();
+        let f = os.lambda * a + os.bias + os.gravity;
+        let torque = os.jacobian.transpose() * f + os.null_space * arm.gravity_torque(&k);
+        let ddq = arm.forward_dynamics(&k, &dq, &torque);
+        let x_dd = os.jacobian * ddq + arm.tip_jacobian_rate(&k, &dq) * dq;
+        assert!((x_dd - a).amax() < 1e-7 * (1.0 + a.amax()), "{x_dd} {a}");
     }
 }

@@ -187,9 +187,12 @@ impl Model for PandaCartesianFmu {
         let s = arm.plant.state;
         v.set_vector(w.p, &k.tip_origin);
         v.set_vector(w.dp, &(os.jacobian * s.dq));
+        // the controller's model Lambda_p x'' + mu_p x' + F_g_p = F is then
+        // exact: mu_p x' + F_g_p = bias + J_bar^T g
         v.set_matrix(w.lambda_p, &os.lambda);
         v.set_matrix(w.mu_p, &os.mu);
-        v.set_vector(w.f_g_p, &os.gravity);
+        let x_dot = os.jacobian * s.dq;
+        v.set_vector(w.f_g_p, &(os.gravity + os.bias - os.mu * x_dot));
         v.set_vector(w.q, &s.q);
         v.set_vector(w.dq, &s.dq);
         w.books.write(v, arm);

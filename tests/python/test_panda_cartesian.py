@@ -3,7 +3,8 @@ robot_model = inputs on PandaCartesian (p -> x, dp -> v, Lambda_p ->
 Lambda_m, mu_p -> mu_m, F_g_p -> F_g, F_tau -> F). The flange tracks a
 circle under a time-varying impedance: the tank stays above 0.65 T_min after
 10 ms, the loop passive, the arm's books balanced, and FMI 3.0 gives the FMI
-2.0 run's bits; an unknown 1 kg payload keeps the tank non-negative."""
+2.0 run's bits; an unknown 1 kg payload keeps the tank non-negative; a
+model frozen at the start costs the tank far more."""
 
 import math
 
@@ -105,3 +106,14 @@ def test_an_unknown_payload_keeps_the_tank_non_negative():
     assert loaded[:, 2 * N].min() >= 0.0
     assert loaded[:, 2 * N + 1].min() >= -1e-9
     assert abs(books) < 1e-6
+
+
+def test_a_model_frozen_at_the_start_costs_the_tank_more(fmi2):
+    """robot_model = parameters with the start's Lambda_p and mu = 0 (F_g_p
+    still connected): measured 3.5e-3 J of model error in 3 s against
+    3.3e-6 J with the model from the inputs."""
+    frozen, _ = run(2, source=1)
+    exact = abs(fmi2[0][-1, 2 * N + 2])
+    print(f"model error: inputs {exact:.2e} J, frozen {abs(frozen[-1, 2 * N + 2]):.2e} J")
+    assert abs(frozen[-1, 2 * N + 2]) > 100 * exact
+    assert frozen[:, 2 * N].min() >= 0.0
