@@ -5,7 +5,7 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use tank_impedance_core::{Choice, ControllerKind, RobotModelSource, TankUpdate};
+use tank_impedance_core::{Choice, ControllerKind, RobotModelSource, Sample, Step, TankUpdate};
 use tank_impedance_sim::scenario::{Preset, Scenario};
 use tank_impedance_sim::{self as sim, CsvSink, RunResult, RunSpec};
 
@@ -174,24 +174,29 @@ fn run_to_files<const N: usize>(
     json: Option<&Path>,
     every: usize,
 ) -> Result<RunResult, Failure> {
-    let open = |p: &Path| {
-        if let Some(dir) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        }
-        File::create(p)
-            .map(BufWriter::new)
-            .map_err(|e| format!("{}: {e}", p.display()))
-    };
+    to_files::<N>(csv, json, every, |observe| {
+        sim::run::<N>(scenario, name, spec, observe)
+    })
+}
+
+/// Runs `run` with a CSV row per sample into `csv` (every `every`-th) and
+/// the summary into `json`, each if asked for.
+fn to_files<const N: usize>(
+    csv: Option<&Path>,
+    json: Option<&Path>,
+    every: usize,
+    run: impl FnOnce(&mut dyn FnMut(&Sample<N>, &Step<N>)) -> Result<RunResult, sim::ConfigError>,
+) -> Result<RunResult, Failure> {
     let mut sink = match csv {
         Some(p) => Some(
-            CsvSink::new(open(p)?, N)
+            CsvSink::new(create(p)?, N)
                 .map_err(|e| e.to_string())?
                 .every(every),
         ),
         None => None,
     };
     let mut io_error = None;
-    let result = sim::run::<N>(scenario, name, spec, |s, o| {
+    let result = run(&mut |s, o| {
         if let Some(sink) = sink.as_mut() {
             if let Err(e) = sink.row(s, o) {
                 io_error.get_or_insert(e.to_string());
@@ -328,14 +333,6 @@ fn create(p: &Path) -> Result<BufWriter<File>, Failure> {
         .map_err(|e| format!("{}: {e}", p.display()))
 }
 
-fn write_summary(result: &RunResult, json: Option<&Path>) -> Result<(), Failure> {
-    if let Some(p) = json {
-        let text = serde_json::to_string_pretty(&result.summary).expect("summary serializes");
-        std::fs::write(p, text + "\n").map_err(|e| format!("{}: {e}", p.display()))?;
-    }
-    Ok(())
-}
-
 /// The Panda's joint-space experiment, with the same CSV and JSON as the
 /// other presets.
 fn panda_to_files(
@@ -344,27 +341,9 @@ fn panda_to_files(
     csv: Option<&Path>,
     json: Option<&Path>,
 ) -> Result<RunResult, Failure> {
-    let mut sink = match csv {
-        Some(p) => Some(CsvSink::new(create(p)?, 7).map_err(|e| e.to_string())?),
-        None => None,
-    };
-    let mut io_error = None;
-    let result = sim::panda::run_joints(ex, run, |s, o| {
-        if let Some(sink) = sink.as_mut() {
-            if let Err(e) = sink.row(s, o) {
-                io_error.get_or_insert(e.to_string());
-            }
-        }
+    to_files::<7>(csv, json, 1, |observe| {
+        sim::panda::run_joints(ex, run, observe)
     })
-    .map_err(|e| e.to_string())?;
-    if let Some(e) = io_error {
-        return Err(e);
-    }
-    if let Some(sink) = sink {
-        sink.finish().map_err(|e| e.to_string())?;
-    }
-    write_summary(&result, json)?;
-    Ok(result)
 }
 
 fn opt(v: Option<f64>, prec: usize) -> String {

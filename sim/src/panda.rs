@@ -5,12 +5,12 @@
 //! frozen at the start pose), the arm possibly carrying a payload the model
 //! does not know.
 
-use crate::runner::{RunResult, Summary, DIVERGENCE_LIMIT};
+use crate::runner::{RunResult, DIVERGENCE_LIMIT};
 use crate::scenario::Schedule;
 use crate::ConfigError;
 use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector};
 use tank_impedance_core::{
-    build_controller, elementary, Choice, ControllerConfig, ControllerKind, Matrix, RobotModel,
+    build_controller, elementary, ControllerConfig, ControllerKind, Matrix, RobotModel,
     RobotModelSource, Sample, Step, TankParams,
 };
 
@@ -170,40 +170,12 @@ pub fn run_joints(
         JointVector::zeros(),
     );
     let eye = Matrix::<N>::identity();
-    let has_tank = run.kind.tank_function().is_some();
     let scenario = match ex.model {
         RobotModelSource::Inputs => "panda-joints",
         RobotModelSource::Parameters => "panda-joints-frozen",
     };
-    let mut result = RunResult {
-        summary: Summary {
-            controller: run.kind.name().into(),
-            scenario: scenario.into(),
-            dt: ex.dt,
-            t_end: ex.t_end,
-            diverged: false,
-            t_diverged: None,
-            rms_error: 0.0,
-            max_abs_error: 0.0,
-            tank_energy_min: None,
-            tank_energy_max: None,
-            tank_energy_final: None,
-            passivity_margin_min: f64::INFINITY,
-            reason: None,
-            model_error_energy: None,
-            tank_low_episodes: has_tank.then_some(0),
-            true_tank_min: None,
-            reference_energy: 0.0,
-            reference_jumps: 0,
-        },
-        samples: 0,
-        valve_min: 1.0,
-        inertia_limited: 0,
-        max_abs_force: 0.0,
-    };
-    let s = &mut result.summary;
+    let mut result = RunResult::new(run.kind, scenario, ex.dt, ex.t_end);
     let steps = (ex.t_end / ex.dt).round() as usize;
-    let mut sum_sq = 0.0;
     // time is the running sum of the steps, as in a co-simulation master
     let mut t = 0.0;
     for k in 0..=steps {
@@ -234,58 +206,35 @@ pub fn run_joints(
         let step = match controller.evaluate(&sample, ex.dt) {
             Ok(step) => step,
             Err(err) => {
-                s.diverged = true;
-                s.t_diverged = Some(t);
-                s.reason = Some(err.to_string());
+                result.stop(Some(t), err.to_string());
                 break;
             }
         };
         observe(&sample, &step);
-        result.samples += 1;
-        sum_sq += step.e().norm_squared();
-        s.max_abs_error = s.max_abs_error.max(step.e().amax());
-        s.passivity_margin_min = s.passivity_margin_min.min(step.passivity_margin());
-        result.valve_min = result.valve_min.min(step.valve());
-        result.inertia_limited += step.inertia_limited() as usize;
-        result.max_abs_force = result.max_abs_force.max(step.f_tau().amax());
-        s.reference_energy = step.reference_energy();
-        s.reference_jumps += step.reference_jump_started() as u64;
-        if let Some(tank) = step.tank_energy().filter(|_| has_tank) {
-            s.tank_energy_min = Some(s.tank_energy_min.map_or(tank, |m| m.min(tank)));
-            s.tank_energy_max = Some(s.tank_energy_max.map_or(tank, |m| m.max(tank)));
-            s.tank_energy_final = Some(tank);
-            s.model_error_energy = Some(step.model_error_energy());
-            if step.tank_low_started().is_some() {
-                *s.tank_low_episodes.get_or_insert(0) += 1;
-            }
-        }
+        result.record(&step);
         let finite = step
             .e()
             .iter()
             .chain(step.f_tau().iter())
             .all(|v| v.is_finite());
         if !finite || step.e().amax() > DIVERGENCE_LIMIT {
-            s.diverged = true;
-            s.t_diverged = Some(t);
-            s.reason = Some(format!(
-                "the arm left the finite numbers or |e| > {DIVERGENCE_LIMIT} rad at t = {t} s"
-            ));
+            result.stop(
+                Some(t),
+                format!(
+                    "the arm left the finite numbers or |e| > {DIVERGENCE_LIMIT} rad at t = {t} s"
+                ),
+            );
             break;
         }
         if k == steps {
             break;
         }
         if let Err(e) = arm.step(&(step.f_tau() + tau_ext), ex.dt) {
-            s.diverged = true;
-            s.reason = Some(e.to_string());
+            result.stop(None, e.to_string());
             break;
         }
         controller.commit(&step);
         t += ex.dt;
     }
-    s.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
-    if !s.passivity_margin_min.is_finite() {
-        s.passivity_margin_min = 0.0;
-    }
-    Ok(result)
+    Ok(result.finish())
 }

@@ -62,6 +62,86 @@ pub struct RunResult {
     pub inertia_limited: usize,
     /// Largest `|F_tau|` component, N.
     pub max_abs_force: f64,
+    /// The sum of `|e|^2` over the samples so far (for the rms).
+    sum_sq: f64,
+}
+
+impl RunResult {
+    /// A run of `kind` on `scenario` (its name) at `dt` until `t_end`,
+    /// before its first sample.
+    pub fn new(kind: ControllerKind, scenario: &str, dt: f64, t_end: f64) -> Self {
+        let has_tank = kind.tank_function().is_some();
+        Self {
+            summary: Summary {
+                controller: kind.name().into(),
+                scenario: scenario.into(),
+                dt,
+                t_end,
+                diverged: false,
+                t_diverged: None,
+                rms_error: 0.0,
+                max_abs_error: 0.0,
+                tank_energy_min: None,
+                tank_energy_max: None,
+                tank_energy_final: None,
+                passivity_margin_min: f64::INFINITY,
+                reason: None,
+                model_error_energy: None,
+                tank_low_episodes: has_tank.then_some(0),
+                true_tank_min: None,
+                reference_energy: 0.0,
+                reference_jumps: 0,
+            },
+            samples: 0,
+            valve_min: 1.0,
+            inertia_limited: 0,
+            max_abs_force: 0.0,
+            sum_sq: 0.0,
+        }
+    }
+
+    /// Books one sample's step into the summary and the diagnostics; the
+    /// tank energy, when the controller has a tank.
+    pub fn record<const N: usize>(&mut self, out: &Step<N>) -> Option<f64> {
+        let summary = &mut self.summary;
+        self.samples += 1;
+        self.sum_sq += out.e().norm_squared();
+        summary.max_abs_error = summary.max_abs_error.max(out.e().amax());
+        summary.passivity_margin_min = summary.passivity_margin_min.min(out.passivity_margin());
+        self.valve_min = self.valve_min.min(out.valve());
+        self.inertia_limited += out.inertia_limited() as usize;
+        self.max_abs_force = self.max_abs_force.max(out.f_tau().amax());
+        summary.reference_energy = out.reference_energy();
+        summary.reference_jumps += out.reference_jump_started() as u64;
+        // (a controller without a tank counts its episodes as None)
+        let tank = out
+            .tank_energy()
+            .filter(|_| summary.tank_low_episodes.is_some())?;
+        summary.tank_energy_min = Some(summary.tank_energy_min.map_or(tank, |m| m.min(tank)));
+        summary.tank_energy_max = Some(summary.tank_energy_max.map_or(tank, |m| m.max(tank)));
+        summary.tank_energy_final = Some(tank);
+        summary.model_error_energy = Some(out.model_error_energy());
+        if out.tank_low_started().is_some() {
+            *summary.tank_low_episodes.get_or_insert(0) += 1;
+        }
+        Some(tank)
+    }
+
+    /// The run stopped early at `t`, for `reason`.
+    pub fn stop(&mut self, t: Option<f64>, reason: String) {
+        self.summary.diverged = true;
+        self.summary.t_diverged = t;
+        self.summary.reason = Some(reason);
+    }
+
+    /// The summary's last fields, once the run has ended.
+    pub fn finish(mut self) -> Self {
+        self.summary.rms_error = (self.sum_sq / self.samples.max(1) as f64).sqrt();
+        if !self.summary.passivity_margin_min.is_finite() {
+            self.summary.passivity_margin_min = 0.0;
+        }
+        self
+    }
 }
 
 /// What to run.
@@ -221,34 +301,7 @@ pub fn run<const N: usize>(
     let mut steps = Steps::new(scenario);
 
     let has_tank = spec.kind.tank_function().is_some();
-    let mut sum_sq = 0.0;
-    let mut result = RunResult {
-        summary: Summary {
-            controller: spec.kind.name().into(),
-            scenario: scenario_name.into(),
-            dt,
-            t_end,
-            diverged: false,
-            t_diverged: None,
-            rms_error: 0.0,
-            max_abs_error: 0.0,
-            tank_energy_min: None,
-            tank_energy_max: None,
-            tank_energy_final: None,
-            passivity_margin_min: f64::INFINITY,
-            reason: None,
-            model_error_energy: None,
-            tank_low_episodes: has_tank.then_some(0),
-            true_tank_min: None,
-            reference_energy: 0.0,
-            reference_jumps: 0,
-        },
-        samples: 0,
-        valve_min: 1.0,
-        inertia_limited: 0,
-        max_abs_force: 0.0,
-    };
-    let summary = &mut result.summary;
+    let mut result = RunResult::new(spec.kind, scenario_name, dt, t_end);
     // time is the running sum of the steps, as in a co-simulation master
     let mut t = 0.0;
     // what the port did according to the plant's states, less what the
@@ -276,9 +329,7 @@ pub fn run<const N: usize>(
         let step = match controller.evaluate(&sample, horizon) {
             Ok(step) => step,
             Err(err) => {
-                summary.diverged = true;
-                summary.t_diverged = Some(t);
-                summary.reason = Some(err.to_string());
+                result.stop(Some(t), err.to_string());
                 break;
             }
         };
@@ -290,29 +341,10 @@ pub fn run<const N: usize>(
             port_correction += true_port - booked;
         }
         observe(&sample, &step);
-        result.samples += 1;
-        sum_sq += out.e().norm_squared();
-        summary.max_abs_error = summary.max_abs_error.max(out.e().amax());
-        summary.passivity_margin_min = summary.passivity_margin_min.min(out.passivity_margin());
-        result.valve_min = result.valve_min.min(out.valve());
-        result.inertia_limited += out.inertia_limited() as usize;
-        result.max_abs_force = result.max_abs_force.max(out.f_tau().amax());
-        summary.reference_energy = out.reference_energy();
-        summary.reference_jumps += out.reference_jump_started() as u64;
-        if let Some(tank) = out.tank_energy().filter(|_| has_tank) {
-            summary.tank_energy_min = Some(summary.tank_energy_min.map_or(tank, |m| m.min(tank)));
-            summary.tank_energy_max = Some(summary.tank_energy_max.map_or(tank, |m| m.max(tank)));
-            summary.tank_energy_final = Some(tank);
-            summary.model_error_energy = Some(out.model_error_energy());
+        if let Some(tank) = result.record(out) {
             let true_tank = tank + port_correction;
-            summary.true_tank_min = Some(
-                summary
-                    .true_tank_min
-                    .map_or(true_tank, |m| m.min(true_tank)),
-            );
-            if out.tank_low_started().is_some() {
-                *summary.tank_low_episodes.get_or_insert(0) += 1;
-            }
+            let min = &mut result.summary.true_tank_min;
+            *min = Some(min.map_or(true_tank, |m| m.min(true_tank)));
         }
         let all_finite = finite(out.e())
             && finite(out.f_tau())
@@ -321,16 +353,15 @@ pub fn run<const N: usize>(
             && out.passivity_margin().is_finite()
             && out.tank_energy().is_none_or(f64::is_finite);
         if !all_finite || out.e().amax() > DIVERGENCE_LIMIT {
-            summary.diverged = true;
-            summary.t_diverged = Some(t);
-            summary.reason = Some(if all_finite {
+            let reason = if all_finite {
                 format!(
                     "|e| = {:.4e} m exceeds {DIVERGENCE_LIMIT} m at t = {t} s",
                     out.e().amax()
                 )
             } else {
                 format!("a state or output became non-finite at t = {t} s")
-            });
+            };
+            result.stop(Some(t), reason);
             break;
         }
         let Some(h) = h else { break };
@@ -351,11 +382,7 @@ pub fn run<const N: usize>(
         previous_step = h;
         t += h;
     }
-    summary.rms_error = (sum_sq / result.samples.max(1) as f64).sqrt();
-    if !summary.passivity_margin_min.is_finite() {
-        summary.passivity_margin_min = 0.0;
-    }
-    Ok(result)
+    Ok(result.finish())
 }
 
 /// Writes one CSV row per sample: `time,x,v,x_d,v_d,e,F_tau,F_ext,T,x_t,sigma,valve`
