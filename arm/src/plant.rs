@@ -7,9 +7,11 @@ use crate::chain::{Chain, JointVector};
 /// equal sub-steps of at most this.
 pub const MAX_SUBSTEP: f64 = 1e-4;
 
-/// The longest step [`ArmPlant::step`] takes at once, s (100 000 sub-steps):
-/// a longer one is refused rather than integrated for minutes.
-pub const MAX_STEP: f64 = 10.0;
+/// The longest step [`ArmPlant::step`] takes at once, s (1 000 sub-steps,
+/// about 70 ms of work): a longer one is refused, so that no call of an FMU
+/// takes long (the fuzzer's 10 s budget per input holds many calls). A
+/// master steps an arm at a few ms.
+pub const MAX_STEP: f64 = 0.1;
 
 /// A step [`ArmPlant::step`] refuses.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -21,7 +23,7 @@ impl core::fmt::Display for StepTooLong {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(
             f,
-            "a step of {} s is longer than the {MAX_STEP} s the arm integrates at once (in sub-steps of at most {MAX_SUBSTEP} s)",
+            "a step of {} s is longer than the {MAX_STEP} s the arm integrates at once (in sub-steps of at most {MAX_SUBSTEP} s): take shorter steps",
             self.h
         )
     }

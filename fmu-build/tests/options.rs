@@ -71,7 +71,7 @@ fn aarch64_in_linux64_puts_the_aarch64_library_where_old_importers_look() {
         assert_eq!(binaries, [format!("binaries/aarch64-linux/{id}.so")]);
         count += 1;
     }
-    assert_eq!(count, 14);
+    assert_eq!(count, 22);
     let _ = std::fs::remove_dir_all(&out);
 }
 

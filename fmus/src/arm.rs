@@ -70,14 +70,30 @@ impl ArmParams {
 
     pub fn build(&self, v: &Values) -> Result<Arm, ModelError> {
         let gravity: Vector3<f64> = v.vector(self.gravity);
+        // bounds a physical arm keeps, so that every output stays finite
+        let refuse = |name: &str, value: f64, bound: &str| {
+            Err(ModelError(format!(
+                "{name} = {value} is out of range: {bound}"
+            )))
+        };
+        if gravity.norm() > 100.0 {
+            return refuse(
+                "gravity",
+                gravity.norm(),
+                "|gravity| must be at most 100 m/s2",
+            );
+        }
+        let payload = v.real(self.payload);
+        if payload > 1000.0 {
+            return refuse("payload", payload, "at most 1000 kg");
+        }
+        let dq0: JointVector<N> = v.vector(self.dq0);
+        if dq0.amax() > 1000.0 {
+            return refuse("dq0", dq0.amax(), "each at most 1000 rad/s");
+        }
         let model = panda::panda(gravity)?;
-        let chain = model.with_tip_mass(v.real(self.payload));
-        let plant = ArmPlant::new(
-            chain,
-            v.vector(self.friction),
-            v.vector(self.q0),
-            v.vector(self.dq0),
-        );
+        let chain = model.with_tip_mass(payload);
+        let plant = ArmPlant::new(chain, v.vector(self.friction), v.vector(self.q0), dq0);
         Ok(Arm { plant, model })
     }
 }
