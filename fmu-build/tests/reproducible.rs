@@ -65,8 +65,8 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
     let names = fmus(&a);
     assert_eq!(
         names.len(),
-        15,
-        "7 FMI 2.0 and 7 FMI 3.0 FMUs and the SSP package: {names:?}"
+        23,
+        "11 FMI 2.0 and 11 FMI 3.0 FMUs and the SSP package: {names:?}"
     );
     assert_eq!(fmus(&b), names);
     for name in &names {
