@@ -345,6 +345,17 @@ fn the_robot_model_from_the_inputs_is_used_and_a_bad_one_refused_by_name() {
     let c = start(name, &[], 2);
     let lib = c.lib();
     let fresh = f_tau(c);
+    // fmi2Reset, then initialized again with robot_model = inputs
+    let reset_with_model_inputs = || unsafe {
+        assert_eq!(lib.fmi2Reset(c.c), OK);
+        assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
+        assert_eq!(
+            lib.fmi2SetInteger(c.c, &c.vr("robot_model_code"), 1, &2),
+            OK
+        );
+        assert_eq!(lib.fmi2ExitInitializationMode(c.c), OK);
+    };
     for (set, why) in [
         (vec![("Lambda_m[1,2]", 1e-6)], "symmetric"),
         (
@@ -362,28 +373,10 @@ fn the_robot_model_from_the_inputs_is_used_and_a_bad_one_refused_by_name() {
         let msg = last_message(name);
         assert!(msg.contains("Lambda_m") && msg.contains(why), "{msg}");
         // out of the error state: reset, and the instance starts afresh
-        unsafe {
-            assert_eq!(lib.fmi2Reset(c.c), OK);
-            assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
-            assert_eq!(
-                lib.fmi2SetInteger(c.c, &c.vr("robot_model_code"), 1, &2),
-                OK
-            );
-            assert_eq!(lib.fmi2ExitInitializationMode(c.c), OK);
-        }
+        reset_with_model_inputs();
         assert_eq!(f_tau(c), fresh);
         assert_eq!(unsafe { lib.fmi2DoStep(c.c, 0.0, 1e-3, 1) }, OK);
-        unsafe {
-            assert_eq!(lib.fmi2Reset(c.c), OK);
-            assert_eq!(lib.fmi2SetupExperiment(c.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(lib.fmi2EnterInitializationMode(c.c), OK);
-            assert_eq!(
-                lib.fmi2SetInteger(c.c, &c.vr("robot_model_code"), 1, &2),
-                OK
-            );
-            assert_eq!(lib.fmi2ExitInitializationMode(c.c), OK);
-        }
+        reset_with_model_inputs();
     }
     c.free();
 }
