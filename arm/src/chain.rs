@@ -340,6 +340,25 @@ pub struct OperationalSpace<const N: usize> {
     pub null_space: JointMatrix<N>,
 }
 
+impl<const N: usize> OperationalSpace<N> {
+    /// The joint torques that apply `force` at the flange and, in the null
+    /// space of the flange's translation, `gravity - d_ns q'`: `J^T force +
+    /// (I - J^T J_bar^T)(g - d_ns q')`. The null-space part changes no
+    /// flange acceleration, so the redundant joints are held against
+    /// gravity and damped without a force at the flange.
+    pub fn joint_torque(
+        &self,
+        force: &Vector3<f64>,
+        gravity: &JointVector<N>,
+        dq: &JointVector<N>,
+        d_ns: f64,
+    ) -> JointVector<N> {
+        let task = self.jacobian.transpose() * force;
+        let null = self.null_space * (gravity - dq * d_ns);
+        task + null
+    }
+}
+
 impl<const N: usize> Chain<N> {
     /// `J'`, the rate of the tip's translational Jacobian at `(q, q')`:
     /// column `i` is `z_i' x (p - o_i) + z_i x (p' - o_i')`.

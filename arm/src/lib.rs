@@ -25,12 +25,14 @@
 //! ```
 
 pub mod chain;
+pub mod contact;
 pub mod panda;
 pub mod plant;
 pub mod spatial;
 pub mod urdf;
 
 pub use chain::{Chain, JointMatrix, JointVector, Joints, Kinematics, OperationalSpace};
+pub use contact::Table;
 pub use nalgebra;
 pub use plant::{ArmPlant, ArmState, StepTooLong, MAX_STEP, MAX_SUBSTEP};
 pub use urdf::UrdfError;

@@ -1,7 +1,9 @@
-//! An arm as a plant: `M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - B q'`
-//! integrated over a held step, with its own energy books.
+//! An arm as a plant: `M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - B q'
+//! + J^T F_table` integrated over a held step, with its own energy books.
 
 use crate::chain::{Chain, JointVector};
+use crate::contact::Table;
+use nalgebra::Vector3;
 
 /// The longest integration sub-step, s: a communication step is cut into
 /// equal sub-steps of at most this.
@@ -36,7 +38,7 @@ impl std::error::Error for StepTooLong {}
 pub struct ArmState<const N: usize> {
     pub q: JointVector<N>,
     pub dq: JointVector<N>,
-    /// Work of `tau + tau_ext` on the joints, J.
+    /// Work of `tau + tau_ext` and of the table's force on the joints, J.
     pub port_work: f64,
     /// Energy the viscous friction took, J.
     pub dissipated: f64,
@@ -49,6 +51,10 @@ pub struct ArmPlant<const N: usize> {
     pub chain: Chain<N>,
     /// Viscous friction per joint, N m s/rad.
     pub friction: JointVector<N>,
+    /// A table the flange may touch: its force acts inside every
+    /// integration stage (a contact is stiff; holding it over a step would
+    /// be wrong by the step's motion times the stiffness).
+    pub table: Option<Table>,
     pub state: ArmState<N>,
     /// Kinetic plus potential energy at the start, J.
     start_energy: f64,
@@ -73,11 +79,27 @@ impl<const N: usize> ArmPlant<N> {
         let mut plant = Self {
             chain,
             friction,
+            table: None,
             state,
             start_energy: 0.0,
         };
         plant.start_energy = plant.energy();
         plant
+    }
+
+    /// The arm with `table` under its flange.
+    pub fn with_table(mut self, table: Table) -> Self {
+        self.table = Some(table);
+        self
+    }
+
+    /// The force the table pushes the flange with now (what a wrist sensor
+    /// measures), N; zero without a table or contact.
+    pub fn contact_force(&self) -> Vector3<f64> {
+        match self.table {
+            Some(t) => t.force(&self.chain.kinematics(&self.state.q).tip_origin),
+            None => Vector3::zeros(),
+        }
     }
 
     /// Continues from `state` (a restored one), keeping the start energy.
@@ -103,7 +125,20 @@ impl<const N: usize> ArmPlant<N> {
     }
 
     fn rate(&self, q: &JointVector<N>, dq: &JointVector<N>, applied: &JointVector<N>) -> Rate<N> {
-        let k = self.chain.joints(q);
+        let (k, contact) = match self.table {
+            None => (self.chain.joints(q), None),
+            Some(t) => {
+                let k = self.chain.kinematics(q);
+                let f = t.force(&k.tip_origin);
+                let on_joints = (f != Vector3::zeros())
+                    .then(|| self.chain.tip_jacobian(&k).fixed_rows::<3>(0).transpose() * f);
+                (k.joints, on_joints)
+            }
+        };
+        let applied = &match contact {
+            Some(tau) => applied + tau,
+            None => *applied,
+        };
         let friction = self.friction.component_mul(dq);
         let ddq = self.chain.forward_dynamics(&k, dq, &(applied - friction));
         (*dq, ddq, applied.dot(dq), friction.dot(dq))

@@ -5,7 +5,7 @@
 use crate::adapter::{axis, entry, input, output, param, Adapter};
 use crate::arm::{self, Arm, ArmParams, Books, N};
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
-use tank_impedance_arm::{JointVector, OperationalSpace};
+use tank_impedance_arm::{contact, OperationalSpace};
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Vars {
@@ -21,7 +21,13 @@ pub(super) struct Vars {
     q: VecVar<N>,
     dq: VecVar<N>,
     books: Books,
+    table_height: Var,
+    table_stiffness: Var,
+    f_contact: VecVar<3>,
 }
+
+/// The stiffest table the 0.1 ms RK4 sub-steps integrate with a wide margin, N/m.
+const MAX_TABLE_STIFFNESS: f64 = 1e6;
 
 fn table() -> (Table, Vars) {
     let mut t = Table::new(
@@ -113,6 +119,35 @@ fn table() -> (Table, Vars) {
         &mut t,
         "Work of the joint torques (J^T (F + F_ext), the null-space damping and gravity compensation) since the start",
     );
+    // appended, so that the value references above stay what they were
+    let table_height = t.scalar(
+        "table.height",
+        param(
+            Some("m"),
+            0.0,
+            "Height of a frictionless table under the flange, base frame: it pushes the flange up with table.stiffness (table.height - p[3]) while p[3] < table.height",
+        ),
+    );
+    let table_stiffness = t.scalar(
+        "table.stiffness",
+        param(
+            Some("N/m"),
+            0.0,
+            "Stiffness of the table's contact (0: no table; a table under a compliant tool is 1e3-1e4 N/m, at most 1e6). Its force acts inside every RK4 sub-step",
+        )
+        .min(0.0)
+        .max(MAX_TABLE_STIFFNESS),
+    );
+    let f_contact = t.vector::<3>("F_contact", |i| {
+        output(
+            Some("N"),
+            &axis(
+                "The table's force on the flange, base frame (what a wrist sensor measures: connect it to the controller's F_ext)",
+                3,
+                i,
+            ),
+        )
+    });
     (
         t,
         Vars {
@@ -128,6 +163,9 @@ fn table() -> (Table, Vars) {
             q,
             dq,
             books,
+            table_height,
+            table_stiffness,
+            f_contact,
         },
     )
 }
@@ -171,9 +209,26 @@ fn operational(
     Ok((os, k))
 }
 
+impl Vars {
+    /// The arm with its table (none at zero stiffness).
+    fn build(&self, v: &Values) -> Result<Arm, ModelError> {
+        let mut arm = self.arm.build(v)?;
+        let (height, stiffness) = (v.real(self.table_height), v.real(self.table_stiffness));
+        if !(0.0..=MAX_TABLE_STIFFNESS).contains(&stiffness) {
+            return Err(ModelError(format!(
+                "table.stiffness = {stiffness} N/m is out of range: 0 (no table) to {MAX_TABLE_STIFFNESS} N/m"
+            )));
+        }
+        if stiffness > 0.0 {
+            arm.plant.table = Some(contact::Table { height, stiffness });
+        }
+        Ok(arm)
+    }
+}
+
 impl Model for PandaCartesianFmu {
     fn initialize(&mut self, v: &Values, _start_time: f64) -> Result<(), ModelError> {
-        let arm = self.vars.arm.build(v)?;
+        let arm = self.vars.build(v)?;
         operational(&arm)?;
         self.arm = Some(arm);
         self.d_ns = v.real(self.vars.d_ns);
@@ -196,6 +251,7 @@ impl Model for PandaCartesianFmu {
         v.set_vector(w.q, &s.q);
         v.set_vector(w.dq, &s.dq);
         w.books.write(v, arm);
+        v.set_vector(w.f_contact, &arm.plant.contact_force());
         Ok(())
     }
 
@@ -207,9 +263,8 @@ impl Model for PandaCartesianFmu {
         let s = arm.plant.state;
         // tau = J^T (F + F_ext) + N (g - D_ns q'): the null space gets the
         // gravity the task-space F_g_p leaves, and damping
-        let task = os.jacobian.transpose() * (v.vector(w.f) + v.vector(w.f_ext));
-        let null = os.null_space * (arm.model.gravity_torque(&k) - s.dq * d_ns);
-        let applied: JointVector<N> = task + null;
+        let force = v.vector(w.f) + v.vector(w.f_ext);
+        let applied = os.joint_torque(&force, &arm.model.gravity_torque(&k), &s.dq, d_ns);
         arm.step(&applied, h)
     }
 
@@ -227,7 +282,7 @@ impl Model for PandaCartesianFmu {
         _start_time: f64,
         bytes: &[u8],
     ) -> Result<(), ModelError> {
-        self.arm = arm::restore("PandaCartesian", bytes, || self.vars.arm.build(values))?;
+        self.arm = arm::restore("PandaCartesian", bytes, || self.vars.build(values))?;
         self.d_ns = values.real(self.vars.d_ns);
         Ok(())
     }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PandaCartesian" instantiationToken="{89711445-a88a-5725-b0f7-3d8198cdbbf7}" description="The Franka Emika Panda seen from its flange (translation, N = 3): a Cartesian force F at the flange is applied as tau = J^T F plus null-space joint damping and the null-space part of gravity, through the dynamically consistent projector I - J^T J_bar^T. Outputs Khatib's operational-space quantities of the arm without the payload, Lambda_p = (J M^-1 J^T)^-1, mu_p, F_g_p, to connect to a Cartesian controller's Lambda_m, mu_m, F_g. RK4 sub-steps of at most 0.1 ms" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PandaCartesian" instantiationToken="{e40c3f98-aba4-57b0-9695-62f86cd53828}" description="The Franka Emika Panda seen from its flange (translation, N = 3): a Cartesian force F at the flange is applied as tau = J^T F plus null-space joint damping and the null-space part of gravity, through the dynamically consistent projector I - J^T J_bar^T. Outputs Khatib's operational-space quantities of the arm without the payload, Lambda_p = (J M^-1 J^T)^-1, mu_p, F_g_p, to connect to a Cartesian controller's Lambda_m, mu_m, F_g. RK4 sub-steps of at most 0.1 ms" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PandaCartesian" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -19,6 +19,9 @@
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -43,6 +46,7 @@
     <Float64Type name="Mass" unit="kg"/>
     <Float64Type name="Force" unit="N"/>
     <Float64Type name="Damping" unit="N.s/m"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
     <Float64Type name="Energy" unit="J"/>
     <Float64Type name="Time" unit="s"/>
     <Float64Type name="AngularVelocity" unit="rad/s"/>
@@ -104,6 +108,11 @@
     <Float64 name="W_port" valueReference="17" description="Work of the joint torques (J^T (F + F_ext), the null-space damping and gravity compensation) since the start" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="E_friction" valueReference="18" description="Energy the joint friction took since the start" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="energy_residual" valueReference="19" description="E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)" causality="output" variability="continuous" declaredType="Energy"/>
+    <Float64 name="table.height" valueReference="20" description="Height of a frictionless table under the flange, base frame: it pushes the flange up with table.stiffness (table.height - p[3]) while p[3] &lt; table.height" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="table.stiffness" valueReference="21" description="Stiffness of the table's contact (0: no table; a table under a compliant tool is 1e3-1e4 N/m, at most 1e6). Its force acts inside every RK4 sub-step" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="0.0" max="1000000.0" start="0.0"/>
+    <Float64 name="F_contact" valueReference="22" description="The table's force on the flange, base frame (what a wrist sensor measures: connect it to the controller's F_ext)" causality="output" variability="continuous" declaredType="Force">
+      <Dimension start="3"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="9" dependencies=""/>
@@ -117,16 +126,18 @@
     <Output valueReference="17" dependencies=""/>
     <Output valueReference="18" dependencies=""/>
     <Output valueReference="19" dependencies=""/>
-    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6"/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6"/>
+    <Output valueReference="22" dependencies=""/>
+    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 20 21"/>
   </ModelStructure>
 </fmiModelDescription>
