@@ -30,6 +30,9 @@ enum PresetArg {
     /// The Franka Emika Panda in joint space (N = 7): each joint tracks a
     /// sinusoid about the ready pose (docs/panda.md).
     PandaJoints,
+    /// The Panda in task space (N = 3): the flange tracks a circle, presses
+    /// on a table and gets a new goal (docs/panda.md).
+    PandaCartesian,
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -100,6 +103,9 @@ struct SimulateArgs {
     /// know, kg.
     #[arg(long)]
     payload: Option<f64>,
+    /// panda-cartesian: the table's contact stiffness, N/m (0: no table).
+    #[arg(long)]
+    table_stiffness: Option<f64>,
     /// Write one row per step.
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -156,9 +162,9 @@ fn preset(p: PresetArg) -> Result<Preset, Failure> {
         PresetArg::Free => Ok(Preset::Free),
         PresetArg::Step => Ok(Preset::Step),
         PresetArg::Random => Ok(Preset::Random),
-        PresetArg::PandaJoints => Err(
-            "panda-joints is an experiment on the Panda arm, not a point-mass scenario file \
-             (its settings: docs/panda.md)"
+        PresetArg::PandaJoints | PresetArg::PandaCartesian => Err(
+            "the panda presets are experiments on the Panda arm, not point-mass scenario files \
+             (their settings: docs/panda.md)"
                 .into(),
         ),
     }
@@ -232,9 +238,41 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         dof,
         robot_model,
         payload,
+        table_stiffness,
         csv,
         json,
     } = args;
+    let gain = model_error_gain.unwrap_or(0.0);
+    if let Some(PresetArg::PandaCartesian) = scenario {
+        let mut ex = sim::panda_cartesian::CartesianExperiment {
+            model: robot_model,
+            ..Default::default()
+        };
+        if let Some(dt) = dt {
+            ex.dt = dt;
+        }
+        if let Some(t) = t_end {
+            ex.t_end = t;
+        }
+        if let Some(t0) = t0 {
+            ex.tank.t_0 = t0;
+        }
+        if let Some(m) = payload {
+            ex.payload = m;
+        }
+        if let Some(k) = table_stiffness {
+            ex.table_stiffness = k;
+        }
+        let run = sim::panda::ArmRun {
+            kind: controller,
+            model_error_gain: gain,
+        };
+        let r = to_files::<3>(csv.as_deref(), json.as_deref(), 1, |observe| {
+            sim::panda_cartesian::run_cartesian(&ex, run, observe)
+        })?;
+        report(&r);
+        return Ok(());
+    }
     if let Some(PresetArg::PandaJoints) = scenario {
         let mut ex = sim::panda::JointExperiment {
             model: robot_model,
@@ -252,9 +290,9 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         if let Some(m) = payload {
             ex.payload = m;
         }
-        let run = sim::panda::JointRun {
+        let run = sim::panda::ArmRun {
             kind: controller,
-            model_error_gain: model_error_gain.unwrap_or(0.0),
+            model_error_gain: gain,
         };
         let r = panda_to_files(&ex, run, csv.as_deref(), json.as_deref())?;
         report(&r);
@@ -337,7 +375,7 @@ fn create(p: &Path) -> Result<BufWriter<File>, Failure> {
 /// other presets.
 fn panda_to_files(
     ex: &sim::panda::JointExperiment,
-    run: sim::panda::JointRun,
+    run: sim::panda::ArmRun,
     csv: Option<&Path>,
     json: Option<&Path>,
 ) -> Result<RunResult, Failure> {

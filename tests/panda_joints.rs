@@ -5,7 +5,7 @@
 //! T >= 0; a model frozen at the start pose costs the tank far more.
 
 use tank_impedance_core::{ControllerKind, RobotModelSource};
-use tank_impedance_sim::panda::{run_joints, JointExperiment, JointRun};
+use tank_impedance_sim::panda::{run_joints, ArmRun, JointExperiment};
 
 fn run(
     kind: ControllerKind,
@@ -21,7 +21,7 @@ fn run(
     let mut t_after = f64::INFINITY;
     let r = run_joints(
         &ex,
-        JointRun {
+        ArmRun {
             kind,
             model_error_gain: gain,
         },

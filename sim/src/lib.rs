@@ -9,6 +9,7 @@
 //! * [`studies`]: the named studies docs/results.md publishes.
 
 pub mod panda;
+pub mod panda_cartesian;
 pub mod runner;
 pub mod scenario;
 pub mod studies;

@@ -10,8 +10,8 @@ use crate::scenario::Schedule;
 use crate::ConfigError;
 use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector};
 use tank_impedance_core::{
-    build_controller, elementary, ControllerConfig, ControllerKind, Matrix, RobotModel,
-    RobotModelSource, Sample, Step, TankParams,
+    build_controller, elementary, AnyController, ControllerConfig, ControllerKind, Matrix,
+    RobotModel, RobotModelSource, Sample, Step, TankParams,
 };
 
 const N: usize = panda::DOF;
@@ -140,9 +140,9 @@ impl JointExperiment {
     }
 }
 
-/// What to run on the experiment.
+/// What to run on an arm experiment.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct JointRun {
+pub struct ArmRun {
     pub kind: ControllerKind,
     pub model_error_gain: f64,
 }
@@ -154,8 +154,8 @@ pub struct JointRun {
 /// integrated. `observe` sees every sample and step.
 pub fn run_joints(
     ex: &JointExperiment,
-    run: JointRun,
-    mut observe: impl FnMut(&Sample<N>, &Step<N>),
+    run: ArmRun,
+    observe: impl FnMut(&Sample<N>, &Step<N>),
 ) -> Result<RunResult, ConfigError> {
     ex.validate()?;
     let gravity = panda::GRAVITY.into();
@@ -175,35 +175,71 @@ pub fn run_joints(
         RobotModelSource::Parameters => "panda-joints-frozen",
     };
     let mut result = RunResult::new(run.kind, scenario, ex.dt, ex.t_end);
-    let steps = (ex.t_end / ex.dt).round() as usize;
-    // time is the running sum of the steps, as in a co-simulation master
+    drive(
+        &mut arm,
+        &mut controller,
+        &mut result,
+        |t, arm| {
+            let (q, dq) = (arm.state.q, arm.state.dq);
+            let kin = model.kinematics(&q);
+            let (x_d, v_d, a_d) = ex.reference(t);
+            let tau_ext = ex.tau_ext(t);
+            let sample = Sample {
+                x: q,
+                f_ext: tau_ext,
+                v: dq,
+                x_d,
+                v_d,
+                a_d,
+                lambda_d: eye * ex.lambda.at(t),
+                d_d: eye * ex.damping.at(t),
+                k_d: eye * ex.stiffness.at(t),
+                f_g: model.gravity_torque(&kin),
+                robot: match ex.model {
+                    RobotModelSource::Inputs => Some(RobotModel {
+                        lambda: model.mass_matrix(&kin),
+                        mu: model.coriolis_matrix(&kin, &dq),
+                    }),
+                    RobotModelSource::Parameters => None,
+                },
+                ..Sample::new(t, &cfg, q, dq)
+            };
+            Ok((sample, tau_ext))
+        },
+        |tau_ext, step| step.f_tau() + tau_ext,
+        observe,
+    );
+    Ok(result.finish())
+}
+
+/// The loop both arm experiments share, as a co-simulation master runs it
+/// (at the result's `dt` until its `t_end`):
+/// at each sample `sense` tells the controller the arm's state (and keeps
+/// what `actuate` needs), the controller's step is observed and recorded,
+/// and `actuate`'s joint torques are held over the step while the arm is
+/// integrated. Time is the running sum of the steps. A controller error, a
+/// loop that leaves the finite numbers or `|e| > DIVERGENCE_LIMIT`, and a
+/// state `sense` cannot describe stop the run.
+pub(crate) fn drive<const M: usize, C>(
+    arm: &mut ArmPlant<N>,
+    controller: &mut AnyController<M>,
+    result: &mut RunResult,
+    mut sense: impl FnMut(f64, &ArmPlant<N>) -> Result<(Sample<M>, C), String>,
+    mut actuate: impl FnMut(C, &Step<M>) -> JointVector<N>,
+    mut observe: impl FnMut(&Sample<M>, &Step<M>),
+) {
+    let dt = result.summary.dt;
+    let steps = (result.summary.t_end / dt).round() as usize;
     let mut t = 0.0;
     for k in 0..=steps {
-        let (q, dq) = (arm.state.q, arm.state.dq);
-        let kin = model.kinematics(&q);
-        let (x_d, v_d, a_d) = ex.reference(t);
-        let tau_ext = ex.tau_ext(t);
-        let sample = Sample {
-            x: q,
-            f_ext: tau_ext,
-            v: dq,
-            x_d,
-            v_d,
-            a_d,
-            lambda_d: eye * ex.lambda.at(t),
-            d_d: eye * ex.damping.at(t),
-            k_d: eye * ex.stiffness.at(t),
-            f_g: model.gravity_torque(&kin),
-            robot: match ex.model {
-                RobotModelSource::Inputs => Some(RobotModel {
-                    lambda: model.mass_matrix(&kin),
-                    mu: model.coriolis_matrix(&kin, &dq),
-                }),
-                RobotModelSource::Parameters => None,
-            },
-            ..Sample::new(t, &cfg, q, dq)
+        let (sample, kept) = match sense(t, arm) {
+            Ok(s) => s,
+            Err(why) => {
+                result.stop(Some(t), why);
+                break;
+            }
         };
-        let step = match controller.evaluate(&sample, ex.dt) {
+        let step = match controller.evaluate(&sample, dt) {
             Ok(step) => step,
             Err(err) => {
                 result.stop(Some(t), err.to_string());
@@ -220,21 +256,18 @@ pub fn run_joints(
         if !finite || step.e().amax() > DIVERGENCE_LIMIT {
             result.stop(
                 Some(t),
-                format!(
-                    "the arm left the finite numbers or |e| > {DIVERGENCE_LIMIT} rad at t = {t} s"
-                ),
+                format!("the arm left the finite numbers or |e| > {DIVERGENCE_LIMIT} at t = {t} s"),
             );
             break;
         }
         if k == steps {
             break;
         }
-        if let Err(e) = arm.step(&(step.f_tau() + tau_ext), ex.dt) {
+        if let Err(e) = arm.step(&actuate(kept, &step), dt) {
             result.stop(None, e.to_string());
             break;
         }
         controller.commit(&step);
-        t += ex.dt;
+        t += dt;
     }
-    Ok(result.finish())
 }

@@ -1,0 +1,263 @@
+//! The task-space experiment on the Franka Emika Panda (N = 3, the flange's
+//! translation, Khatib's operational space): the flange tracks a horizontal
+//! circle, lowers it onto a table (a stiff one-sided contact) and wipes the
+//! table while the impedance varies, then gets a new goal above the table
+//! at runtime (a jump of the reference, docs/controller.md §14). The sensed
+//! contact force is the controller's `F_ext`.
+
+use crate::panda::{drive, ArmRun};
+use crate::runner::RunResult;
+use crate::scenario::Schedule;
+use crate::ConfigError;
+use tank_impedance_arm::nalgebra::Vector3;
+use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector, Table};
+use tank_impedance_core::{
+    build_controller, elementary, ControllerConfig, Matrix, RobotModel, RobotModelSource, Sample,
+    Step, TankParams,
+};
+
+const N: usize = panda::DOF;
+type Vector = tank_impedance_core::Vector<3>;
+
+/// The experiment, as data.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CartesianExperiment {
+    pub t_end: f64,
+    pub dt: f64,
+    /// The circle: radius (m) and angular rate (rad/s). It starts at the
+    /// flange's start position `p_0` (the ready pose) with its centre
+    /// `radius` ahead in x: `x_d = p_0 + r (1 - cos wt, sin wt, 0)`.
+    pub radius: f64,
+    pub omega: f64,
+    /// The table: this far below `p_0`, m, with this contact stiffness, N/m.
+    pub table_depth: f64,
+    pub table_stiffness: f64,
+    /// From `press_time` on, the circle is lowered by `press_depth` (m,
+    /// deeper than the table, so the flange presses on it) over
+    /// `press_duration` (s, a quintic blend).
+    pub press_time: f64,
+    pub press_duration: f64,
+    pub press_depth: f64,
+    /// From `goal_time` on, the reference is the point `p_0 + goal` at
+    /// rest: a new goal at runtime, a jump of the reference.
+    pub goal_time: f64,
+    pub goal: [f64; 3],
+    /// The impedance, every diagonal entry (eq. 22): kg, N s/m, N/m.
+    pub lambda: Schedule,
+    pub damping: Schedule,
+    pub stiffness: Schedule,
+    pub tank: TankParams,
+    /// The null-space joint damping of the torque map, N m s/rad.
+    pub d_ns: f64,
+    /// A point mass at the flange the model does not know, kg.
+    pub payload: f64,
+    /// Where the controller's model comes from: the arm's `Lambda_p`, `mu_p`
+    /// at every step (`inputs`), or `Lambda_p(q0)` and `mu = 0`
+    /// (`parameters`: frozen). `F_g_p` is an input either way.
+    pub model: RobotModelSource,
+}
+
+impl Default for CartesianExperiment {
+    fn default() -> Self {
+        Self {
+            t_end: 10.0,
+            dt: 1e-3,
+            radius: 0.1,
+            omega: 2.0,
+            table_depth: 0.05,
+            table_stiffness: 5e3,
+            press_time: 3.0,
+            press_duration: 0.5,
+            press_depth: 0.1,
+            goal_time: 7.0,
+            goal: [0.1, 0.1, 0.05],
+            // the paper's relative amplitudes and frequencies (eq. 22) at a
+            // flange: 2 kg, 600 N/m (17 rad/s), damping ratio 0.58
+            lambda: Schedule {
+                constant: 2.0,
+                amplitude: 2.0,
+                omega: 0.1,
+            },
+            damping: Schedule {
+                constant: 40.0,
+                amplitude: 24.0,
+                omega: 1.0,
+            },
+            stiffness: Schedule {
+                constant: 600.0,
+                amplitude: 500.0,
+                omega: 1.0,
+            },
+            tank: TankParams {
+                t_max: 20.0,
+                t_min: 0.1,
+                t_0: 1.0,
+            },
+            d_ns: 2.0,
+            payload: 0.0,
+            model: RobotModelSource::Inputs,
+        }
+    }
+}
+
+impl CartesianExperiment {
+    /// The reference at `t` relative to the start position `p_0`:
+    /// position, velocity, acceleration.
+    pub fn reference(&self, t: f64) -> (Vector, Vector, Vector) {
+        if t >= self.goal_time {
+            return (Vector::from(self.goal), Vector::zeros(), Vector::zeros());
+        }
+        let (r, w) = (self.radius, self.omega);
+        let (s, c) = elementary::sin_cos(w * t);
+        // the lowering: a quintic blend from 0 to press_depth, its velocity
+        // and acceleration zero at both ends (no jump of the reference)
+        let (z, dz, ddz) = if t < self.press_time {
+            (0.0, 0.0, 0.0)
+        } else if t >= self.press_time + self.press_duration {
+            (-self.press_depth, 0.0, 0.0)
+        } else {
+            let (d, big_t) = (self.press_depth, self.press_duration);
+            let u = (t - self.press_time) / big_t;
+            let (u2, u3) = (u * u, u * u * u);
+            (
+                -d * u3 * (10.0 - 15.0 * u + 6.0 * u2),
+                -d * 30.0 * u2 * (1.0 - 2.0 * u + u2) / big_t,
+                -d * 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (big_t * big_t),
+            )
+        };
+        (
+            Vector::new(r * (1.0 - c), r * s, z),
+            Vector::new(r * w * s, r * w * c, dz),
+            Vector::new(r * w * w * c, -r * w * w * s, ddz),
+        )
+    }
+
+    /// The table under the flange at its start position `p_0`.
+    pub fn table(&self, p_0: &Vector3<f64>) -> Table {
+        Table {
+            height: p_0.z - self.table_depth,
+            stiffness: self.table_stiffness,
+        }
+    }
+
+    /// The controller's configuration: the schedules' constant parts, the
+    /// paper's tank, and the operational-space inertia of the start pose
+    /// (what a constant model would be).
+    pub fn controller_config(&self, model: &Chain<N>) -> Result<ControllerConfig<3>, ConfigError> {
+        let eye = Matrix::<3>::identity();
+        let k = model.kinematics(&panda::ready());
+        let os = model
+            .operational_space(&k, &JointVector::zeros())
+            .ok_or_else(|| ConfigError::new("q0", "the start pose is singular"))?;
+        Ok(ControllerConfig::<3> {
+            lambda_c: eye * self.lambda.constant,
+            d_c: eye * self.damping.constant,
+            k_c: eye * self.stiffness.constant,
+            tank: self.tank,
+            robot: RobotModel {
+                lambda: os.lambda,
+                mu: Matrix::<3>::zeros(),
+            },
+            ..Default::default()
+        })
+    }
+
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(ConfigError::new(name, format!("must be positive, got {v}")))
+            }
+        };
+        positive("dt", self.dt)?;
+        positive("t_end", self.t_end)?;
+        positive("press_duration", self.press_duration)?;
+        if !(self.payload.is_finite() && self.payload >= 0.0) {
+            return Err(ConfigError::new("payload", "must be >= 0 kg"));
+        }
+        if !(self.table_stiffness.is_finite() && self.table_stiffness >= 0.0) {
+            return Err(ConfigError::new("table_stiffness", "must be >= 0 N/m"));
+        }
+        Ok(())
+    }
+}
+
+/// Runs the task-space experiment: at each sample the controller is told
+/// the flange's position and velocity, the reference, the impedance, the
+/// sensed contact force, `F_g_p` and (with `model = inputs`) `Lambda_p`,
+/// `mu_p` of the arm without its payload, exactly as the `PandaCartesian`
+/// FMU outputs them; its force is applied as `J^T F` plus null-space
+/// gravity and damping, held over the step, while the arm (with its
+/// payload) and the table's contact are integrated.
+pub fn run_cartesian(
+    ex: &CartesianExperiment,
+    run: ArmRun,
+    observe: impl FnMut(&Sample<3>, &Step<3>),
+) -> Result<RunResult, ConfigError> {
+    ex.validate()?;
+    let model =
+        panda::panda(panda::GRAVITY.into()).map_err(|e| ConfigError::new("urdf", e.to_string()))?;
+    let mut cfg = ex.controller_config(&model)?;
+    cfg.model_error_gain = run.model_error_gain;
+    let mut controller = build_controller(run.kind, &cfg)?;
+    let q0 = panda::ready();
+    let p_0 = model.kinematics(&q0).tip_origin;
+    let mut arm = ArmPlant::new(
+        model.with_tip_mass(ex.payload),
+        JointVector::zeros(),
+        q0,
+        JointVector::zeros(),
+    );
+    if ex.table_stiffness > 0.0 {
+        arm = arm.with_table(ex.table(&p_0));
+    }
+    let eye = Matrix::<3>::identity();
+    let scenario = match ex.model {
+        RobotModelSource::Inputs => "panda-cartesian",
+        RobotModelSource::Parameters => "panda-cartesian-frozen",
+    };
+    let mut result = RunResult::new(run.kind, scenario, ex.dt, ex.t_end);
+    drive(
+        &mut arm,
+        &mut controller,
+        &mut result,
+        |t, arm| {
+            let (q, dq) = (arm.state.q, arm.state.dq);
+            let kin = model.kinematics(&q);
+            let os = model.operational_space(&kin, &dq).ok_or_else(|| {
+                format!("the flange's Jacobian is singular at t = {t} s: no operational space")
+            })?;
+            let (x, v) = (kin.tip_origin, os.jacobian * dq);
+            let (x_d, v_d, a_d) = ex.reference(t);
+            let f_ext = arm.contact_force();
+            let sample = Sample {
+                x,
+                f_ext,
+                v,
+                x_d: x_d + p_0,
+                v_d,
+                a_d,
+                lambda_d: eye * ex.lambda.at(t),
+                d_d: eye * ex.damping.at(t),
+                k_d: eye * ex.stiffness.at(t),
+                // as PandaCartesian's F_g_p: the model is then exact with
+                // null-space motion too (docs/panda.md)
+                f_g: os.gravity + os.bias - os.mu * v,
+                robot: match ex.model {
+                    RobotModelSource::Inputs => Some(RobotModel {
+                        lambda: os.lambda,
+                        mu: os.mu,
+                    }),
+                    RobotModelSource::Parameters => None,
+                },
+                ..Sample::new(t, &cfg, x, v)
+            };
+            let gravity = model.gravity_torque(&kin);
+            Ok((sample, (os, gravity, dq)))
+        },
+        |(os, gravity, dq), step| os.joint_torque(step.f_tau(), &gravity, &dq, ex.d_ns),
+        observe,
+    );
+    Ok(result.finish())
+}
