@@ -10,8 +10,8 @@
 #                                   qemu are installed; much longer on a fresh machine)
 #   ./run-paper.sh --smoke          2 s of each run, into dist/smoke/ (what ./run-tests.sh checks)
 #
-# Then the Panda's joint-space experiment (docs/panda.md), natively, into
-# dist/panda/, with its plots.
+# Then the Panda's joint-space and task-space experiments (docs/panda.md),
+# natively, into dist/panda/ and dist/panda-cartesian/, with their plots.
 set -euo pipefail
 cd "$(dirname "$0")"
 every=10 t_end=100 out=dist platforms=linux64
@@ -34,19 +34,24 @@ cargo run --release --locked -p fmu-build -- --out "$out" ${platforms:+--platfor
 ./target/release/tank-impedance paper --out "$out/paper" --csv-every "$every" --t-end "$t_end"
 FMU_DIR="$out" .venv/bin/python examples/paper_scenarios.py --out "$out/plots" --t-end "$t_end"
 
-# The Panda in joint space (docs/panda.md): the three controllers, the model
-# from the inputs and frozen at the start pose, no payload and an unknown
-# 1 kg one; 10 s (2 s with --smoke)
+# The Panda (docs/panda.md), natively: the three controllers, the model from
+# the inputs and frozen at the start pose, no payload and an unknown 1 kg
+# one. In joint space 10 s (2 s with --smoke), in task space always 10 s
+# (it presses on the table at 3 s and gets its new goal at 7 s).
 panda_end=$([ "$t_end" = 100 ] && echo 10 || echo "$t_end")
-for c in conventional quadratic exponential; do
-    for model in inputs frozen; do
-        source_flag=$([ "$model" = inputs ] && echo inputs || echo parameters)
-        for payload in 0 1; do
-            name="$out/panda/$c-$model-payload$payload"
-            ./target/release/tank-impedance simulate --controller "$c" --scenario panda-joints \
-                --robot-model "$source_flag" --payload "$payload" --model-error-gain 0.5 \
-                --t-end "$panda_end" --csv "$name.csv" --json "$name.json"
+for experiment in panda-joints panda-cartesian; do
+    dir=$([ "$experiment" = panda-joints ] && echo panda || echo panda-cartesian)
+    end=$([ "$experiment" = panda-joints ] && echo "$panda_end" || echo 10)
+    for c in conventional quadratic exponential; do
+        for model in inputs frozen; do
+            source_flag=$([ "$model" = inputs ] && echo inputs || echo parameters)
+            for payload in 0 1; do
+                name="$out/$dir/$c-$model-payload$payload"
+                ./target/release/tank-impedance simulate --controller "$c" --scenario "$experiment" \
+                    --robot-model "$source_flag" --payload "$payload" --model-error-gain 0.5 \
+                    --t-end "$end" --csv "$name.csv" --json "$name.json"
+            done
         done
     done
 done
-.venv/bin/python examples/panda_joints.py --csv "$out/panda" --out "$out/plots"
+.venv/bin/python examples/panda_plots.py --csv "$out" --out "$out/plots"

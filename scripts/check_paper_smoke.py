@@ -53,21 +53,22 @@ def main(out: Path, log: Path) -> list[str]:
         png = out / "plots" / f"{p}.png"
         if not png.read_bytes().startswith(b"\x89PNG"):
             problems.append(f"{png}: not a PNG")
-    for c in CONTROLLERS:
+    for directory, experiment in [("panda", "joints"), ("panda-cartesian", "cartesian")]:
+        for c in CONTROLLERS:
+            for model in ["inputs", "frozen"]:
+                for payload in [0, 1]:
+                    base = out / directory / f"{c}-{model}-payload{payload}"
+                    summary = json.loads(base.with_suffix(".json").read_text())
+                    rows = base.with_suffix(".csv").read_text().splitlines()
+                    steps = round(summary["t_end"] / summary["dt"])
+                    if summary["diverged"] or len(rows) != steps + 2:
+                        problems.append(f"{base}: diverged, or {len(rows)} lines for {steps} steps")
+                    if c != "conventional" and summary["tank_energy_min"] < 0:
+                        problems.append(f"{base}: the tank was overdrawn: {summary}")
         for model in ["inputs", "frozen"]:
-            for payload in [0, 1]:
-                base = out / "panda" / f"{c}-{model}-payload{payload}"
-                summary = json.loads(base.with_suffix(".json").read_text())
-                rows = base.with_suffix(".csv").read_text().splitlines()
-                steps = round(summary["t_end"] / summary["dt"])
-                if summary["diverged"] or len(rows) != steps + 2:
-                    problems.append(f"{base}: diverged, or {len(rows)} lines for {steps} steps")
-                if c != "conventional" and summary["tank_energy_min"] < 0:
-                    problems.append(f"{base}: the tank was overdrawn: {summary}")
-    for model in ["inputs", "frozen"]:
-        png = out / "plots" / f"panda-joints-{model}.png"
-        if not png.read_bytes().startswith(b"\x89PNG"):
-            problems.append(f"{png}: not a PNG")
+            png = out / "plots" / f"panda-{experiment}-{model}.png"
+            if not png.read_bytes().startswith(b"\x89PNG"):
+                problems.append(f"{png}: not a PNG")
     for tank in ["quadratic", "exponential"]:
         if not (out / "paper" / f"paper-step-{tank}-T0_1e0.json").exists():
             problems.append(f"the paper update's {tank} run left no summary")
@@ -80,4 +81,4 @@ if __name__ == "__main__":
         print(f"check_paper_smoke: {p}", file=sys.stderr)
     if found:
         sys.exit(1)
-    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs and 12 Panda runs, their CSVs, summaries and plots; fmpy equals the native runner")
+    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs and 24 Panda runs, their CSVs, summaries and plots; fmpy equals the native runner")
