@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario" guid="{8fe76e65-9510-5e18-a4ed-219d68f35c9b}" description="The paper's section 5 as a source (1 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario" guid="{ac603357-0d8c-5c69-9161-ad04c856e6aa}" description="The paper's section 5 as a source (1 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -31,6 +31,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -139,6 +142,27 @@
     <ScalarVariable name="trajectory.goal_time" valueReference="29" description="When x_d jumps by trajectory.goal_offset" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
+    <ScalarVariable name="trajectory.offset" valueReference="30" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.scale" valueReference="31" description="Axis i's amplitude as a fraction of trajectory.amplitude (0: no sinusoid)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.phase" valueReference="32" description="Phase of axis i's sinusoid: amplitude sin(omega_i t + phase_i)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.omega_step" valueReference="33" description="Axis i (from 0) runs at omega_i = trajectory.omega + i trajectory.omega_step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift" valueReference="34" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift_time" valueReference="35" description="When the move by trajectory.shift starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift_duration" valueReference="36" description="How long the move by trajectory.shift takes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" max="1000000000000000.0" start="1.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -154,16 +178,16 @@
       <Unknown index="27" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

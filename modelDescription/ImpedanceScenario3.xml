@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario3" guid="{1fe80b12-1fda-5cb1-912e-7da8b78aee85}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario3" guid="{2e8656e4-6053-5810-9f33-3ddec7a5fa6b}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -31,6 +31,9 @@
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -307,6 +310,51 @@
     <ScalarVariable name="trajectory.goal_time" valueReference="85" description="When x_d jumps by trajectory.goal_offset" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
+    <ScalarVariable name="trajectory.offset[1]" valueReference="86" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.offset[2]" valueReference="87" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.offset[3]" valueReference="88" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.scale[1]" valueReference="89" description="Axis i's amplitude as a fraction of trajectory.amplitude (0: no sinusoid) (axis 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.scale[2]" valueReference="90" description="Axis i's amplitude as a fraction of trajectory.amplitude (0: no sinusoid) (axis 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.scale[3]" valueReference="91" description="Axis i's amplitude as a fraction of trajectory.amplitude (0: no sinusoid) (axis 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.phase[1]" valueReference="92" description="Phase of axis i's sinusoid: amplitude sin(omega_i t + phase_i) (axis 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.phase[2]" valueReference="93" description="Phase of axis i's sinusoid: amplitude sin(omega_i t + phase_i) (axis 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.phase[3]" valueReference="94" description="Phase of axis i's sinusoid: amplitude sin(omega_i t + phase_i) (axis 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.omega_step" valueReference="95" description="Axis i (from 0) runs at omega_i = trajectory.omega + i trajectory.omega_step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift[1]" valueReference="96" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift[2]" valueReference="97" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift[3]" valueReference="98" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift_time" valueReference="99" description="When the move by trajectory.shift starts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000000000000000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory.shift_duration" valueReference="100" description="How long the move by trajectory.shift takes" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="1e-6" max="1000000000000000.0" start="1.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -378,72 +426,72 @@
       <Unknown index="83" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
-      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="47" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="51" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="53" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="75" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="79" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="81" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

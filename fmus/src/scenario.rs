@@ -7,7 +7,9 @@ use crate::adapter::{
 };
 use fmi_layer::{Causality, MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use tank_impedance_core::Vector;
-use tank_impedance_sim::scenario::{Force, ForceKind, ForceProfile, Preset, Scenario, Schedule};
+use tank_impedance_sim::scenario::{
+    Axes, Force, ForceKind, ForceProfile, Preset, Scenario, Schedule,
+};
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Vars<const N: usize> {
@@ -33,6 +35,114 @@ pub(super) struct Vars<const N: usize> {
     d_v: MatVar<N>,
     k_v: MatVar<N>,
     f_ext: VecVar<N>,
+    axes: AxesVars<N>,
+}
+
+/// The reference's per-axis shape ([`Axes`]): appended after every earlier
+/// variable, its defaults giving the earlier bits.
+#[derive(Clone, Copy, Debug)]
+struct AxesVars<const N: usize> {
+    offset: VecVar<N>,
+    scale: VecVar<N>,
+    phase: VecVar<N>,
+    omega_step: Var,
+    shift: VecVar<N>,
+    shift_time: Var,
+    shift_duration: Var,
+}
+
+impl<const N: usize> AxesVars<N> {
+    fn declare(t: &mut Table) -> Self {
+        let d = Axes::<N>::default();
+        let offset = t.vector::<N>("trajectory.offset", |i| {
+            param(
+                Some("m"),
+                d.offset[i],
+                &axis(
+                    "Centre of axis i's sinusoid (a joint's pose, a circle's centre)",
+                    N,
+                    i,
+                ),
+            )
+        });
+        let scale = t.vector::<N>("trajectory.scale", |i| {
+            param(
+                None,
+                d.scale[i],
+                &axis(
+                    "Axis i's amplitude as a fraction of trajectory.amplitude (0: no sinusoid)",
+                    N,
+                    i,
+                ),
+            )
+        });
+        let phase = t.vector::<N>("trajectory.phase", |i| {
+            param(
+                Some("rad"),
+                d.phase[i],
+                &axis(
+                    "Phase of axis i's sinusoid: amplitude sin(omega_i t + phase_i)",
+                    N,
+                    i,
+                ),
+            )
+        });
+        let omega_step = t.scalar(
+            "trajectory.omega_step",
+            param(
+                Some("rad/s"),
+                d.omega_step,
+                "Axis i (from 0) runs at omega_i = trajectory.omega + i trajectory.omega_step",
+            ),
+        );
+        let shift = t.vector::<N>("trajectory.shift", |i| {
+            param(
+                Some("m"),
+                d.shift[i],
+                &axis("A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump)", N, i),
+            )
+        });
+        let shift_time = t.scalar(
+            "trajectory.shift_time",
+            param(
+                Some("s"),
+                d.shift_time,
+                "When the move by trajectory.shift starts",
+            )
+            .min(0.0),
+        );
+        let shift_duration = t.scalar(
+            "trajectory.shift_duration",
+            param(
+                Some("s"),
+                d.shift_duration,
+                "How long the move by trajectory.shift takes",
+            )
+            .min(1e-6),
+        );
+        Self {
+            offset,
+            scale,
+            phase,
+            omega_step,
+            shift,
+            shift_time,
+            shift_duration,
+        }
+    }
+
+    fn read(&self, v: &Values) -> Axes<N> {
+        let array = |var: VecVar<N>| -> [f64; N] { v.vector(var).into() };
+        Axes {
+            offset: array(self.offset),
+            scale: array(self.scale),
+            phase: array(self.phase),
+            omega_step: v.real(self.omega_step),
+            shift: array(self.shift),
+            shift_time: v.real(self.shift_time),
+            shift_duration: v.real(self.shift_duration),
+        }
+    }
 }
 
 fn table<const N: usize>() -> (Table, Vars<N>) {
@@ -210,6 +320,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         "trajectory.goal_time",
         param(Some("s"), 0.0, "When x_d jumps by trajectory.goal_offset").min(0.0),
     );
+    let axes = AxesVars::declare(&mut t);
     (
         t,
         Vars {
@@ -235,13 +346,14 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             lambda_v,
             d_v,
             k_v,
+            axes,
         },
     )
 }
 
 pub struct ScenarioFmu<const N: usize> {
     vars: Vars<N>,
-    built: Option<(Scenario, ForceProfile)>,
+    built: Option<(Scenario, ForceProfile, Axes<N>)>,
 }
 
 impl<const N: usize> Adapter for ScenarioFmu<N> {
@@ -279,21 +391,24 @@ impl<const N: usize> Model for ScenarioFmu<N> {
             components: v.int(w.components) as u32,
         };
         sc.validate()?;
+        let axes = w.axes.read(v);
+        axes.validate()?;
         let profile = ForceProfile::new(&sc.force, N);
-        self.built = Some((sc, profile));
+        self.built = Some((sc, profile, axes));
         Ok(())
     }
 
     fn update_outputs(&mut self, v: &mut Values, t: f64) -> Result<(), ModelError> {
-        let (sc, profile) = self
+        let (sc, profile, axes) = self
             .built
             .as_ref()
             .ok_or_else(|| ModelError("not initialized".into()))?;
         let s = sc.sample::<N>(t, Vector::zeros(), Vector::zeros(), profile);
+        let (x_d, v_d, a_d) = sc.trajectory.axes_at(axes, t);
         let w = &self.vars;
-        v.set_vector(w.x_d, &s.x_d);
-        v.set_vector(w.v_d, &s.v_d);
-        v.set_vector(w.a_d, &s.a_d);
+        v.set_vector(w.x_d, &x_d);
+        v.set_vector(w.v_d, &v_d);
+        v.set_vector(w.a_d, &a_d);
         v.set_matrix(w.lambda_d, &s.lambda_d);
         v.set_matrix(w.d_d, &s.d_d);
         v.set_matrix(w.k_d, &s.k_d);

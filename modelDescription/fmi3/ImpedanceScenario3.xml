@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ImpedanceScenario3" instantiationToken="{189d7afc-4f79-52db-a0ae-71a23964facd}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ImpedanceScenario3" instantiationToken="{d9b37e5f-4ef5-577c-8623-7d42088f70ab}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ImpedanceScenario3" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -32,6 +32,9 @@
     <Unit name="rad/s">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="rad">
+      <BaseUnit/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="Position" unit="m"/>
@@ -44,6 +47,7 @@
     <Float64Type name="Time" unit="s"/>
     <Float64Type name="Frequency" unit="Hz"/>
     <Float64Type name="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="Angle" unit="rad"/>
     <EnumerationType name="ForceKind" description="External force profile">
       <Item name="none" value="1" description="No external force (free motion)"/>
       <Item name="step" value="2" description="force.magnitude from force.time on"/>
@@ -114,6 +118,21 @@
     <Int32 name="force.kind_code" valueReference="28" description="External force profile as an Integer, for importers without Enumerations: 1 = none, 2 = step, 3 = random; 0 uses force.kind" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
     <Float64 name="trajectory.goal_offset" valueReference="29" description="A new goal at runtime: from trajectory.goal_time on, x_d is offset by this (a jump of the reference)" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     <Float64 name="trajectory.goal_time" valueReference="30" description="When x_d jumps by trajectory.goal_offset" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="trajectory.offset" valueReference="31" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre)" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="trajectory.scale" valueReference="32" description="Axis i's amplitude as a fraction of trajectory.amplitude (0: no sinusoid)" causality="parameter" variability="fixed" initial="exact" min="-1000000000000000.0" max="1000000000000000.0" start="1.0 1.0 1.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="trajectory.phase" valueReference="33" description="Phase of axis i's sinusoid: amplitude sin(omega_i t + phase_i)" causality="parameter" variability="fixed" initial="exact" declaredType="Angle" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="trajectory.omega_step" valueReference="34" description="Axis i (from 0) runs at omega_i = trajectory.omega + i trajectory.omega_step" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="trajectory.shift" valueReference="35" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump)" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0">
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="trajectory.shift_time" valueReference="36" description="When the move by trajectory.shift starts" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="trajectory.shift_duration" valueReference="37" description="How long the move by trajectory.shift takes" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="1e-6" max="1000000000000000.0" start="1.0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="18" dependencies=""/>
@@ -126,15 +145,15 @@
     <Output valueReference="25" dependencies=""/>
     <Output valueReference="26" dependencies=""/>
     <Output valueReference="27" dependencies=""/>
-    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="23" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 28 29 30 31 32 33 34 35 36 37"/>
   </ModelStructure>
 </fmiModelDescription>

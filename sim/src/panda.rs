@@ -6,12 +6,12 @@
 //! does not know.
 
 use crate::runner::{RunResult, DIVERGENCE_LIMIT};
-use crate::scenario::Schedule;
+use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
 use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector};
 use tank_impedance_core::{
-    build_controller, elementary, AnyController, ControllerConfig, ControllerKind, Matrix,
-    RobotModel, RobotModelSource, Sample, Step, TankParams,
+    build_controller, AnyController, ControllerConfig, ControllerKind, Matrix, RobotModel,
+    RobotModelSource, Sample, Step, TankParams,
 };
 
 const N: usize = panda::DOF;
@@ -83,16 +83,29 @@ impl Default for JointExperiment {
 }
 
 impl JointExperiment {
-    /// The reference of joint `i` at `t`: position, velocity, acceleration.
-    pub fn reference(&self, t: f64) -> (JointVector<N>, JointVector<N>, JointVector<N>) {
-        let ready = panda::ready();
-        let w = |i: usize| self.omega + self.omega_step * i as f64;
-        let a = self.amplitude;
+    /// The reference as the scenario FMU shapes it: the amplitude and base
+    /// frequency, and per joint the ready pose as offset and the frequency
+    /// step.
+    pub fn trajectory(&self) -> (Trajectory, Axes<N>) {
         (
-            JointVector::from_fn(|i, _| ready[i] + a * elementary::sin(w(i) * t)),
-            JointVector::from_fn(|i, _| a * w(i) * elementary::cos(w(i) * t)),
-            JointVector::from_fn(|i, _| -a * w(i) * w(i) * elementary::sin(w(i) * t)),
+            Trajectory {
+                amplitude: self.amplitude,
+                omega: self.omega,
+                goal_offset: 0.0,
+                goal_time: 0.0,
+            },
+            Axes {
+                offset: panda::READY,
+                omega_step: self.omega_step,
+                ..Default::default()
+            },
         )
+    }
+
+    /// The reference at `t`: position, velocity, acceleration of every joint.
+    pub fn reference(&self, t: f64) -> (JointVector<N>, JointVector<N>, JointVector<N>) {
+        let (trajectory, axes) = self.trajectory();
+        trajectory.axes_at(&axes, t)
     }
 
     /// The external joint torque at `t`.

@@ -1,23 +1,23 @@
 //! The task-space experiment on the Franka Emika Panda (N = 3, the flange's
 //! translation, Khatib's operational space): the flange tracks a horizontal
 //! circle, lowers it onto a table (a stiff one-sided contact) and wipes the
-//! table while the impedance varies, then gets a new goal above the table
-//! at runtime (a jump of the reference, docs/controller.md §14). The sensed
+//! table while the impedance varies, then its circle gets a new centre above
+//! the table at runtime (a jump of the reference, docs/controller.md §14),
+//! all in the scenario FMU's terms ([`Axes`]). The sensed
 //! contact force is the controller's `F_ext`.
 
 use crate::panda::{drive, ArmRun};
 use crate::runner::RunResult;
-use crate::scenario::Schedule;
+use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
 use tank_impedance_arm::nalgebra::Vector3;
 use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector, Table};
 use tank_impedance_core::{
-    build_controller, elementary, ControllerConfig, Matrix, RobotModel, RobotModelSource, Sample,
-    Step, TankParams,
+    build_controller, ControllerConfig, Matrix, RobotModel, RobotModelSource, Sample, Step,
+    TankParams,
 };
 
 const N: usize = panda::DOF;
-type Vector = tank_impedance_core::Vector<3>;
 
 /// The experiment, as data.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,10 +38,11 @@ pub struct CartesianExperiment {
     pub press_time: f64,
     pub press_duration: f64,
     pub press_depth: f64,
-    /// From `goal_time` on, the reference is the point `p_0 + goal` at
-    /// rest: a new goal at runtime, a jump of the reference.
+    /// From `goal_time` on, the circle's centre is `goal_offset` further on
+    /// every axis: a new goal at runtime, a jump of the reference (up and
+    /// off the table).
     pub goal_time: f64,
-    pub goal: [f64; 3],
+    pub goal_offset: f64,
     /// The impedance, every diagonal entry (eq. 22): kg, N s/m, N/m.
     pub lambda: Schedule,
     pub damping: Schedule,
@@ -70,7 +71,7 @@ impl Default for CartesianExperiment {
             press_duration: 0.5,
             press_depth: 0.1,
             goal_time: 7.0,
-            goal: [0.1, 0.1, 0.05],
+            goal_offset: 0.1,
             // the paper's relative amplitudes and frequencies (eq. 22) at a
             // flange: 2 kg, 600 N/m (17 rad/s), damping ratio 0.58
             lambda: Schedule {
@@ -101,34 +102,26 @@ impl Default for CartesianExperiment {
 }
 
 impl CartesianExperiment {
-    /// The reference at `t` relative to the start position `p_0`:
-    /// position, velocity, acceleration.
-    pub fn reference(&self, t: f64) -> (Vector, Vector, Vector) {
-        if t >= self.goal_time {
-            return (Vector::from(self.goal), Vector::zeros(), Vector::zeros());
-        }
-        let (r, w) = (self.radius, self.omega);
-        let (s, c) = elementary::sin_cos(w * t);
-        // the lowering: a quintic blend from 0 to press_depth, its velocity
-        // and acceleration zero at both ends (no jump of the reference)
-        let (z, dz, ddz) = if t < self.press_time {
-            (0.0, 0.0, 0.0)
-        } else if t >= self.press_time + self.press_duration {
-            (-self.press_depth, 0.0, 0.0)
-        } else {
-            let (d, big_t) = (self.press_depth, self.press_duration);
-            let u = (t - self.press_time) / big_t;
-            let (u2, u3) = (u * u, u * u * u);
-            (
-                -d * u3 * (10.0 - 15.0 * u + 6.0 * u2),
-                -d * 30.0 * u2 * (1.0 - 2.0 * u + u2) / big_t,
-                -d * 60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (big_t * big_t),
-            )
-        };
+    /// The reference as the scenario FMU shapes it, from the flange's start
+    /// position `p_0`: the circle's centre as offsets, no sinusoid on z,
+    /// x a quarter period behind y, and the lowering as a shift of z.
+    pub fn trajectory(&self, p_0: &Vector3<f64>) -> (Trajectory, Axes<3>) {
         (
-            Vector::new(r * (1.0 - c), r * s, z),
-            Vector::new(r * w * s, r * w * c, dz),
-            Vector::new(r * w * w * c, -r * w * w * s, ddz),
+            Trajectory {
+                amplitude: self.radius,
+                omega: self.omega,
+                goal_offset: self.goal_offset,
+                goal_time: self.goal_time,
+            },
+            Axes {
+                offset: [p_0.x + self.radius, p_0.y, p_0.z],
+                scale: [1.0, 1.0, 0.0],
+                phase: [-core::f64::consts::FRAC_PI_2, 0.0, 0.0],
+                omega_step: 0.0,
+                shift: [0.0, 0.0, -self.press_depth],
+                shift_time: self.press_time,
+                shift_duration: self.press_duration,
+            },
         )
     }
 
@@ -212,6 +205,7 @@ pub fn run_cartesian(
     if ex.table_stiffness > 0.0 {
         arm = arm.with_table(ex.table(&p_0));
     }
+    let (trajectory, axes) = ex.trajectory(&p_0);
     let eye = Matrix::<3>::identity();
     let scenario = match ex.model {
         RobotModelSource::Inputs => "panda-cartesian",
@@ -229,13 +223,13 @@ pub fn run_cartesian(
                 format!("the flange's Jacobian is singular at t = {t} s: no operational space")
             })?;
             let (x, v) = (kin.tip_origin, os.jacobian * dq);
-            let (x_d, v_d, a_d) = ex.reference(t);
+            let (x_d, v_d, a_d) = trajectory.axes_at(&axes, t);
             let f_ext = arm.contact_force();
             let sample = Sample {
                 x,
                 f_ext,
                 v,
-                x_d: x_d + p_0,
+                x_d,
                 v_d,
                 a_d,
                 lambda_d: eye * ex.lambda.at(t),

@@ -313,6 +313,143 @@ impl Trajectory {
     }
 }
 
+/// The reference axis by axis, for the arm experiments and the scenario
+/// FMUs: axis `i` follows `offset_i + scale_i A sin(w_i t + phase_i)` with
+/// `w_i = omega + i omega_step` (`i` from 0), plus `shift_i b(t)` where `b`
+/// is a quintic blend from 0 to 1 over `[shift_time, shift_time +
+/// shift_duration]` (zero velocity and acceleration at both ends: a smooth
+/// move, no jump), plus the trajectory's `goal_offset` from `goal_time` on (a
+/// jump). The default is [`Trajectory::at`] on every axis, bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Axes<const N: usize> {
+    pub offset: [f64; N],
+    pub scale: [f64; N],
+    pub phase: [f64; N],
+    pub omega_step: f64,
+    pub shift: [f64; N],
+    pub shift_time: f64,
+    pub shift_duration: f64,
+}
+
+impl<const N: usize> Default for Axes<N> {
+    fn default() -> Self {
+        Self {
+            offset: [0.0; N],
+            scale: [1.0; N],
+            phase: [0.0; N],
+            omega_step: 0.0,
+            shift: [0.0; N],
+            shift_time: 0.0,
+            shift_duration: 1.0,
+        }
+    }
+}
+
+impl<const N: usize> Axes<N> {
+    /// `(b, b', b'')` of the quintic blend at `t`.
+    fn blend(&self, t: f64) -> (f64, f64, f64) {
+        let d = self.shift_duration;
+        if t < self.shift_time {
+            (0.0, 0.0, 0.0)
+        } else if t >= self.shift_time + d {
+            (1.0, 0.0, 0.0)
+        } else {
+            let u = (t - self.shift_time) / d;
+            let u2 = u * u;
+            (
+                u2 * u * (10.0 - 15.0 * u + 6.0 * u2),
+                30.0 * u2 * (1.0 - 2.0 * u + u2) / d,
+                60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (d * d),
+            )
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let finite = |name: &str, v: &[f64]| {
+            if v.iter().all(|x| x.is_finite()) {
+                Ok(())
+            } else {
+                Err(ConfigError::new(name, "must be finite"))
+            }
+        };
+        finite("trajectory.offset", &self.offset)?;
+        finite("trajectory.scale", &self.scale)?;
+        finite("trajectory.phase", &self.phase)?;
+        finite("trajectory.shift", &self.shift)?;
+        check(
+            "trajectory.omega_step",
+            true,
+            self.omega_step,
+            "a finite number",
+        )?;
+        check(
+            "trajectory.shift_time",
+            self.shift_time >= 0.0,
+            self.shift_time,
+            ">= 0 s",
+        )?;
+        check(
+            "trajectory.shift_duration",
+            self.shift_duration > 0.0,
+            self.shift_duration,
+            "> 0 s",
+        )
+    }
+}
+
+impl Trajectory {
+    /// `(x_d, v_d, a_d)` of every axis at t, shaped by `axes`. Each term
+    /// `axes` adds is added only where it is not zero, so that the default
+    /// gives [`Trajectory::at`]'s bits (a `+ 0.0` would turn a `-0.0` into
+    /// `0.0`).
+    pub fn axes_at<const N: usize>(
+        &self,
+        axes: &Axes<N>,
+        t: f64,
+    ) -> (Vector<N>, Vector<N>, Vector<N>) {
+        let (mut x, mut v, mut a) = (
+            Vector::<N>::zeros(),
+            Vector::<N>::zeros(),
+            Vector::<N>::zeros(),
+        );
+        let blend = axes.blend(t);
+        for i in 0..N {
+            let w = if axes.omega_step != 0.0 {
+                self.omega + axes.omega_step * i as f64
+            } else {
+                self.omega
+            };
+            let amp = if axes.scale[i] != 1.0 {
+                self.amplitude * axes.scale[i]
+            } else {
+                self.amplitude
+            };
+            let arg = if axes.phase[i] != 0.0 {
+                w * t + axes.phase[i]
+            } else {
+                w * t
+            };
+            let (s, c) = elementary::sin_cos(arg);
+            x[i] = if self.goal_offset != 0.0 && t >= self.goal_time {
+                amp * s + self.goal_offset
+            } else {
+                amp * s
+            };
+            v[i] = amp * w * c;
+            a[i] = -amp * w * w * s;
+            if axes.offset[i] != 0.0 {
+                x[i] += axes.offset[i];
+            }
+            if axes.shift[i] != 0.0 {
+                x[i] += axes.shift[i] * blend.0;
+                v[i] += axes.shift[i] * blend.1;
+                a[i] += axes.shift[i] * blend.2;
+            }
+        }
+        (x, v, a)
+    }
+}
+
 fn check(name: &str, ok: bool, v: f64, what: &str) -> Result<(), ConfigError> {
     if ok && v.is_finite() {
         Ok(())
@@ -641,6 +778,73 @@ impl ForceProfile {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn default_axes_are_the_trajectory_on_every_axis_bit_for_bit() {
+        let trajectories = [
+            Preset::Step.scenario().trajectory,
+            Trajectory {
+                amplitude: -0.3,
+                omega: -2.0,
+                goal_offset: 0.25,
+                goal_time: 1.0,
+            },
+        ];
+        for tr in trajectories {
+            for k in 0..3000 {
+                let t = k as f64 * 1e-3;
+                let (x, v, a) = tr.at(t);
+                let (xs, vs, as_) = tr.axes_at(&Axes::<3>::default(), t);
+                for i in 0..3 {
+                    assert_eq!(xs[i].to_bits(), x.to_bits(), "x at {t}");
+                    assert_eq!(vs[i].to_bits(), v.to_bits(), "v at {t}");
+                    assert_eq!(as_[i].to_bits(), a.to_bits(), "a at {t}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_shift_is_a_smooth_move_and_the_axes_their_own_sinusoids() {
+        let tr = Trajectory {
+            amplitude: 0.1,
+            omega: 2.0,
+            goal_offset: 0.0,
+            goal_time: 0.0,
+        };
+        let axes = Axes::<2> {
+            offset: [1.0, -1.0],
+            scale: [1.0, 0.0],
+            phase: [0.5, 0.0],
+            omega_step: 0.5,
+            shift: [0.0, -0.2],
+            shift_time: 1.0,
+            shift_duration: 0.5,
+        };
+        let at = |t: f64| tr.axes_at(&axes, t);
+        // axis 0: 1 + 0.1 sin(2 t + 0.5); axis 1: -1 moved to -1.2
+        let (x, v, _) = at(0.3);
+        assert!((x[0] - (1.0 + 0.1 * (0.6f64 + 0.5).sin())).abs() < 1e-15);
+        assert!((v[0] - 0.2 * (0.6f64 + 0.5).cos()).abs() < 1e-15);
+        assert_eq!((x[1], v[1]), (-1.0, 0.0));
+        let (x, v, a) = at(1.25);
+        assert!((x[1] + 1.1).abs() < 1e-15, "half way at the middle");
+        assert!(v[1] < 0.0 && a[1].abs() < 1e-12);
+        // continuous at both ends: position, velocity and acceleration
+        for end in [1.0, 1.5] {
+            let (before, after) = (at(end - 1e-9), at(end));
+            assert!((before.0[1] - after.0[1]).abs() < 1e-9);
+            assert!((before.1[1] - after.1[1]).abs() < 1e-6);
+            assert!((before.2[1] - after.2[1]).abs() < 1e-5);
+        }
+        assert_eq!(at(2.0).0[1], -1.2);
+        let mut bad = axes;
+        bad.shift_duration = 0.0;
+        assert_eq!(
+            bad.validate().unwrap_err().name,
+            "trajectory.shift_duration"
+        );
+    }
 
     const EXAMPLE: &str = r#"
 t_end = 100.0
