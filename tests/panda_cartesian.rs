@@ -74,14 +74,13 @@ fn the_flange_circles_presses_on_the_table_and_reaches_a_new_goal_passively() {
             "{kind:?}: {}",
             s.press_error
         );
-        // the new goal is reached (within 1 mm after 3 s)
+        // the circle about the new centre is tracked within 1 mm at the end
         assert!(s.final_error < 1e-3, "{kind:?}: {}", s.final_error);
         assert_eq!(m.reference_jumps, 1, "the goal change is the one jump");
-        // without the table, the model from the inputs leaves less for the
-        // tank to pay than a model frozen at the start pose (measured 1.0e-3
-        // J vs 3.9e-3 J, exponential). With the table, the sampled contact
-        // force dominates either way (a sensor sample held over a step of a
-        // 50 rad/s contact): 1.1e-2 J vs 1.3e-2 J; docs/panda.md.
+        // without the table, the model from the inputs leaves far less for
+        // the tank to pay than a model frozen at the start pose (measured
+        // 8.6e-4 J vs 0.23 J, exponential). With the table the sampled
+        // contact force adds to it (3.2e-3 J at 5e3 N/m); docs/panda.md.
         let free = CartesianExperiment {
             table_stiffness: 0.0,
             ..ex
@@ -100,7 +99,7 @@ fn the_flange_circles_presses_on_the_table_and_reaches_a_new_goal_passively() {
             exact.summary.model_error_energy.unwrap().abs(),
             frozen.summary.model_error_energy.unwrap().abs(),
         );
-        assert!(me_frozen > 2.0 * me_exact, "{me_frozen} {me_exact}");
+        assert!(me_frozen > 30.0 * me_exact, "{me_frozen} {me_exact}");
     }
 }
 

@@ -151,6 +151,9 @@ impl CartesianExperiment {
                 lambda: os.lambda,
                 mu: Matrix::<3>::zeros(),
             },
+            // the table's force is sensed at the sample and booked as held
+            // (ForceSensing::Held, the default): the trapezoid the point
+            // mass's wall uses measured a larger model error here (docs/panda.md)
             ..Default::default()
         })
     }
