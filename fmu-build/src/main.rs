@@ -144,9 +144,11 @@ fn run(args: Args) -> Result<(), String> {
             println!("wrote {}", path.display());
         }
     }
-    // the paper's experiment as an SSP package of the FMI 2.0 FMUs just written
+    // the SSP packages (the paper's, the Panda's) of the FMI 2.0 FMUs just written
     if args.fmi_versions.contains(&FmiVersion::Fmi2) {
-        println!("wrote {}", ssp::write(&args.out)?.display());
+        for path in ssp::write(&args.out)? {
+            println!("wrote {}", path.display());
+        }
     }
     if let Some(root) = &args.cross_check {
         if !args.fmi_versions.contains(&FmiVersion::Fmi2) {

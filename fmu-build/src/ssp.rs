@@ -1,6 +1,8 @@
-//! `dist/PaperExperiment.ssp` (SSP 1.0): the paper's experiment as a system
-//! of the three FMI 2.0 FMUs, from the same [`Experiment`] the study client
-//! runs. `SystemStructure.ssd` holds the components (with typed, united
+//! The SSP 1.0 packages: `dist/PaperExperiment.ssp`, the paper's experiment
+//! as a system of the three FMI 2.0 FMUs, from the same [`Experiment`] the
+//! study client runs, and `dist/PandaJointExperiment.ssp`,
+//! `dist/PandaCartesianExperiment.ssp`, the Panda's (docs/panda.md), from
+//! the experiments the native runner runs. `SystemStructure.ssd` holds the components (with typed, united
 //! connectors), the wiring, the units and a default experiment (with OSP's
 //! fixed-step annotation, so libcosim needs no step size);
 //! `resources/<preset>.ssv` holds one parameter set per preset, with
@@ -14,14 +16,15 @@ use fmi_layer::{Causality, Kind, Table};
 use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use tank_impedance_core::ControllerKind;
+use tank_impedance_core::{ControllerKind, RobotModelSource};
 use tank_impedance_fmus::experiment::{Connection, Experiment, Value, CONTROLLER, PLANT};
 use tank_impedance_fmus::FACTORIES;
+use tank_impedance_sim::panda::{ArmRun, JointExperiment};
+use tank_impedance_sim::panda_cartesian::CartesianExperiment;
 use tank_impedance_sim::scenario::Preset;
 use tank_impedance_sim::RunSpec;
 use zip::write::SimpleFileOptions;
 
-pub const FILE: &str = "PaperExperiment.ssp";
 const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
 const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
@@ -30,7 +33,8 @@ const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 const NS_OMS: &str =
     "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
 
-/// Outputs that are not wired but worth recording: what the paper plots.
+/// Outputs that are not wired but worth recording: what the paper plots,
+/// and the arm's energy books (each where the component has it).
 const MONITORED: &[(&str, &str)] = &[
     (CONTROLLER, "e"),
     (CONTROLLER, "T"),
@@ -39,19 +43,104 @@ const MONITORED: &[(&str, &str)] = &[
     (CONTROLLER, "model_error_energy"),
     (CONTROLLER, "reference_energy"),
     (PLANT, "a"),
+    (PLANT, "energy_residual"),
 ];
 
-/// The experiment of each preset: the exponential tank, exact update, as the
-/// FMUs' start values have it.
-pub fn experiments() -> Vec<(&'static str, Experiment)> {
-    Preset::ALL
+/// One SSP package: a system, its parameter sets and what it is.
+pub struct Package {
+    pub file: &'static str,
+    pub name: &'static str,
+    pub description: &'static str,
+    pub sets: Vec<(String, Experiment)>,
+    /// The set the SSD binds.
+    pub default: usize,
+}
+
+/// The paper's package: the experiment of each preset, the exponential
+/// tank, exact update, as the FMUs' start values have it; the SSD binds
+/// `step`.
+pub fn paper() -> Package {
+    let sets: Vec<(String, Experiment)> = Preset::ALL
         .iter()
         .map(|p| {
             let e = Experiment::new(&p.scenario(), RunSpec::new(ControllerKind::Exponential), 1)
                 .expect("the presets are valid experiments");
-            (p.name(), e)
+            (p.name().to_string(), e)
         })
-        .collect()
+        .collect();
+    let default = sets
+        .iter()
+        .position(|(n, _)| n == "step")
+        .expect("a step preset");
+    Package {
+        file: "PaperExperiment.ssp",
+        name: "PaperExperiment",
+        description: "The paper's section 5 experiment: the scenario drives the tank controller, which drives the robot (plant); x and v close the loop",
+        sets,
+        default,
+    }
+}
+
+/// The Panda's runs as the README's tables have them: the exponential
+/// tank, `model_error_gain` 0.5, the model from the inputs or frozen, no
+/// payload or an unknown 1 kg; `inputs` first.
+fn panda_sets(
+    make: impl Fn(RobotModelSource, f64, ArmRun) -> Experiment,
+) -> Vec<(String, Experiment)> {
+    let run = ArmRun {
+        kind: ControllerKind::Exponential,
+        model_error_gain: 0.5,
+    };
+    let mut sets = Vec::new();
+    for payload in [0.0, 1.0] {
+        for (model, name) in [
+            (RobotModelSource::Inputs, "inputs"),
+            (RobotModelSource::Parameters, "frozen"),
+        ] {
+            let suffix = if payload > 0.0 { "-payload1" } else { "" };
+            sets.push((format!("{name}{suffix}"), make(model, payload, run)));
+        }
+    }
+    sets
+}
+
+pub fn panda_joints() -> Package {
+    Package {
+        file: "PandaJointExperiment.ssp",
+        name: "PandaJointExperiment",
+        description: "The Panda in joint space (docs/panda.md): each joint tracks a sinusoid about the ready pose under the paper's time-varying impedance; the controller is told M(q), C(q, q'), g(q) every step",
+        sets: panda_sets(|model, payload, run| {
+            let ex = JointExperiment {
+                model,
+                payload,
+                ..Default::default()
+            };
+            Experiment::panda_joints(&ex, run).expect("the joint experiment is valid")
+        }),
+        default: 0,
+    }
+}
+
+pub fn panda_cartesian() -> Package {
+    Package {
+        file: "PandaCartesianExperiment.ssp",
+        name: "PandaCartesianExperiment",
+        description: "The Panda in task space (docs/panda.md): the flange tracks a circle, presses on a table (its sensed force is F_ext) while the stiffness varies, then gets a new goal; the controller is told Lambda_p, mu_p, F_g_p every step",
+        sets: panda_sets(|model, payload, run| {
+            let ex = CartesianExperiment {
+                model,
+                payload,
+                ..Default::default()
+            };
+            Experiment::panda_cartesian(&ex, run).expect("the task-space experiment is valid")
+        }),
+        default: 0,
+    }
+}
+
+/// Every package fmu-build writes.
+pub fn packages() -> Vec<Package> {
+    vec![paper(), panda_joints(), panda_cartesian()]
 }
 
 fn table(identifier: &str) -> Table {
@@ -301,7 +390,7 @@ struct ParameterSet {
     #[serde(rename = "@version")]
     version: &'static str,
     #[serde(rename = "@name")]
-    name: &'static str,
+    name: String,
     #[serde(rename = "ssv:Parameters")]
     parameters: Parameters,
     #[serde(rename = "ssv:Units")]
@@ -373,8 +462,10 @@ fn units(used: impl IntoIterator<Item = &'static str>) -> Units {
     }
 }
 
-/// `SystemStructure.ssd` of `e` (the components' FMUs in `resources/`).
-pub fn ssd(e: &Experiment, default_set: &str) -> String {
+/// `SystemStructure.ssd` of `package` (the components' FMUs in
+/// `resources/`): its default parameter set's system, bound to that set.
+pub fn ssd(package: &Package) -> String {
+    let (default_set, e) = &package.sets[package.default];
     let tables: Vec<Table> = e
         .components
         .iter()
@@ -392,10 +483,22 @@ pub fn ssd(e: &Experiment, default_set: &str) -> String {
                     .filter(|(comp, _)| *comp == c.name)
                     .map(|(_, var)| var.clone())
             });
+            // a monitored output's scalars (an N-vector's entries), where the
+            // component has it
             let monitored = MONITORED
                 .iter()
                 .filter(|(comp, _)| *comp == c.name)
-                .map(|(_, var)| var.to_string());
+                .flat_map(|(_, base)| {
+                    t.variables
+                        .iter()
+                        .filter(move |v| {
+                            v.name == *base
+                                || v.name
+                                    .strip_prefix(base)
+                                    .is_some_and(|r| r.starts_with('['))
+                        })
+                        .map(|v| v.name.clone())
+                });
             let mut names: Vec<String> = ends.chain(monitored).collect();
             // in the FMU's order, each once
             names.sort_by_key(|n| t.variables.iter().position(|v| &v.name == n));
@@ -440,12 +543,12 @@ pub fn ssd(e: &Experiment, default_set: &str) -> String {
         ns_ssv: NS_SSV,
         ns_osp: NS_OSP,
         ns_oms: NS_OMS,
-        name: "PaperExperiment",
+        name: package.name,
         version: "1.0",
         tool: format!("tank-impedance {}", env!("CARGO_PKG_VERSION")),
         system: System {
-            name: "PaperExperiment",
-            description: "The paper's section 5 experiment: the scenario drives the tank controller, which drives the robot (plant); x and v close the loop",
+            name: package.name,
+            description: package.description,
             bindings: Bindings {
                 binding: vec![Binding {
                     kind: "application/x-ssp-parameter-set",
@@ -489,9 +592,7 @@ pub fn ssd(e: &Experiment, default_set: &str) -> String {
                 annotation: OspAnnotation {
                     kind: "com.opensimulationplatform",
                     algorithm: OspAlgorithm {
-                        fixed: FixedStep {
-                            step: number(e.dt),
-                        },
+                        fixed: FixedStep { step: number(e.dt) },
                     },
                 },
             },
@@ -501,7 +602,7 @@ pub fn ssd(e: &Experiment, default_set: &str) -> String {
 }
 
 /// `resources/<name>.ssv`: every value `e` sets, `<component>.<variable>`.
-pub fn ssv(e: &Experiment, name: &'static str) -> String {
+pub fn ssv(e: &Experiment, name: &str) -> String {
     let mut used = Vec::new();
     let mut parameter = Vec::new();
     for c in &e.components {
@@ -528,31 +629,32 @@ pub fn ssv(e: &Experiment, name: &'static str) -> String {
         ns_ssv: NS_SSV,
         ns_ssc: NS_SSC,
         version: "1.0",
-        name,
+        name: name.to_string(),
         parameters: Parameters { parameter },
         units: units(used),
     };
     render("ssv:ParameterSet", &doc)
 }
 
-/// Writes `out/PaperExperiment.ssp` from the FMI 2.0 FMUs already in `out`.
-pub fn write(out: &Path) -> Result<PathBuf, String> {
-    let sets = experiments();
-    let (default_set, first) = (&sets[1].0, &sets[1].1);
-    debug_assert_eq!(*default_set, "step");
-    let mut entries: Vec<(String, Vec<u8>)> = vec![(
-        "SystemStructure.ssd".into(),
-        ssd(first, default_set).into_bytes(),
-    )];
+/// Writes every package into `out`, from the FMI 2.0 FMUs already there.
+pub fn write(out: &Path) -> Result<Vec<PathBuf>, String> {
+    packages().iter().map(|p| write_package(out, p)).collect()
+}
+
+/// Writes `out/<package.file>` from the FMI 2.0 FMUs already in `out`.
+fn write_package(out: &Path, package: &Package) -> Result<PathBuf, String> {
+    let first = &package.sets[package.default].1;
+    let mut entries: Vec<(String, Vec<u8>)> =
+        vec![("SystemStructure.ssd".into(), ssd(package).into_bytes())];
     for c in &first.components {
         let fmu = out.join(format!("{}.fmu", c.model_identifier));
         let bytes = std::fs::read(&fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
         entries.push((format!("resources/{}.fmu", c.model_identifier), bytes));
     }
-    for (name, e) in &sets {
+    for (name, e) in &package.sets {
         entries.push((format!("resources/{name}.ssv"), ssv(e, name).into_bytes()));
     }
-    let path = out.join(FILE);
+    let path = out.join(package.file);
     let file = std::fs::File::create(&path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut zip = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
@@ -571,8 +673,9 @@ mod tests {
 
     #[test]
     fn every_preset_is_a_parameter_set_and_the_ssd_wires_what_the_experiment_does() {
-        let sets = experiments();
-        let ssd = ssd(&sets[1].1, "step");
+        let package = paper();
+        let sets = &package.sets;
+        let ssd = ssd(&package);
         assert_eq!(ssd.matches("<ssd:Connection ").count(), 11, "{ssd}");
         assert!(
             ssd.contains(r#"<ssd:Connector name="x" kind="output">"#),
@@ -581,7 +684,7 @@ mod tests {
         assert!(ssd.contains(r#"<ssc:Real unit="m"/>"#), "{ssd}");
         assert!(ssd.contains(r#"<ssc:Unit name="N.s/m">"#), "{ssd}");
         assert!(ssd.contains(r#"baseStepSize="0.001""#), "{ssd}");
-        for (name, e) in &sets {
+        for (name, e) in sets {
             let ssv = ssv(e, name);
             assert!(ssv.contains(&format!(r#"name="{name}""#)));
             assert!(
@@ -598,5 +701,40 @@ mod tests {
             ),
             "{random}"
         );
+    }
+
+    #[test]
+    fn the_panda_packages_wire_the_arm_and_hold_four_parameter_sets() {
+        for (package, arm, wires) in [
+            // 7 + 7 + 7 + 49 x 3 reference, 7 F_ext, 7 + 7 + 49 + 49 + 7 from the
+            // arm, 7 + 7 into it
+            (panda_joints(), "PandaJoints", 21 + 147 + 7 + 119 + 14),
+            // 3 x 3 + 9 x 3 reference, 3 + 3 + 9 + 9 + 3 + 3 from the arm, 3 into it
+            (panda_cartesian(), "PandaCartesian", 9 + 27 + 30 + 3),
+        ] {
+            let ssd = ssd(&package);
+            assert_eq!(ssd.matches("<ssd:Connection ").count(), wires, "{arm}");
+            assert!(ssd.contains(&format!(r#"source="resources/{arm}.fmu""#)));
+            assert!(ssd.contains(r#"source="resources/inputs.ssv""#));
+            assert!(ssd.contains(r#"<ssd:Connector name="energy_residual" kind="output">"#));
+            let names: Vec<&str> = package.sets.iter().map(|(n, _)| n.as_str()).collect();
+            assert_eq!(
+                names,
+                ["inputs", "frozen", "inputs-payload1", "frozen-payload1"]
+            );
+            let frozen = ssv(&package.sets[1].1, "frozen");
+            assert!(frozen.contains(
+                r#"<ssv:Parameter name="controller.robot_model_code">
+      <ssv:Integer value="1"/>"#
+            ));
+            let loaded = ssv(&package.sets[2].1, "inputs-payload1");
+            assert!(
+                loaded.contains(
+                    r#"<ssv:Parameter name="plant.payload">
+      <ssv:Real value="1" unit="kg"/>"#
+                ),
+                "{loaded}"
+            );
+        }
     }
 }

@@ -63,10 +63,19 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
         all
     };
     let names = fmus(&a);
+    let fmus_per_version = tank_impedance_fmus::FACTORIES.len();
+    let packages = names
+        .iter()
+        .filter(|n| n.extension() == Some("ssp".as_ref()));
+    assert_eq!(
+        packages.count(),
+        3,
+        "the paper's and the Panda's SSP packages"
+    );
     assert_eq!(
         names.len(),
-        23,
-        "11 FMI 2.0 and 11 FMI 3.0 FMUs and the SSP package: {names:?}"
+        2 * fmus_per_version + 3,
+        "every FMU in FMI 2.0 and 3.0 and the SSP packages: {names:?}"
     );
     assert_eq!(fmus(&b), names);
     for name in &names {

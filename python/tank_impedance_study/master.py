@@ -406,7 +406,14 @@ def run(experiment: dict, fmus: dict[str, tuple[str, str]], controller: str, sce
         e_vr = ctrl.vrs("e")
         f_vr = ctrl.vrs("F_tau")
         mon_vr = ctrl.vrs("T", "passivity_margin", "model_error_energy", "reference_energy")
-        xv_vr = plant.vrs("x", "v")
+        # the plant's outputs the controller takes as x and v (the point
+        # mass's x, v; an arm's q, dq or p, dp)
+        xv_vr = [
+            comps[w["from"][0]].vr[w["from"][1]]
+            for base in ("x", "v")
+            for w in experiment["connections"]
+            if w["to"][0] == "controller" and w["to"][1].split("[", 1)[0] == base
+        ]
         has_tank = controller != "conventional"
         summary = {
             "controller": controller,

@@ -11,70 +11,24 @@ that reads the same package and steps the FMUs in that engine's order.
 """
 
 import os
-import tempfile
 import xml.etree.ElementTree as ET
-import zipfile
 
 import numpy as np
 import pytest
 from fmpy.ssp.ssd import read_ssd, read_ssv
 from fmpy.ssp.simulation import simulate_ssp
 
-from tank_impedance_study.master import Fmu, dist_dir, run_like_libcosim
+from tank_impedance_study.master import dist_dir, run_like_libcosim
+from tank_impedance_study.ssp import NS, Package
 
 SSP = os.path.join(dist_dir(), "PaperExperiment.ssp")
-NS = {
-    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-}
 PRESETS = ["free", "step", "random"]
 DT, T_END = 1e-3, 25.0  # the step preset's force comes at 20 s
 
 
-class Package:
-    """The SSP as our masters read it (ElementTree, not fmpy.ssp)."""
-
-    def __init__(self):
-        self.dir = tempfile.mkdtemp()
-        zipfile.ZipFile(SSP).extractall(self.dir)
-        root = ET.parse(os.path.join(self.dir, "SystemStructure.ssd")).getroot()
-        self.components = []  # (name, FMU path, [(connector, kind)])
-        for c in root.find("ssd:System/ssd:Elements", NS):
-            connectors = [(k.get("name"), k.get("kind")) for k in c.find("ssd:Connectors", NS)]
-            self.components.append((c.get("name"), os.path.join(self.dir, c.get("source")), connectors))
-        self.wires = [
-            (w.get("startElement"), w.get("startConnector"), w.get("endElement"), w.get("endConnector"))
-            for w in root.find("ssd:System/ssd:Connections", NS)
-        ]
-        experiment = root.find("ssd:DefaultExperiment", NS)
-        self.stop = float(experiment.get("stopTime"))
-
-    def parameters(self, preset):
-        """{component: {variable: value}} of resources/<preset>.ssv."""
-        root = ET.parse(os.path.join(self.dir, "resources", f"{preset}.ssv")).getroot()
-        out = {}
-        for p in root.find("ssv:Parameters", NS):
-            component, variable = p.get("name").split(".", 1)
-            real, integer = p.find("ssv:Real", NS), p.find("ssv:Integer", NS)
-            out.setdefault(component, {})[variable] = float(real.get("value")) if real is not None else int(integer.get("value"))
-        return out
-
-    def instances(self, preset, tag):
-        params = self.parameters(preset)
-        made = {}
-        for name, path, _ in self.components:
-            ident = os.path.splitext(os.path.basename(path))[0]
-            f = Fmu(ident, f"{tag}-{name}")
-            made[name] = f
-            f.slave.setupExperiment(startTime=0.0)
-            f.set_start(params.get(name, {}))
-        return made
-
-
 @pytest.fixture(scope="module")
 def package():
-    return Package()
+    return Package(SSP)
 
 
 def test_the_package_validates_and_holds_what_the_experiment_needs(package):
@@ -165,7 +119,7 @@ def libcosim_run(preset, record, apply=True):
     from libcosimpy.CosimObserver import CosimObserver
 
     log_output_level(CosimLogLevel.ERROR)
-    pkg = Package()
+    pkg = Package(SSP)
     ex = CosimExecution.from_ssp_file(SSP, step_size=int(round(DT * 1e9)))
     index = {name: ex.slave_index_from_instance_name(name) for name, _, _ in pkg.components}
     vrs = {}

@@ -4,6 +4,8 @@
 //! `tank-impedance plan` prints it (with every run of a study) for the study client, and an FMU
 //! master that follows it reproduces the native runner (`sim::run`).
 
+mod panda;
+
 use crate::{ControllerFmu, PlantFmu, ScenarioFmu};
 use fmi_layer::{Causality, Kind, Table};
 use serde::Serialize;
@@ -172,22 +174,8 @@ impl Experiment {
         p.set("wall_D", Real(wall.d))?;
         p.set("F_g", Real(sc.plant.f_g))?;
 
-        let mut wires = Vec::new();
-        let table = |component: &str| match component {
-            SCENARIO => &s.table,
-            CONTROLLER => &c.table,
-            _ => &p.table,
-        };
-        let mut wire = |from: &'static str, out: &str, to: &'static str, input: &str| {
-            let (outs, ins) = (names(table(from), out, N), names(table(to), input, N));
-            assert_eq!(outs.len(), ins.len(), "{from}.{out} -> {to}.{input}");
-            for (a, b) in outs.into_iter().zip(ins) {
-                wires.push(Connection {
-                    from: (from, a),
-                    to: (to, b),
-                });
-            }
-        };
+        let mut wiring = Wiring::new(N, [&s, &c, &p]);
+        let mut wire = |from, out: &str, to, input: &str| wiring.wire(from, out, to, input);
         for signal in REFERENCE {
             wire(SCENARIO, signal, CONTROLLER, signal);
         }
@@ -204,9 +192,44 @@ impl Experiment {
             t_end: sc.t_end,
             dt: sc.dt,
             dof: N,
+            connections: wiring.wires,
             components: vec![s.done(), c.done(), p.done()],
-            connections: wires,
         })
+    }
+}
+
+/// The connections of an experiment, each entry of a vector or matrix
+/// signal wired to the same entry of the input.
+struct Wiring<'a> {
+    n: usize,
+    values: [&'a Values; 3],
+    wires: Vec<Connection>,
+}
+
+impl<'a> Wiring<'a> {
+    fn new(n: usize, values: [&'a Values; 3]) -> Self {
+        Self {
+            n,
+            values,
+            wires: Vec::new(),
+        }
+    }
+
+    fn table(&self, component: &str) -> &Table {
+        let v = self.values.iter().find(|v| v.component == component);
+        &v.expect("one of the experiment's components").table
+    }
+
+    fn wire(&mut self, from: &'static str, out: &str, to: &'static str, input: &str) {
+        let outs = names(self.table(from), out, self.n);
+        let ins = names(self.table(to), input, self.n);
+        assert_eq!(outs.len(), ins.len(), "{from}.{out} -> {to}.{input}");
+        for (a, b) in outs.into_iter().zip(ins) {
+            self.wires.push(Connection {
+                from: (from, a),
+                to: (to, b),
+            });
+        }
     }
 }
 
@@ -264,6 +287,26 @@ impl Values {
             };
             self.check(&name, v)?;
             self.set.push(Parameter { name, value: v });
+        }
+        Ok(())
+    }
+
+    /// Sets each entry of the vector `base` (or its every scalar, row by row
+    /// for a matrix) to the next of `values`.
+    fn set_each(&mut self, base: &str, values: &[f64]) -> Result<(), ConfigError> {
+        let names = names(&self.table, base, self.n);
+        if names.len() != values.len() {
+            return Err(ConfigError::new(
+                format!("{}.{base}", self.component),
+                format!("{} values for {} entries", values.len(), names.len()),
+            ));
+        }
+        for (name, &x) in names.into_iter().zip(values) {
+            self.check(&name, Value::Real(x))?;
+            self.set.push(Parameter {
+                name,
+                value: Value::Real(x),
+            });
         }
         Ok(())
     }
