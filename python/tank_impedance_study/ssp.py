@@ -98,3 +98,39 @@ class Package:
             "components": components,
             "connections": [{"from": [a, va], "to": [b, vb]} for a, va, b, vb in self.wires],
         }
+
+
+def libcosim_run(package: Package, parameters: dict | None, record: list, t_end: float, dt: float):
+    """Runs `package` in OSP libcosim (`CosimExecution.from_ssp_file`) with
+    `parameters` ({component: {variable: value}}, e.g. a set's) as initial
+    values: libcosim does not apply the SSD's system-level parameter binding,
+    so without them the FMUs run at their start values. Returns the
+    `record`ed (component, variable) after each step, until t_end or the
+    step that failed."""
+    import numpy as np
+    from fmpy import read_model_description
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.ERROR)
+    ex = CosimExecution.from_ssp_file(package.path, step_size=int(round(dt * 1e9)))
+    index = {name: ex.slave_index_from_instance_name(name) for name, _, _ in package.components}
+    vrs = {}
+    for name, path, _ in package.components:
+        vrs[name] = {v.name: (v.valueReference, v.type) for v in read_model_description(path).modelVariables}
+    for component, values in (parameters or {}).items():
+        for variable, value in values.items():
+            vr, kind = vrs[component][variable]
+            if kind == "Real":
+                assert ex.real_initial_value(index[component], vr, float(value))
+            else:
+                assert ex.integer_initial_value(index[component], vr, int(value))
+    obs = CosimObserver.create_last_value()
+    ex.add_observer(observer=obs)
+    rows = []
+    for _ in range(int(round(t_end / dt))):
+        if not ex.step():
+            break
+        rows.append([obs.last_real_values(index[m], [vrs[m][n][0]])[0] for m, n in record])
+    return np.array(rows)

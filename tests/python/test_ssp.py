@@ -19,6 +19,7 @@ from fmpy.ssp.ssd import read_ssd, read_ssv
 from fmpy.ssp.simulation import simulate_ssp
 
 from tank_impedance_study.master import dist_dir, run_like_libcosim
+from tank_impedance_study import ssp
 from tank_impedance_study.ssp import NS, Package
 
 SSP = os.path.join(dist_dir(), "PaperExperiment.ssp")
@@ -114,34 +115,8 @@ def test_fmpy_simulate_ssp_equals_our_master_and_stays_passive(package, preset, 
 
 
 def libcosim_run(preset, record, apply=True):
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.ERROR)
     pkg = Package(SSP)
-    ex = CosimExecution.from_ssp_file(SSP, step_size=int(round(DT * 1e9)))
-    index = {name: ex.slave_index_from_instance_name(name) for name, _, _ in pkg.components}
-    vrs = {}
-    for name, path, _ in pkg.components:
-        from fmpy import read_model_description
-
-        md = read_model_description(path)
-        vrs[name] = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
-    for component, values in (pkg.parameters(preset) if apply else {}).items():
-        for variable, value in values.items():
-            vr, kind = vrs[component][variable]
-            if kind == "Real":
-                assert ex.real_initial_value(index[component], vr, float(value))
-            else:
-                assert ex.integer_initial_value(index[component], vr, int(value))
-    obs = CosimObserver.create_last_value()
-    ex.add_observer(observer=obs)
-    rows = []
-    for _ in range(int(round(T_END / DT))):
-        ex.step()
-        rows.append([obs.last_real_values(index[m], [vrs[m][n][0]])[0] for m, n in record])
-    return np.array(rows)
+    return ssp.libcosim_run(pkg, pkg.parameters(preset) if apply else None, record, T_END, DT)
 
 
 def fmpy_like_libcosim(package, preset, record):
