@@ -11,7 +11,8 @@
 #   ./run-paper.sh --smoke          2 s of each run, into dist/smoke/ (what ./run-tests.sh checks)
 #
 # Then the Panda's joint-space and task-space experiments (docs/panda.md),
-# natively, into dist/panda/ and dist/panda-cartesian/, with their plots.
+# natively, into dist/panda/ and dist/panda-cartesian/, with their plots, and
+# their SSP packages in fmpy (dist/panda-ssp/).
 set -euo pipefail
 cd "$(dirname "$0")"
 every=10 t_end=100 out=dist platforms=linux64
@@ -55,3 +56,7 @@ for experiment in panda-joints panda-cartesian; do
     done
 done
 .venv/bin/python examples/panda_plots.py --csv "$out" --out "$out/plots"
+# ... and the same as SSP packages in fmpy: every parameter set of
+# PandaJointExperiment.ssp and PandaCartesianExperiment.ssp against the
+# native runs above, bit for bit (it exits 1 where not)
+.venv/bin/python examples/panda_ssp.py --dist "$out" --out "$out/panda-ssp"

@@ -69,6 +69,10 @@ def main(out: Path, log: Path) -> list[str]:
             png = out / "plots" / f"panda-{experiment}-{model}.png"
             if not png.read_bytes().startswith(b"\x89PNG"):
                 problems.append(f"{png}: not a PNG")
+    for package in ["PandaJointExperiment", "PandaCartesianExperiment"]:
+        for parameter_set in ["inputs", "frozen", "inputs-payload1", "frozen-payload1"]:
+            if not (out / "panda-ssp" / f"{package}-{parameter_set}.json").exists():
+                problems.append(f"{package}.ssp's {parameter_set} left no summary in fmpy")
     for tank in ["quadratic", "exponential"]:
         if not (out / "paper" / f"paper-step-{tank}-T0_1e0.json").exists():
             problems.append(f"the paper update's {tank} run left no summary")
@@ -81,4 +85,4 @@ if __name__ == "__main__":
         print(f"check_paper_smoke: {p}", file=sys.stderr)
     if found:
         sys.exit(1)
-    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs and 24 Panda runs, their CSVs, summaries and plots; fmpy equals the native runner")
+    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs, 24 Panda runs and 8 Panda SSP runs, their CSVs, summaries and plots; fmpy equals the native runner")
