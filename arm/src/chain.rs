@@ -96,7 +96,7 @@ impl<const N: usize> Chain<N> {
     pub fn joints(&self, q: &JointVector<N>) -> Joints<N> {
         let mut x = [Transform::identity(); N];
         for i in 0..N {
-            x[i] = Transform::rot_z(q[i]).after(&self.tree[i]);
+            x[i] = Transform::rot_z_after(q[i], &self.tree[i]);
         }
         Joints { x }
     }
@@ -249,7 +249,8 @@ impl<const N: usize> Chain<N> {
             d[i] = u[i][AXIS];
             torque[i] = tau[i] - pa[i][AXIS];
             if i > 0 {
-                let articulated = ia[i] - u[i] * u[i].transpose() / d[i];
+                // I^A - U U^T / D, one division per entry of U
+                let articulated = ia[i] - u[i] * (u[i] / d[i]).transpose();
                 let bias = pa[i] + articulated * c[i] + u[i] * (torque[i] / d[i]);
                 let back_i = inertia_back(&k.x[i], &articulated);
                 ia[i - 1] += back_i;

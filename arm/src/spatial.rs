@@ -55,6 +55,21 @@ impl Transform {
         }
     }
 
+    /// `rot_z(q).after(first)`, without the products by the rotation's
+    /// zeros and one (the same numbers: those products add nothing).
+    pub fn rot_z_after(q: f64, first: &Transform) -> Transform {
+        let (s, c) = libm::sincos(q);
+        let f = &first.e;
+        Transform {
+            e: Matrix3::from_fn(|i, j| match i {
+                0 => c * f[(0, j)] + s * f[(1, j)],
+                1 => -s * f[(0, j)] + c * f[(1, j)],
+                _ => f[(2, j)],
+            }),
+            r: first.r,
+        }
+    }
+
     /// `self` after `first`: from `first`'s source frame to `self`'s target.
     pub fn after(&self, first: &Transform) -> Transform {
         Transform {
@@ -141,11 +156,22 @@ pub fn inertia_back(x: &Transform, inertia_b: &Matrix6) -> Matrix6 {
     let a = et * block(0, 0) * x.e;
     let b = et * block(0, 3) * x.e;
     let d = et * block(3, 3) * x.e;
-    let rx = x.r.cross_matrix();
-    let d_rx = d * rx;
-    let top_right = b + rx * d;
-    let top_left = a - b * rx + rx * b.transpose() - rx * d_rx;
     let mut out = Matrix6::zeros();
+    if x.r == Vector3::zeros() {
+        // a pure rotation (two of the Panda's seven joints)
+        out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a);
+        out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b);
+        out.fixed_view_mut::<3, 3>(3, 0).copy_from(&b.transpose());
+        out.fixed_view_mut::<3, 3>(3, 3).copy_from(&d);
+        return out;
+    }
+    // with r~^T = -r~ and D' symmetric: r~ B'^T = -(B' r~)^T and r~ D' r~ =
+    // (r~ D') r~, three products where the formula has five
+    let rx = x.r.cross_matrix();
+    let rx_d = rx * d;
+    let b_rx = b * rx;
+    let top_right = b + rx_d;
+    let top_left = a - b_rx - b_rx.transpose() - rx_d * rx;
     out.fixed_view_mut::<3, 3>(0, 0).copy_from(&top_left);
     out.fixed_view_mut::<3, 3>(0, 3).copy_from(&top_right);
     out.fixed_view_mut::<3, 3>(3, 0)
@@ -185,6 +211,7 @@ mod tests {
         assert!((x.force_back(&v) - x.matrix().transpose() * v).amax() < 1e-15);
         let y = Transform::rot_z(0.4);
         let yx = y.after(&x);
+        assert_eq!(Transform::rot_z_after(0.4, &x), yx);
         assert!((yx.matrix() - y.matrix() * x.matrix()).amax() < 1e-15);
     }
 
