@@ -243,58 +243,43 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         json,
     } = args;
     let gain = model_error_gain.unwrap_or(0.0);
-    if let Some(PresetArg::PandaCartesian) = scenario {
-        let mut ex = sim::panda_cartesian::CartesianExperiment {
-            model: robot_model,
-            ..Default::default()
-        };
-        if let Some(dt) = dt {
-            ex.dt = dt;
-        }
-        if let Some(t) = t_end {
-            ex.t_end = t;
-        }
-        if let Some(t0) = t0 {
-            ex.tank.t_0 = t0;
-        }
-        if let Some(m) = payload {
-            ex.payload = m;
-        }
-        if let Some(k) = table_stiffness {
-            ex.table_stiffness = k;
-        }
+    if let Some(arm @ (PresetArg::PandaJoints | PresetArg::PandaCartesian)) = scenario {
         let run = sim::panda::ArmRun {
             kind: controller,
             model_error_gain: gain,
         };
-        let r = to_files::<3>(csv.as_deref(), json.as_deref(), 1, |observe| {
-            sim::panda_cartesian::run_cartesian(&ex, run, observe)
-        })?;
-        report(&r);
-        return Ok(());
-    }
-    if let Some(PresetArg::PandaJoints) = scenario {
-        let mut ex = sim::panda::JointExperiment {
-            model: robot_model,
-            ..Default::default()
+        let set = |target: &mut f64, value: Option<f64>| {
+            if let Some(v) = value {
+                *target = v;
+            }
         };
-        if let Some(dt) = dt {
-            ex.dt = dt;
-        }
-        if let Some(t) = t_end {
-            ex.t_end = t;
-        }
-        if let Some(t0) = t0 {
-            ex.tank.t_0 = t0;
-        }
-        if let Some(m) = payload {
-            ex.payload = m;
-        }
-        let run = sim::panda::ArmRun {
-            kind: controller,
-            model_error_gain: gain,
+        let (csv, json) = (csv.as_deref(), json.as_deref());
+        let r = if matches!(arm, PresetArg::PandaJoints) {
+            let mut ex = sim::panda::JointExperiment {
+                model: robot_model,
+                ..Default::default()
+            };
+            set(&mut ex.dt, dt);
+            set(&mut ex.t_end, t_end);
+            set(&mut ex.tank.t_0, t0);
+            set(&mut ex.payload, payload);
+            to_files::<7>(csv, json, 1, |observe| {
+                sim::panda::run_joints(&ex, run, observe)
+            })?
+        } else {
+            let mut ex = sim::panda_cartesian::CartesianExperiment {
+                model: robot_model,
+                ..Default::default()
+            };
+            set(&mut ex.dt, dt);
+            set(&mut ex.t_end, t_end);
+            set(&mut ex.tank.t_0, t0);
+            set(&mut ex.payload, payload);
+            set(&mut ex.table_stiffness, table_stiffness);
+            to_files::<3>(csv, json, 1, |observe| {
+                sim::panda_cartesian::run_cartesian(&ex, run, observe)
+            })?
         };
-        let r = panda_to_files(&ex, run, csv.as_deref(), json.as_deref())?;
         report(&r);
         return Ok(());
     }
@@ -369,19 +354,6 @@ fn create(p: &Path) -> Result<BufWriter<File>, Failure> {
     File::create(p)
         .map(BufWriter::new)
         .map_err(|e| format!("{}: {e}", p.display()))
-}
-
-/// The Panda's joint-space experiment, with the same CSV and JSON as the
-/// other presets.
-fn panda_to_files(
-    ex: &sim::panda::JointExperiment,
-    run: sim::panda::ArmRun,
-    csv: Option<&Path>,
-    json: Option<&Path>,
-) -> Result<RunResult, Failure> {
-    to_files::<7>(csv, json, 1, |observe| {
-        sim::panda::run_joints(ex, run, observe)
-    })
 }
 
 fn opt(v: Option<f64>, prec: usize) -> String {

@@ -137,19 +137,7 @@ impl JointExperiment {
     }
 
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(ConfigError::new(name, format!("must be positive, got {v}")))
-            }
-        };
-        positive("dt", self.dt)?;
-        positive("t_end", self.t_end)?;
-        if !(self.payload.is_finite() && self.payload >= 0.0) {
-            return Err(ConfigError::new("payload", "must be >= 0 kg"));
-        }
-        Ok(())
+        check_run(self.dt, self.t_end, self.payload)
     }
 }
 
@@ -171,23 +159,14 @@ pub fn run_joints(
     observe: impl FnMut(&Sample<N>, &Step<N>),
 ) -> Result<RunResult, ConfigError> {
     ex.validate()?;
-    let gravity = panda::GRAVITY.into();
-    let model = panda::panda(gravity).map_err(|e| ConfigError::new("urdf", e.to_string()))?;
+    let model = model()?;
     let mut cfg = ex.controller_config(&model);
     cfg.model_error_gain = run.model_error_gain;
     let mut controller = build_controller(run.kind, &cfg)?;
-    let mut arm = ArmPlant::new(
-        model.with_tip_mass(ex.payload),
-        JointVector::zeros(),
-        panda::ready(),
-        JointVector::zeros(),
-    );
+    let mut arm = at_rest(&model, ex.payload);
     let eye = Matrix::<N>::identity();
-    let scenario = match ex.model {
-        RobotModelSource::Inputs => "panda-joints",
-        RobotModelSource::Parameters => "panda-joints-frozen",
-    };
-    let mut result = RunResult::new(run.kind, scenario, ex.dt, ex.t_end);
+    let scenario = scenario_name("panda-joints", ex.model);
+    let mut result = RunResult::new(run.kind, &scenario, ex.dt, ex.t_end);
     drive(
         &mut arm,
         &mut controller,
@@ -223,6 +202,50 @@ pub fn run_joints(
         observe,
     );
     Ok(result.finish())
+}
+
+/// The Panda as the controller is told it is: its URDF, gravity along -z.
+pub fn model() -> Result<Chain<N>, ConfigError> {
+    panda::panda(panda::GRAVITY.into()).map_err(|e| ConfigError::new("urdf", e.to_string()))
+}
+
+/// The arm of both experiments: the model with `payload` kg at the flange,
+/// no friction, at rest in the ready pose.
+pub(crate) fn at_rest(model: &Chain<N>, payload: f64) -> ArmPlant<N> {
+    ArmPlant::new(
+        model.with_tip_mass(payload),
+        JointVector::zeros(),
+        panda::ready(),
+        JointVector::zeros(),
+    )
+}
+
+/// What both arm experiments check of a run: positive `dt` and `t_end`, a
+/// payload of at least 0 kg.
+pub(crate) fn check_run(dt: f64, t_end: f64, payload: f64) -> Result<(), ConfigError> {
+    positive("dt", dt)?;
+    positive("t_end", t_end)?;
+    if !(payload.is_finite() && payload >= 0.0) {
+        return Err(ConfigError::new("payload", "must be >= 0 kg"));
+    }
+    Ok(())
+}
+
+pub(crate) fn positive(name: &str, v: f64) -> Result<(), ConfigError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::new(name, format!("must be positive, got {v}")))
+    }
+}
+
+/// The scenario name of an arm experiment's summary: `base`, or
+/// `base-frozen` with the model frozen at the start pose.
+pub(crate) fn scenario_name(base: &str, model: RobotModelSource) -> String {
+    match model {
+        RobotModelSource::Inputs => base.to_string(),
+        RobotModelSource::Parameters => format!("{base}-frozen"),
+    }
 }
 
 /// The loop both arm experiments share, as a co-simulation master runs it

@@ -6,12 +6,12 @@
 //! all in the scenario FMU's terms ([`Axes`]). The sensed
 //! contact force is the controller's `F_ext`.
 
-use crate::panda::{drive, ArmRun};
+use crate::panda::{at_rest, check_run, drive, model, positive, scenario_name, ArmRun};
 use crate::runner::RunResult;
 use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
 use tank_impedance_arm::nalgebra::Vector3;
-use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector, Table};
+use tank_impedance_arm::{panda, Chain, JointVector, Table};
 use tank_impedance_core::{
     build_controller, ControllerConfig, Matrix, RobotModel, RobotModelSource, Sample, Step,
     TankParams,
@@ -159,19 +159,8 @@ impl CartesianExperiment {
     }
 
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let positive = |name: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(ConfigError::new(name, format!("must be positive, got {v}")))
-            }
-        };
-        positive("dt", self.dt)?;
-        positive("t_end", self.t_end)?;
+        check_run(self.dt, self.t_end, self.payload)?;
         positive("press_duration", self.press_duration)?;
-        if !(self.payload.is_finite() && self.payload >= 0.0) {
-            return Err(ConfigError::new("payload", "must be >= 0 kg"));
-        }
         if !(self.table_stiffness.is_finite() && self.table_stiffness >= 0.0) {
             return Err(ConfigError::new("table_stiffness", "must be >= 0 N/m"));
         }
@@ -192,29 +181,19 @@ pub fn run_cartesian(
     observe: impl FnMut(&Sample<3>, &Step<3>),
 ) -> Result<RunResult, ConfigError> {
     ex.validate()?;
-    let model =
-        panda::panda(panda::GRAVITY.into()).map_err(|e| ConfigError::new("urdf", e.to_string()))?;
+    let model = model()?;
     let mut cfg = ex.controller_config(&model)?;
     cfg.model_error_gain = run.model_error_gain;
     let mut controller = build_controller(run.kind, &cfg)?;
-    let q0 = panda::ready();
-    let p_0 = model.kinematics(&q0).tip_origin;
-    let mut arm = ArmPlant::new(
-        model.with_tip_mass(ex.payload),
-        JointVector::zeros(),
-        q0,
-        JointVector::zeros(),
-    );
+    let p_0 = model.kinematics(&panda::ready()).tip_origin;
+    let mut arm = at_rest(&model, ex.payload);
     if ex.table_stiffness > 0.0 {
         arm = arm.with_table(ex.table(&p_0));
     }
     let (trajectory, axes) = ex.trajectory(&p_0);
     let eye = Matrix::<3>::identity();
-    let scenario = match ex.model {
-        RobotModelSource::Inputs => "panda-cartesian",
-        RobotModelSource::Parameters => "panda-cartesian-frozen",
-    };
-    let mut result = RunResult::new(run.kind, scenario, ex.dt, ex.t_end);
+    let scenario = scenario_name("panda-cartesian", ex.model);
+    let mut result = RunResult::new(run.kind, &scenario, ex.dt, ex.t_end);
     drive(
         &mut arm,
         &mut controller,

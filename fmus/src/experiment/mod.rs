@@ -285,8 +285,7 @@ impl Values {
                 (Value::Real(_), true) => Value::Real(0.0),
                 _ => value,
             };
-            self.check(&name, v)?;
-            self.set.push(Parameter { name, value: v });
+            self.push(name, v)?;
         }
         Ok(())
     }
@@ -302,12 +301,15 @@ impl Values {
             ));
         }
         for (name, &x) in names.into_iter().zip(values) {
-            self.check(&name, Value::Real(x))?;
-            self.set.push(Parameter {
-                name,
-                value: Value::Real(x),
-            });
+            self.push(name, Value::Real(x))?;
         }
+        Ok(())
+    }
+
+    /// Sets the scalar variable `name`, checked against the table.
+    fn push(&mut self, name: String, value: Value) -> Result<(), ConfigError> {
+        self.check(&name, value)?;
+        self.set.push(Parameter { name, value });
         Ok(())
     }
 

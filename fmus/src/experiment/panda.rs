@@ -10,7 +10,7 @@ use crate::adapter::table_of;
 use crate::{ControllerFmu, PandaCartesianFmu, PandaJointsFmu, ScenarioFmu};
 use tank_impedance_arm::panda;
 use tank_impedance_core::{Choice, ControllerConfig, Matrix, RobotModelSource, TankUpdate};
-use tank_impedance_sim::panda::{ArmRun, JointExperiment};
+use tank_impedance_sim::panda::{model, ArmRun, JointExperiment};
 use tank_impedance_sim::panda_cartesian::CartesianExperiment;
 use tank_impedance_sim::scenario::{Axes, ForceKind, Schedule, Trajectory};
 use tank_impedance_sim::ConfigError;
@@ -88,8 +88,31 @@ fn controller<const N: usize>(
     Ok(c)
 }
 
-fn model() -> Result<tank_impedance_arm::Chain<{ panda::DOF }>, ConfigError> {
-    panda::panda(panda::GRAVITY.into()).map_err(|e| ConfigError::new("urdf", e.to_string()))
+/// One wire: (from, its output, to, its input).
+type Wire = (&'static str, &'static str, &'static str, &'static str);
+
+/// An arm experiment of `(t_end, dt)`: the scenario's reference into the
+/// controller, then `wires` in order.
+fn assemble(
+    n: usize,
+    (t_end, dt): (f64, f64),
+    [s, c, p]: [Values; 3],
+    wires: &[Wire],
+) -> Experiment {
+    let mut wiring = Wiring::new(n, [&s, &c, &p]);
+    for signal in REFERENCE {
+        wiring.wire(SCENARIO, signal, CONTROLLER, signal);
+    }
+    for &(from, out, to, input) in wires {
+        wiring.wire(from, out, to, input);
+    }
+    Experiment {
+        t_end,
+        dt,
+        dof: n,
+        connections: wiring.wires,
+        components: vec![s.done(), c.done(), p.done()],
+    }
 }
 
 impl Experiment {
@@ -112,30 +135,22 @@ impl Experiment {
         let c = controller::<N>(&cfg, run, ex.model, ex.dt)?;
         let mut p = Values::new(table_of::<PandaJointsFmu>(), PLANT, N);
         p.set("payload", Real(ex.payload))?;
-        let mut wiring = Wiring::new(N, [&s, &c, &p]);
-        for signal in REFERENCE {
-            wiring.wire(SCENARIO, signal, CONTROLLER, signal);
-        }
         // the sensed external torque goes to both
-        wiring.wire(SCENARIO, "F_ext", CONTROLLER, "F_ext");
-        for (out, input) in [
-            ("q", "x"),
-            ("dq", "v"),
-            ("M", "Lambda_m"),
-            ("C", "mu_m"),
-            ("g", "F_g"),
-        ] {
-            wiring.wire(PLANT, out, CONTROLLER, input);
-        }
-        wiring.wire(CONTROLLER, "F_tau", PLANT, "tau");
-        wiring.wire(SCENARIO, "F_ext", PLANT, "tau_ext");
-        Ok(Self {
-            t_end: ex.t_end,
-            dt: ex.dt,
-            dof: N,
-            connections: wiring.wires,
-            components: vec![s.done(), c.done(), p.done()],
-        })
+        Ok(assemble(
+            N,
+            (ex.t_end, ex.dt),
+            [s, c, p],
+            &[
+                (SCENARIO, "F_ext", CONTROLLER, "F_ext"),
+                (PLANT, "q", CONTROLLER, "x"),
+                (PLANT, "dq", CONTROLLER, "v"),
+                (PLANT, "M", CONTROLLER, "Lambda_m"),
+                (PLANT, "C", CONTROLLER, "mu_m"),
+                (PLANT, "g", CONTROLLER, "F_g"),
+                (CONTROLLER, "F_tau", PLANT, "tau"),
+                (SCENARIO, "F_ext", PLANT, "tau_ext"),
+            ],
+        ))
     }
 
     /// The task-space experiment: `ImpedanceScenario3`,
@@ -157,27 +172,19 @@ impl Experiment {
         let table = ex.table(&p_0);
         p.set("table.height", Real(table.height))?;
         p.set("table.stiffness", Real(table.stiffness))?;
-        let mut wiring = Wiring::new(N, [&s, &c, &p]);
-        for signal in REFERENCE {
-            wiring.wire(SCENARIO, signal, CONTROLLER, signal);
-        }
-        for (out, input) in [
-            ("p", "x"),
-            ("dp", "v"),
-            ("Lambda_p", "Lambda_m"),
-            ("mu_p", "mu_m"),
-            ("F_g_p", "F_g"),
-            ("F_contact", "F_ext"),
-        ] {
-            wiring.wire(PLANT, out, CONTROLLER, input);
-        }
-        wiring.wire(CONTROLLER, "F_tau", PLANT, "F");
-        Ok(Self {
-            t_end: ex.t_end,
-            dt: ex.dt,
-            dof: N,
-            connections: wiring.wires,
-            components: vec![s.done(), c.done(), p.done()],
-        })
+        Ok(assemble(
+            N,
+            (ex.t_end, ex.dt),
+            [s, c, p],
+            &[
+                (PLANT, "p", CONTROLLER, "x"),
+                (PLANT, "dp", CONTROLLER, "v"),
+                (PLANT, "Lambda_p", CONTROLLER, "Lambda_m"),
+                (PLANT, "mu_p", CONTROLLER, "mu_m"),
+                (PLANT, "F_g_p", CONTROLLER, "F_g"),
+                (PLANT, "F_contact", CONTROLLER, "F_ext"),
+                (CONTROLLER, "F_tau", PLANT, "F"),
+            ],
+        ))
     }
 }
