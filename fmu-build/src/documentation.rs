@@ -170,6 +170,14 @@ the controller adds them to its constant parameters <code>Lambda_c</code>, <code
 <code>K_c</code>, eq. 22, so left unconnected or grounded they give the constant impedance). The
 controller's force <code>F_tau</code> drives <code>ImpedancePlant</code>, whose <code>x</code>,
 <code>v</code> go back to the controller.
+For the Franka Emika Panda, <code>PandaJoints</code> (joint space, with <code>TankImpedanceController7</code>
+and <code>ImpedanceScenario7</code>) or <code>PandaCartesian</code> (the flange, with the N = 3 models) takes
+the plant's place: set the controller's <code>robot_model</code> to <code>inputs</code> and connect the arm's
+<code>M</code>, <code>C</code>, <code>g</code> (or <code>Lambda_p</code>, <code>mu_p</code>, <code>F_g_p</code>) to
+<code>Lambda_m</code>, <code>mu_m</code>, <code>F_g</code>, its <code>q</code>, <code>dq</code> (or <code>p</code>,
+<code>dp</code>) to <code>x</code>, <code>v</code>, and the sensed force (<code>PandaCartesian</code>'s
+<code>F_contact</code> with a table) to <code>F_ext</code>. The repository's
+<code>PandaJointExperiment.ssp</code> and <code>PandaCartesianExperiment.ssp</code> hold that wiring.
 Inputs are held over each communication step; outputs at a communication point describe that
 point (the controller's <code>F_tau</code> depends directly on its inputs, so read it after setting them).
 Variable step sizes, FMU state get/set/serialize and several instances per process are supported.</p>
