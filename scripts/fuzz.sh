@@ -2,7 +2,9 @@
 # Builds fuzz/abi_in_process (both FMI ABIs, the FMI layer and the models
 # linked in-process) with AddressSanitizer and libFuzzer's coverage
 # instrumentation of the project's own crates (scripts/fuzz-rustc.sh), and
-# runs it for $1 seconds (default 60). Prints libFuzzer's final stats and how
+# runs it for $1 seconds (default 60), from libFuzzer's seed $FUZZ_SEED
+# (default 1: every run tries the same inputs in the same order, so a finding
+# is a finding of the code, not of the day; a longer search sets another). Prints libFuzzer's final stats and how
 # many of the instrumented edges of tank_impedance_core, tank_impedance_fmus, fmi_layer and the target
 # the run covered. A crash, a sanitizer report or a fatal status fails it.
 #
@@ -11,6 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
+seed="${FUZZ_SEED:-1}"
 target_dir="$PWD/target/fuzz"
 export RUSTC_BOOTSTRAP=1
 export RUSTC_WRAPPER="$PWD/scripts/fuzz-rustc.sh"
@@ -22,7 +25,7 @@ binary="$target_dir/$triple/release/abi_in_process"
 corpus="$target_dir/corpus/abi_in_process"
 mkdir -p "$corpus"
 log="$target_dir/abi_in_process.log"
-if ! ASAN_OPTIONS="detect_leaks=1" "$binary" "$corpus" -max_total_time="$seconds" -timeout=10 \
+if ! ASAN_OPTIONS="detect_leaks=1" "$binary" "$corpus" -seed="$seed" -max_total_time="$seconds" -timeout=10 \
     -print_final_stats=1 -max_len=4096 -len_control=0 >"$log" 2>&1; then
     tail -60 "$log"
     echo "fuzz: abi_in_process found something (log: $log; the input is in ./crash-* or ./timeout-*)"

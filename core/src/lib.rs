@@ -91,7 +91,7 @@ pub use controller::{
 pub use impedance::{ConstantImpedance, InertiaFloor, Newmark};
 pub use model_error::{JUMP_FACTOR, RECOVERY_B_MAX, RESERVE_FACTOR, RESERVE_MEMORY};
 #[cfg(feature = "std")]
-pub use plant::{Environment, Plant, PlantParams, Wall, Work, MAX_SUBSTEP};
+pub use plant::{Environment, Plant, PlantParams, Wall, Work, MAX_SUBSTEP, MAX_SUBSTEPS};
 pub use reference::{ReferenceJump, JUMP_TOLERANCE, SURPRISE_TOLERANCE};
 pub use robot::{ModelProblem, MODEL_SYMMETRY_TOLERANCE};
 pub use tank::{TankFunction, TankUpdate};

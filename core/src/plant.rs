@@ -58,6 +58,19 @@ pub struct Wall {
 /// 7 kg at 3 % of its time constant.
 pub const MAX_SUBSTEP: f64 = 1e-4;
 
+/// Most RK4 sub-steps one [`Plant::step`] takes with an [`Environment`]: a
+/// step of 100 s. A longer one leaves the state NaN (an importer's step of
+/// 1e300 s would otherwise loop for ever); the FMU then reports the state
+/// non-finite.
+pub const MAX_SUBSTEPS: f64 = 1e6;
+
+/// The largest one-norm of `h [[-A, I, 0], [0, 0, I], [0, 0, 0]]` whose
+/// exponential is taken. Its Pade scaling raises the norm to the 10th power;
+/// beyond about 1e30 that overflows and the squaring count becomes
+/// `u64::MAX` (nalgebra's `exp` never returns). Beyond this bound the exact
+/// step leaves the state NaN.
+const MAX_EXPONENT_NORM: f64 = 1e20;
+
 impl Environment {
     pub fn is_none(&self) -> bool {
         self.coulomb == 0.0 && self.wall.is_none()
@@ -185,6 +198,17 @@ impl<const N: usize> Discretisation<N> {
             m[(i, N + i)] = h;
             m[(N + i, 2 * N + i)] = h;
         }
+        // (entrywise, an upper bound of the one-norm; a NaN fails it too)
+        let computable = m.lp_norm(1) <= MAX_EXPONENT_NORM;
+        if !computable {
+            let nan = Matrix::<N>::repeat(f64::NAN);
+            return Self {
+                h,
+                phi0: nan,
+                phi1: nan,
+                phi2: nan,
+            };
+        }
         let e = m.exp();
         let block = |c: usize| Matrix::<N>::from_fn(|i, j| e[(i, c * N + j)]);
         Self {
@@ -309,7 +333,10 @@ impl<const N: usize> Plant<N> {
     }
 
     /// Advances by `h > 0` seconds with `f_tau` and `f_ext` held. Exact for any
-    /// `h`; allocates only when `h` differs from the previous call's.
+    /// `h` whose discretisation `f64` can hold; allocates only when `h`
+    /// differs from the previous call's. A step beyond what can be computed
+    /// (more than [`MAX_SUBSTEPS`] sub-steps, or an exponent beyond 1e20)
+    /// leaves the state NaN: callers check the state for finiteness.
     pub fn step(&mut self, f_tau: &Vector<N>, f_ext: &Vector<N>, h: f64) {
         debug_assert!(h > 0.0 && h.is_finite());
         if !self.env.is_none() {
@@ -331,6 +358,12 @@ impl<const N: usize> Plant<N> {
     /// power and the wall's work and impulse integrated alongside.
     fn substep(&mut self, f_tau: &Vector<N>, f_ext: &Vector<N>, h: f64) {
         let n = (h / MAX_SUBSTEP).ceil().max(1.0);
+        let computable = n <= MAX_SUBSTEPS;
+        if !computable {
+            self.x = Vector::<N>::repeat(f64::NAN);
+            self.v = Vector::<N>::repeat(f64::NAN);
+            return;
+        }
         let dt = h / n;
         let f = f_tau + f_ext - self.params.f_g;
         let (x0, mut impulse) = (self.x, Vector::<N>::zeros());
@@ -422,6 +455,42 @@ mod tests {
                 p.x[0]
             );
         }
+    }
+
+    /// Steps beyond what f64 can compute end as a NaN state at once (the
+    /// fuzzer found the exponential's endless squaring), never as a hang.
+    #[test]
+    fn steps_beyond_f64_leave_the_state_nan_at_once() {
+        let f = Vector::<1>::new(1.0);
+        let zero = Vector::<1>::zeros();
+        // the exact path: h A of 1e300 (and 1e25, past the bound but finite)
+        for h in [1e300, 1e25] {
+            let mut p = plant1(1.0, 1.0, 0.0);
+            p.step(&f, &zero, h);
+            assert!(p.x[0].is_nan() && p.v[0].is_nan(), "h={h}: {:?}", p.x);
+        }
+        // at N = 3, where nalgebra takes the Pade path rather than exp per entry
+        let params = PlantParams {
+            lambda: Matrix::<3>::identity(),
+            mu: Matrix::<3>::identity() * 1e30,
+            f_g: Vector::<3>::zeros(),
+        };
+        let mut p = Plant::new(params, Vector::<3>::zeros(), Vector::<3>::zeros()).unwrap();
+        p.step(&Vector::<3>::zeros(), &Vector::<3>::zeros(), 1.0);
+        assert!(p.x.iter().all(|x| x.is_nan()));
+        // RK4 sub-steps: friction and a 1e300 s step
+        let env = Environment {
+            coulomb: 1.0,
+            v_s: 1e-3,
+            wall: None,
+        };
+        let mut p = plant1(1.0, 1.0, 0.0).with_environment(env).unwrap();
+        p.step(&f, &zero, 1e300);
+        assert!(p.x[0].is_nan() && p.v[0].is_nan());
+        // a step of 99 s is still integrated (990 000 sub-steps)
+        let mut p = plant1(1.0, 1.0, 0.0).with_environment(env).unwrap();
+        p.step(&f, &zero, 0.99 * MAX_SUBSTEPS * MAX_SUBSTEP);
+        assert!(p.x[0].is_finite() && p.v[0].is_finite());
     }
 
     #[test]
