@@ -12,7 +12,7 @@
 //! a step to t_{k+1}, the outputs read), and that is its `_ref.csv`.
 //!
 //! The platforms are the ones the cross-check knows and the tests run here:
-//! linux64 and win64 (bit-identical, fmu-harness/tests/platforms.rs).
+//! linux64 and win64 (bit-identical, fmu-harness/tests/integration/platforms.rs).
 
 use fmi_layer::{Causality, Kind, Model, Table, Values, Var};
 use std::fmt::Write as _;

@@ -82,13 +82,23 @@ pub fn link(real: OsString) -> ExitCode {
     }
 }
 
-/// Whether this link writes the FMU library (`-o …tank_impedance_fmus…`).
+/// Whether this link writes the FMU library (`-o …/libtank_impedance_fmu.so`,
+/// `.dylib`, or `tank_impedance_fmu.dll`: the cdylib of fmus/binary).
 fn links_the_library(args: &[OsString]) -> bool {
+    let is_library = |out: &str| {
+        let name = Path::new(out)
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let stem = name.strip_prefix("lib").unwrap_or(&name);
+        stem.split('.').next() == Some(crate::platforms::LIBRARY)
+    };
     args.windows(2)
-        .any(|w| w[0] == "-o" && w[1].to_string_lossy().contains("tank_impedance_fmus"))
+        .any(|w| w[0] == "-o" && is_library(&w[1].to_string_lossy()))
         || args.iter().any(|a| {
             let a = a.to_string_lossy();
-            a.starts_with("-o") && a.contains("tank_impedance_fmus")
+            a.strip_prefix("-o")
+                .is_some_and(|out| !out.is_empty() && is_library(out))
         })
 }
 

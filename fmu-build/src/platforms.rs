@@ -15,6 +15,13 @@ use crate::{exports, macos_sdk};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// The FMU library's crate name (fmus/binary, a cdylib): its file is
+/// `lib<name>.so`, `<name>.dll` or `lib<name>.dylib`.
+pub const LIBRARY: &str = "tank_impedance_fmu";
+
+/// The package that builds it.
+const LIBRARY_PACKAGE: &str = "tank-impedance-fmu-binary";
+
 /// One `binaries/<folder>` of an FMU.
 pub struct Platform {
     /// The folder name (FMI 2.0's, or the FMI 3 platform tuple where FMI 2.0 has none).
@@ -65,11 +72,10 @@ impl Target {
         }
     }
 
-    fn file_name(self) -> &'static str {
+    fn file_name(self) -> String {
         match self {
-            Target::X86_64Linux | Target::Aarch64Linux => "libtank_impedance_fmus.so",
-            Target::X86_64Windows => "tank_impedance_fmus.dll",
-            Target::X86_64Darwin | Target::Aarch64Darwin => "libtank_impedance_fmus.dylib",
+            Target::X86_64Windows => format!("{LIBRARY}.dll"),
+            _ => format!("lib{LIBRARY}.{}", self.extension()),
         }
     }
 
@@ -268,7 +274,7 @@ impl Builder {
                     "--release",
                     "--locked",
                     "-p",
-                    "tank-impedance-fmus",
+                    LIBRARY_PACKAGE,
                     "--lib",
                 ])
                 .args(["--target", Target::X86_64Linux.triple()])
@@ -375,7 +381,7 @@ impl Builder {
         let out = self
             .cross_target_dir()
             .join(format!("universal-{folder}"))
-            .join("libtank_impedance_fmus.dylib");
+            .join(format!("lib{LIBRARY}.dylib"));
         std::fs::create_dir_all(out.parent().expect("a parent"))
             .map_err(|e| format!("{}: {e}", out.display()))?;
         let lipo = llvm_tool("llvm-lipo")?;
@@ -403,7 +409,7 @@ fn cross_build(mut cmd: Command, targets: &[Target]) -> Result<(), String> {
         "--release",
         "--locked",
         "-p",
-        "tank-impedance-fmus",
+        LIBRARY_PACKAGE,
         "--lib",
     ]);
     for t in targets {

@@ -59,7 +59,7 @@ pub fn dist() -> &'static Path {
                 "fmu-build",
                 "--",
                 // the harness loads linux64; the other platforms are tested
-                // against the full build (tests/platforms.rs)
+                // against the full build (tests/integration/platforms.rs)
                 "--platforms",
                 "linux64",
                 "--out",

@@ -1,6 +1,6 @@
 //! docs/variables.md: every variable of every FMU, generated from the same
 //! tables as the XML (`cargo run -p fmu-build -- --xml-only modelDescription`
-//! writes it; `tests/model_description.rs` fails if it is stale).
+//! writes it; `tests/integration/model_description.rs` fails if it is stale).
 
 use crate::FACTORIES;
 

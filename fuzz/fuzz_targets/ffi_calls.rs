@@ -1,6 +1,6 @@
 //! Every fuzzer input is a call sequence: the bytes choose the calls and their
 //! arguments through the same driver and reference model as the seeded test
-//! (fmu-harness/tests/hostile.rs), so any disagreement with the standard, any
+//! (fmu-harness/tests/integration/hostile.rs), so any disagreement with the standard, any
 //! panic across the ABI and any crash is a finding.
 #![no_main]
 

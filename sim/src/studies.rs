@@ -2,7 +2,7 @@
 //! §13: the `step` preset with a plant that is not the controller's model,
 //! friction, a wall and varying steps (`cargo run --release --example
 //! model_error` prints their table). A new goal at runtime (§14, `--example
-//! goal_change`). tests/published_results.rs checks both tables against
+//! goal_change`). sim/tests/integration/published_results.rs checks both tables against
 //! docs/results.md.
 
 use crate::scenario::{ForceKind, Model, Preset, Scenario, Schedule, WallSpec};

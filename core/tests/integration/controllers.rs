@@ -2,8 +2,6 @@
 //! the conventional controller, the zero crossing of Lambda_d, the paper's
 //! tank ODE, and N = 1, 3, 7.
 
-
-
 use crate::common::Loop;
 use tank_impedance_core::{
     build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, Sample, TankFunction,

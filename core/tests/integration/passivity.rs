@@ -16,8 +16,6 @@
 //! PROPTEST_RNG_SEED widen the search; PASSIVITY_REPORT=1 (with --nocapture)
 //! prints one line per case for statistics.
 
-
-
 use crate::common::Loop;
 use proptest::prelude::*;
 use tank_impedance_core::{

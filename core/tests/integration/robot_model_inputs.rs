@@ -2,7 +2,6 @@
 //! `robot_model = inputs`): eq. (11) with a configuration-dependent
 //! `Lambda(x)`, `mu(x, x')`.
 
-
 use crate::common::Loop;
 use tank_impedance_core::{
     build_controller, ControlError, ControllerConfig, ControllerKind, Matrix, ModelProblem,

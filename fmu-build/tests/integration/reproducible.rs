@@ -41,9 +41,9 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
     // so that nothing in the environment hides a linker's own time stamp
     build(&a, None);
     std::thread::sleep(std::time::Duration::from_millis(1100)); // a wall clock would now differ
-    // the library's source is touched (its time only), so that cargo compiles
-    // and links every platform's library again: a linker that stamps the time
-    // (MinGW's ld does by default) would change the bytes
+                                                                // the library's source is touched (its time only), so that cargo compiles
+                                                                // and links every platform's library again: a linker that stamps the time
+                                                                // (MinGW's ld does by default) would change the bytes
     let lib_rs = Path::new(env!("CARGO_MANIFEST_DIR")).join("../fmus/binary/src/lib.rs");
     std::fs::File::options()
         .append(true)
