@@ -461,6 +461,11 @@ impl Toolchain {
             .env("RUSTC_BOOTSTRAP", "1")
             .env("CARGO_TARGET_DIR", target_dir)
             // what rustup's cargo set for fmu-build itself must not leak into the other toolchain
+            // the macOS build turns stripping off (below); the host's build
+            // scripts and proc macros get one setting in both builds, so
+            // that the second reuses the first's instead of compiling them
+            // all again
+            .env("CARGO_PROFILE_RELEASE_BUILD_OVERRIDE_STRIP", "false")
             .env_remove("RUSTUP_TOOLCHAIN")
             .env_remove("RUSTC_WRAPPER")
             .env_remove("CARGO_ENCODED_RUSTFLAGS");
