@@ -12,6 +12,10 @@
 # RUSTC_BOOTSTRAP=1 for -Zsanitizer (its ASan runtime ships with rust-std).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# `scripts/fuzz.sh --build` only builds (run-tests.sh builds beside other
+# steps, and fuzzes with the machine to itself)
+build_only=0
+if [ "${1:-}" = --build ]; then build_only=1; fi
 seconds="${1:-60}"
 seed="${FUZZ_SEED:-1}"
 target_dir="$PWD/target/fuzz"
@@ -21,6 +25,7 @@ export RUSTC_WRAPPER="$PWD/scripts/fuzz-rustc.sh"
 export RUSTFLAGS="--cfg fuzzing -Zsanitizer=address -Cdebug-assertions -Coverflow-checks -Cforce-frame-pointers"
 triple=x86_64-unknown-linux-gnu
 (cd fuzz && cargo build --release --target "$triple" --target-dir "$target_dir" --bin abi_in_process)
+if [ "$build_only" = 1 ]; then exit 0; fi
 binary="$target_dir/$triple/release/abi_in_process"
 corpus="$target_dir/corpus/abi_in_process"
 mkdir -p "$corpus"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# scripts/memcheck.sh [BINARY...]
 # Runs fmu-harness's test binaries under valgrind's memcheck against the FMUs
 # in dist/ (built just before by run-tests.sh): lifecycles, a diverging
 # co-simulation, the paper update through the C ABI, state round trips,
@@ -8,7 +9,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export FMU_HARNESS_DIST="$PWD/dist" LIFECYCLES=300 WARM_UP=10 HOSTILE_CALLS=20000 FMI3_HOSTILE_CALLS=1500
-bins=$(cargo test -p fmu-harness --release --locked --tests --no-run 2>&1 | grep -o '(.*/deps/[a-z0-9_]*-[0-9a-f]*)' | tr -d '()' | grep -v '/fmu_harness-' | sort -u)
+# the binaries of the workspace's test build, named as arguments or found
+# (run-tests.sh has built them and names them: no build with fmu-harness's own
+# features, and no cargo lock taken while other steps build)
+if [ $# -gt 0 ]; then bins="$*"; else bins=$(scripts/test-binaries.sh fmu-harness); fi
 [ -n "$bins" ] || { echo "memcheck: no test binaries found" >&2; exit 1; }
 for b in $bins; do
     echo "memcheck: $(basename "$b")"

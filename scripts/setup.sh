@@ -51,9 +51,9 @@ fi
 if [ -n "${missing_cross:-}" ]; then
     apt_install "$missing_cross" "fmu-build cross-builds the FMUs for win64, aarch64-linux and macOS"
 fi
-if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, matplotlib, libcosimpy, fmu_manipulation_toolbox, distributed, pyarrow, tqdm, tank_impedance_study" 2>/dev/null \
+if [ ! -x .venv/bin/python ] || ! .venv/bin/python -c "import fmpy, numpy, pytest, xdist, matplotlib, libcosimpy, fmu_manipulation_toolbox, distributed, pyarrow, tqdm, tank_impedance_study" 2>/dev/null \
     || { [ "$SETUP_CROSS" = 1 ] && [ ! -x .venv/bin/cargo-zigbuild ]; } || [ ! -x .venv/bin/tank-impedance-study ]; then
-    echo "setup: creating .venv with fmpy, numpy, pytest, matplotlib, libcosimpy, fmu-manipulation-toolbox, dask.distributed, pyarrow$([ "$SETUP_CROSS" = 1 ] && echo ", cargo-zigbuild") and tank-impedance-study"
+    echo "setup: creating .venv with fmpy, numpy, pytest, pytest-xdist, matplotlib, libcosimpy, fmu-manipulation-toolbox, dask.distributed, pyarrow$([ "$SETUP_CROSS" = 1 ] && echo ", cargo-zigbuild") and tank-impedance-study"
     if ! python3 -m venv .venv; then
         apt_install python3-venv "Debian's python3 has no ensurepip without it"
         rm -rf .venv
