@@ -3,8 +3,9 @@
 #
 #   ./run-tests.sh           everything (what CI runs; docs/testing.md has each step's cold time)
 #   ./run-tests.sh --quick   the fast loop: fmt, clippy, every crate's Rust tests but the
-#                            reproducibility test, the linux64 FMUs and pytest (no cross
-#                            builds, no Wine, qemu, valgrind or fuzzing). docs/testing.md has the parts.
+#                            two that cross-build (reproducibility, aarch64), the linux64
+#                            FMUs and pytest (no cross builds, no Wine, qemu, valgrind or
+#                            fuzzing). docs/testing.md has the parts.
 # Installs what it needs (scripts/setup.sh): libclang (Debian) for fmi-sys's
 # bindgen, valgrind, the cross toolchains (Debian's rustc-web with
 # rust-web-src, MinGW and aarch64 gcc, llvm-lipo), Wine and qemu-user to run
@@ -138,7 +139,11 @@ fi
 # reproducibility test, which builds every platform twice, runs below, beside
 # the single-threaded steps
 step rust-tests-build cargo test --workspace --release --locked --no-run
-step rust-tests env FMU_HARNESS_DIST="$PWD/dist" cargo test --workspace --release --locked -- --skip reproducible::
+# (--quick: nor fmu-build's aarch64 option test, which needs the cross toolchains)
+cross_only=()
+if [ "$quick" = 1 ]; then cross_only=(--skip options::aarch64_in_linux64); fi
+step rust-tests env FMU_HARNESS_DIST="$PWD/dist" cargo test --workspace --release --locked -- \
+    --skip reproducible:: "${cross_only[@]}"
 if [ "$quick" = 1 ]; then
     # (not the cross-check tree, which holds win64 too; fmi-sim where this machine has it)
     FMI_SIM=$(scripts/fmi-sim.sh --path-if-built) && export FMI_SIM

@@ -10,9 +10,16 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn build(out: &PathBuf, epoch: Option<&str>) {
+/// `fmu-build --out OUT`, dated by `epoch`; `--no-build` where only the
+/// packaging is compared. (SOURCE_DATE_EPOCH is an input of fmi-sys's C
+/// build, which the cc crate tracks: a build with another epoch would
+/// compile fmi-sys and everything above it again for every platform.)
+fn build(out: &PathBuf, epoch: Option<&str>, no_build: bool) {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_fmu-build"));
     cmd.arg("--out").arg(out);
+    if no_build {
+        cmd.arg("--no-build");
+    }
     match epoch {
         Some(e) => cmd.env("SOURCE_DATE_EPOCH", e),
         None => cmd.env_remove("SOURCE_DATE_EPOCH"),
@@ -39,7 +46,7 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
     let (a, b, c) = (base.join("a"), base.join("b"), base.join("c"));
     // as a user builds: no SOURCE_DATE_EPOCH (the XML is dated by the commit),
     // so that nothing in the environment hides a linker's own time stamp
-    build(&a, None);
+    build(&a, None, false);
     std::thread::sleep(std::time::Duration::from_millis(1100)); // a wall clock would now differ
                                                                 // the library's source is touched (its time only), so that cargo compiles
                                                                 // and links every platform's library again: a linker that stamps the time
@@ -50,7 +57,7 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
         .open(&lib_rs)
         .and_then(|f| f.set_modified(std::time::SystemTime::now()))
         .unwrap_or_else(|e| panic!("{}: {e}", lib_rs.display()));
-    build(&b, None);
+    build(&b, None, false);
     let fmus = |dir: &Path| -> Vec<std::path::PathBuf> {
         let mut all = Vec::new();
         for sub in [dir.to_path_buf(), dir.join("fmi3")] {
@@ -87,7 +94,8 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
         );
         assert!(x == y, "{name:?} differs between two builds");
     }
-    build(&c, Some("1765692000"));
+    // the date: packaging alone, from the libraries just built
+    build(&c, Some("1765692000"), true);
     let xml = xml_of(&c.join("TankImpedanceController.fmu"));
     assert!(
         xml.contains(r#"generationDateAndTime="2025-12-14T06:00:00Z""#),
@@ -103,7 +111,7 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
         assert!(xml.contains(attribute), "{attribute}");
     }
     // the same build dated otherwise differs only in that attribute, and keeps its GUID
-    build(&c, Some("0"));
+    build(&c, Some("0"), true);
     let other = xml_of(&c.join("TankImpedanceController.fmu"));
     assert_eq!(
         other.replace(r#"generationDateAndTime="1970-01-01T00:00:00Z""#, ""),
