@@ -463,13 +463,20 @@ mod tests {
     fn steps_beyond_f64_leave_the_state_nan_at_once() {
         let f = Vector::<1>::new(1.0);
         let zero = Vector::<1>::zeros();
-        // the exact path: h A of 1e300 (and 1e25, past the bound but finite)
-        for h in [1e300, 1e25] {
-            let mut p = plant1(1.0, 1.0, 0.0);
+        // the exact path. mu h = 1e97: A^4 overflows to +-inf without a NaN,
+        // so without the bound nalgebra's exp squares u64::MAX times (checked:
+        // this case hangs without it); h = 1e300; and h A = 1e25, past the
+        // bound though f64 could still hold that step
+        for (mu, h) in [(1e100, 1e-3), (1.0, 1e300), (1.0, 1e25)] {
+            let mut p = plant1(1.0, mu, 0.0);
             p.step(&f, &zero, h);
-            assert!(p.x[0].is_nan() && p.v[0].is_nan(), "h={h}: {:?}", p.x);
+            assert!(
+                p.x[0].is_nan() && p.v[0].is_nan(),
+                "mu={mu} h={h}: {:?}",
+                p.x
+            );
         }
-        // at N = 3, where nalgebra takes the Pade path rather than exp per entry
+        // at N = 3 (a 9 x 9 exponent)
         let params = PlantParams {
             lambda: Matrix::<3>::identity(),
             mu: Matrix::<3>::identity() * 1e30,
