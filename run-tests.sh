@@ -136,8 +136,8 @@ else
 fi
 # the Rust tests of every crate, in the release profile that ./run-paper.sh
 # builds too; fmu-harness loads the FMUs just built into dist/. fmu-build's
-# reproducibility test, which builds every platform twice, runs below, beside
-# the single-threaded steps
+# reproducibility test, which links every platform's library again and
+# packages four times, runs below, beside the single-threaded steps
 step rust-tests-build cargo test --workspace --release --locked --no-run
 # (--quick: nor fmu-build's aarch64 option test, which needs the cross toolchains)
 cross_only=()
@@ -150,9 +150,9 @@ if [ "$quick" = 1 ]; then
     step pytest .venv/bin/python -m pytest tests/python -q -n 2 --ignore=tests/python/test_cross_check.py
     exit 0
 fi
-harness_bin=$(scripts/test-binaries.sh fmu-harness | grep '/integration-')
+harness_bins=$(scripts/test-binaries.sh fmu-harness)
+harness_bin=$(grep '/integration-' <<<"$harness_bins")
 fmu_build_bin=$(scripts/test-binaries.sh fmu-build)
-memcheck_bins=$(scripts/test-binaries.sh fmu-harness)
 beside reproducible "$fmu_build_bin" reproducible::
 # every platform's binaries: exports, Mach-O architectures and minimum macOS,
 # and the C importer's closed loop under Wine and qemu, bit for bit against linux64
@@ -160,14 +160,14 @@ step platforms harness --ignored platforms::
 # the FMUs under valgrind: lifecycles, co-simulations, states, threads,
 # hostile calls (one core: beside the fuzzer's build)
 # shellcheck disable=SC2086 # one binary a line
-beside memcheck ./scripts/memcheck.sh $memcheck_bins
+beside memcheck ./scripts/memcheck.sh $harness_bins
 step fuzz-build ./scripts/fuzz.sh --build
 finish memcheck
 finish reproducible
 finish fmi-sim
-# both ABIs fuzzed in-process under AddressSanitizer for a fixed 60 s from a
-# fixed seed, with the machine to itself (its 10 s limit per input is a time)
-# (a smoke run: a crash, a sanitizer report or a caught panic fails it)
+# both ABIs fuzzed in-process under AddressSanitizer for 60 s from a fixed
+# seed, with the machine to itself (its limit of 10 s per input is a time): a
+# smoke run, which a crash, a sanitizer report or a caught panic fails
 step fuzz ./scripts/fuzz.sh 60
 FMI_SIM=$(scripts/fmi-sim.sh --path-if-built)
 export FMI_SIM
