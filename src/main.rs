@@ -42,6 +42,12 @@ enum EngineArg {
 }
 
 #[derive(Clone, Copy, ValueEnum)]
+enum MasterArg {
+    Native,
+    Jacobi,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
 enum Dof {
     #[value(name = "1")]
     One,
@@ -106,6 +112,21 @@ struct SimulateArgs {
     /// panda-cartesian: the table's contact stiffness, N/m (0: no table).
     #[arg(long)]
     table_stiffness: Option<f64>,
+    /// How the master orders its calls: native (the controller's inputs set,
+    /// its force read, then the plant stepped with it) or jacobi (every FMU
+    /// stepped, then every output passed on: the plant holds the force of
+    /// the previous sample).
+    #[arg(long, value_enum, default_value = "native")]
+    master: MasterArg,
+    /// Samples by which the plant holds each force late, beyond the
+    /// master's order (a robot's cycle); the controller is told the total
+    /// (docs/controller.md §16).
+    #[arg(long, default_value_t = 0)]
+    actuation_delay: usize,
+    /// The delay the controller is told, when it should not know the true
+    /// one (for comparisons).
+    #[arg(long)]
+    told_delay: Option<usize>,
     /// Write one row per step.
     #[arg(long)]
     csv: Option<PathBuf>,
@@ -239,14 +260,31 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         robot_model,
         payload,
         table_stiffness,
+        master,
+        actuation_delay,
+        told_delay,
         csv,
         json,
     } = args;
+    let actuation = sim::runner::Actuation {
+        delay: actuation_delay,
+        jacobi: matches!(master, MasterArg::Jacobi),
+        told: told_delay,
+    };
+    if actuation.told() > tank_impedance_core::MAX_ACTUATION_DELAY {
+        return Err(format!(
+            "the controller compensates at most {} samples of actuation delay, got {}",
+            tank_impedance_core::MAX_ACTUATION_DELAY,
+            actuation.told()
+        )
+        .into());
+    }
     let gain = model_error_gain.unwrap_or(0.0);
     if let Some(arm @ (PresetArg::PandaJoints | PresetArg::PandaCartesian)) = scenario {
         let run = sim::panda::ArmRun {
             kind: controller,
             model_error_gain: gain,
+            actuation,
         };
         let set = |target: &mut f64, value: Option<f64>| {
             if let Some(v) = value {
@@ -319,6 +357,7 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
     if let Some(g) = model_error_gain {
         spec.model_error_gain = g;
     }
+    spec.actuation = actuation;
     let (csv, json) = (csv.as_deref(), json.as_deref());
     let r = match dof {
         Dof::One => run_to_files::<1>(&sc, &name, spec, csv, json, 1),

@@ -78,7 +78,16 @@ pub struct ControllerConfig<const N: usize> {
     /// Whether `F_ext` is held by the plant over each step or a contact force
     /// that changes within it (docs/controller.md, "Model error").
     pub force_sensing: ForceSensing,
+    /// Samples by which the plant holds each force late: the force computed
+    /// at `t_k` acts over `[t_k+d, t_k+d+1)` (a Jacobi master: 1; a robot's
+    /// cycle: its delay). The tank controllers plan for the state at which
+    /// their force will act and book the force that did act
+    /// (docs/controller.md §16). At most [`MAX_ACTUATION_DELAY`].
+    pub actuation_delay: usize,
 }
+
+/// The longest actuation delay a controller compensates, in samples.
+pub const MAX_ACTUATION_DELAY: usize = 8;
 
 /// What the measured external force is over a step.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -202,6 +211,7 @@ impl<const N: usize> ControllerConfig<N> {
             model_error_gain: Self::DEFAULT_MODEL_ERROR_GAIN,
             overdraw_recovery: true,
             force_sensing: ForceSensing::Held,
+            actuation_delay: 0,
         }
     }
 
@@ -277,6 +287,15 @@ impl<const N: usize> ControllerConfig<N> {
             return Err(ConfigError::new(
                 "model_error_gain",
                 message!("must be in [0, 1], got {}", Human(self.model_error_gain)),
+            ));
+        }
+        if self.actuation_delay > MAX_ACTUATION_DELAY {
+            return Err(ConfigError::new(
+                "actuation_delay",
+                message!(
+                    "must be at most {MAX_ACTUATION_DELAY} samples, got {}",
+                    self.actuation_delay
+                ),
             ));
         }
         Ok(())

@@ -82,6 +82,7 @@ mod tank;
 pub use choice::Choice;
 pub use config::{
     ConfigError, ControllerConfig, ForceSensing, RobotModel, RobotModelSource, TankParams,
+    MAX_ACTUATION_DELAY,
 };
 pub use controller::{
     build_controller, AnyController, ControlError, Controller, ControllerKind, ControllerState,

@@ -52,6 +52,9 @@ const NOISE: f64 = 1e-6;
 pub(crate) struct ModelErrorCompensation {
     /// `model_error_gain`: the rate at which the estimate follows each
     /// step's measurement (0: the model is trusted).
+    base_gain: f64,
+    /// The rate used: `base_gain / (1 + d)` with an actuation delay of `d`
+    /// samples (§16).
     gain: f64,
     /// `overdraw_recovery`: the reserve and the recovery damping.
     recovery: bool,
@@ -116,11 +119,30 @@ impl<const N: usize> ModelErrorMemory<N> {
 impl ModelErrorCompensation {
     pub fn new(gain: f64, recovery: bool, sensing: ForceSensing, t_min: f64) -> Self {
         Self {
+            base_gain: gain,
             gain,
             recovery,
             sensing,
             t_min,
         }
+    }
+
+    /// For a plant that holds each force `delay` samples late: the estimate
+    /// then reaches the force `delay` steps after it was measured, and a
+    /// loop through a wrong model with that delay is stable only at a lower
+    /// gain. `gain / (1 + delay)` keeps the frozen-model Panda stable at
+    /// delays up to 3 samples, where 0.5 diverges at 2 (docs/controller.md
+    /// §16). The gain actually used is [`Self::gain`].
+    pub fn for_delay(self, delay: usize) -> Self {
+        Self {
+            gain: self.base_gain / (1.0 + delay as f64),
+            ..self
+        }
+    }
+
+    /// The rate at which the estimate follows each measurement.
+    pub fn gain(&self) -> f64 {
+        self.gain
     }
 
     /// At sample `s`, `dt` after the previous one (`prev`, with the valve's
@@ -376,6 +398,7 @@ mod tests {
             stored: crate::controller::StoredTank::Energy(1.0),
             predicted,
             model_error: me,
+            in_flight: crate::controller::InFlight::empty(),
         };
         (memory, tank)
     }

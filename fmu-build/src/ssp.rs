@@ -90,6 +90,7 @@ fn panda_sets(
     let run = ArmRun {
         kind: ControllerKind::Exponential,
         model_error_gain: 0.5,
+        actuation: Default::default(),
     };
     let mut sets = Vec::new();
     for payload in [0.0, 1.0] {

@@ -490,6 +490,7 @@ impl<const N: usize> ControllerFmu<N> {
                 w.force_sensing_code,
                 "force_sensing",
             )?,
+            actuation_delay: 0,
         };
         Ok((kind, cfg))
     }

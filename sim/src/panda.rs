@@ -5,13 +5,13 @@
 //! frozen at the start pose), the arm possibly carrying a payload the model
 //! does not know.
 
-use crate::runner::{RunResult, DIVERGENCE_LIMIT};
+use crate::runner::{Actuation, RunResult, DIVERGENCE_LIMIT};
 use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
 use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector};
 use tank_impedance_core::{
     build_controller, AnyController, ControllerConfig, ControllerKind, Matrix, RobotModel,
-    RobotModelSource, Sample, Step, TankParams,
+    RobotModelSource, Sample, Step, TankParams, Vector,
 };
 
 const N: usize = panda::DOF;
@@ -146,6 +146,8 @@ impl JointExperiment {
 pub struct ArmRun {
     pub kind: ControllerKind,
     pub model_error_gain: f64,
+    /// How late the arm holds each force (docs/controller.md §16).
+    pub actuation: Actuation,
 }
 
 /// Runs the joint-space experiment: at each sample the controller is told
@@ -162,6 +164,7 @@ pub fn run_joints(
     let model = model()?;
     let mut cfg = ex.controller_config(&model);
     cfg.model_error_gain = run.model_error_gain;
+    cfg.actuation_delay = run.actuation.told();
     let mut controller = build_controller(run.kind, &cfg)?;
     let mut arm = at_rest(&model, ex.payload);
     let eye = Matrix::<N>::identity();
@@ -171,6 +174,7 @@ pub fn run_joints(
         &mut arm,
         &mut controller,
         &mut result,
+        run.actuation,
         |t, arm| {
             let (q, dq) = (arm.state.q, arm.state.dq);
             let kin = model.kinematics(&q);
@@ -198,7 +202,7 @@ pub fn run_joints(
             };
             Ok((sample, tau_ext))
         },
-        |tau_ext, step| step.f_tau() + tau_ext,
+        |tau_ext, f_tau| f_tau + tau_ext,
         observe,
     );
     Ok(result.finish())
@@ -256,17 +260,20 @@ pub(crate) fn scenario_name(base: &str, model: RobotModelSource) -> String {
 /// integrated. Time is the running sum of the steps. A controller error, a
 /// loop that leaves the finite numbers or `|e| > DIVERGENCE_LIMIT`, and a
 /// state `sense` cannot describe stop the run.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn drive<const M: usize, C>(
     arm: &mut ArmPlant<N>,
     controller: &mut AnyController<M>,
     result: &mut RunResult,
+    actuation: Actuation,
     mut sense: impl FnMut(f64, &ArmPlant<N>) -> Result<(Sample<M>, C), String>,
-    mut actuate: impl FnMut(C, &Step<M>) -> JointVector<N>,
+    mut actuate: impl FnMut(C, &Vector<M>) -> JointVector<N>,
     mut observe: impl FnMut(&Sample<M>, &Step<M>),
 ) {
     let dt = result.summary.dt;
     let steps = (result.summary.t_end / dt).round() as usize;
     let mut t = 0.0;
+    let mut actuator = actuation.actuator::<M>();
     for k in 0..=steps {
         let (sample, kept) = match sense(t, arm) {
             Ok(s) => s,
@@ -299,7 +306,7 @@ pub(crate) fn drive<const M: usize, C>(
         if k == steps {
             break;
         }
-        if let Err(e) = arm.step(&actuate(kept, &step), dt) {
+        if let Err(e) = arm.step(&actuate(kept, &actuator.hold(step.f_tau())), dt) {
             result.stop(None, e.to_string());
             break;
         }

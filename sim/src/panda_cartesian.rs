@@ -184,6 +184,7 @@ pub fn run_cartesian(
     let model = model()?;
     let mut cfg = ex.controller_config(&model)?;
     cfg.model_error_gain = run.model_error_gain;
+    cfg.actuation_delay = run.actuation.told();
     let mut controller = build_controller(run.kind, &cfg)?;
     let p_0 = model.kinematics(&panda::ready()).tip_origin;
     let mut arm = at_rest(&model, ex.payload);
@@ -198,6 +199,7 @@ pub fn run_cartesian(
         &mut arm,
         &mut controller,
         &mut result,
+        run.actuation,
         |t, arm| {
             let (q, dq) = (arm.state.q, arm.state.dq);
             let kin = model.kinematics(&q);
@@ -232,7 +234,7 @@ pub fn run_cartesian(
             let gravity = model.gravity_torque(&kin);
             Ok((sample, (os, gravity, dq)))
         },
-        |(os, gravity, dq), step| os.joint_torque(step.f_tau(), &gravity, &dq, ex.d_ns),
+        |(os, gravity, dq), f_tau| os.joint_torque(f_tau, &gravity, &dq, ex.d_ns),
         observe,
     );
     Ok(result.finish())

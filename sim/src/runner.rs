@@ -159,6 +159,65 @@ pub struct RunSpec {
     pub recovery: bool,
     /// Override of the scenario's force sensing (held; continuous with a wall).
     pub sensing: Option<ForceSensing>,
+    /// How late the plant holds each force, and what the controller is told.
+    pub actuation: Actuation,
+}
+
+/// How late the plant holds each force: the master's call order and the
+/// robot's cycle (docs/controller.md §16).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Actuation {
+    /// Samples the plant holds each force late beyond the master's order.
+    pub delay: usize,
+    /// A Jacobi master (fmpy's SSP loop, libcosim): the plant holds the
+    /// force computed from the previous sample, one more sample late.
+    pub jacobi: bool,
+    /// The delay the controller is told, when not the true one (to measure
+    /// a controller that does not know).
+    pub told: Option<usize>,
+}
+
+impl Actuation {
+    /// Samples between the sample a force is computed from and the step it
+    /// acts over.
+    pub fn samples(&self) -> usize {
+        self.delay + usize::from(self.jacobi)
+    }
+
+    /// What the controller plans for.
+    pub fn told(&self) -> usize {
+        self.told.unwrap_or_else(|| self.samples())
+    }
+
+    /// The plant's actuator for this timing.
+    pub fn actuator<const N: usize>(&self) -> Actuator<N> {
+        Actuator {
+            queue: std::collections::VecDeque::new(),
+            delay: self.samples(),
+        }
+    }
+}
+
+/// The forces on their way to the plant: each is held `delay` steps after
+/// the sample it was computed at; before the first arrives the plant holds
+/// 0, as a Jacobi master's connectors start.
+#[derive(Clone, Debug)]
+pub struct Actuator<const N: usize> {
+    queue: std::collections::VecDeque<Vector<N>>,
+    delay: usize,
+}
+
+impl<const N: usize> Actuator<N> {
+    /// The controller computed `f` at this sample: the force the plant holds
+    /// over the step from it.
+    pub fn hold(&mut self, f: &Vector<N>) -> Vector<N> {
+        self.queue.push_back(*f);
+        if self.queue.len() > self.delay {
+            self.queue.pop_front().expect("not empty")
+        } else {
+            Vector::<N>::zeros()
+        }
+    }
 }
 
 impl RunSpec {
@@ -171,6 +230,7 @@ impl RunSpec {
             h_max: None,
             recovery: true,
             sensing: None,
+            actuation: Actuation::default(),
         }
     }
 
@@ -270,6 +330,7 @@ fn configure<const N: usize>(
     if let Some(h_max) = spec.h_max {
         cfg.h_max = h_max;
     }
+    cfg.actuation_delay = spec.actuation.told();
     let controller = build_controller(spec.kind, &cfg)?;
     let plant = Plant::new(
         scenario.plant_params::<N>(),
@@ -312,6 +373,7 @@ pub fn run<const N: usize>(
     let mut last_step: Option<(f64, Vector<N>, Vector<N>)> = None;
     let sensing = cfg.force_sensing;
     let mut previous_step = dt;
+    let mut actuator = spec.actuation.actuator::<N>();
     for k in 0.. {
         let h = steps.next(k, t);
         let mut sample = scenario.sample::<N>(t, plant.x, plant.v, &force);
@@ -367,7 +429,7 @@ pub fn run<const N: usize>(
         let Some(h) = h else { break };
         let port_before = plant.work.external + plant.work.contact;
         let (xd_before, vd_before, _) = scenario.trajectory.at(t);
-        plant.step(out.f_tau(), &applied, h);
+        plant.step(&actuator.hold(out.f_tau()), &applied, h);
         controller.commit(&step);
         if has_tank {
             let (xd_after, vd_after, _) = scenario.trajectory.at(t + h);

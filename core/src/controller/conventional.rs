@@ -90,6 +90,7 @@ impl<const N: usize> Controller<N> for Conventional<N> {
             reference_jump_started: reference.started,
             repeated_sample: reference.departure.repeated,
             horizon: h,
+            delay: 0,
         })
     }
 

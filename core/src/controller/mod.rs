@@ -14,11 +14,14 @@
 //!   [`law`] (the exact bookkeeping or the paper's ODE).
 
 mod conventional;
+mod delay;
 mod law;
 mod step;
 mod with_tank;
 
 pub use conventional::Conventional;
+#[cfg(test)]
+pub(crate) use delay::InFlight;
 pub use law::{ExactBookkeeping, PaperOde, TankLaw, BOOKING_RANGE};
 pub use step::{ControllerState, Memory, StateError, Step, TankLow};
 pub(crate) use step::{StoredTank, TankMemory};
@@ -391,6 +394,16 @@ impl<const N: usize> AnyController<N> {
     /// See [`Controller::reset`].
     pub fn reset(&mut self) {
         each!(self, c => c.reset())
+    }
+    /// The plant holds each force `delay` samples late from now on
+    /// ([`TankController::set_actuation_delay`]; the conventional controller
+    /// applies (18) as it is, the unprotected baseline).
+    pub fn set_actuation_delay(&mut self, delay: usize) {
+        match self {
+            AnyController::Conventional(_) => {}
+            AnyController::Exact(c) => c.set_actuation_delay(delay),
+            AnyController::Paper(c) => c.set_actuation_delay(delay),
+        }
     }
 }
 

@@ -4,6 +4,7 @@
 //! and the few outputs that are not in it. Outputs that follow from the
 //! memory (the storage, the passivity margin, `x_t`) are computed when read.
 
+use super::delay::InFlight;
 use crate::model_error::ModelErrorMemory;
 use crate::reference::{ReferenceJump, ReferenceMemory};
 use crate::tank::TankFunction;
@@ -43,6 +44,9 @@ pub(crate) struct TankMemory<const N: usize> {
     /// does not predict).
     pub predicted: f64,
     pub model_error: ModelErrorMemory<N>,
+    /// The forces committed last: with an actuation delay they still drive
+    /// the plant (§16).
+    pub in_flight: InFlight<N>,
 }
 
 /// The tank as its law keeps it.
@@ -184,6 +188,8 @@ pub struct Step<const N: usize> {
     pub(crate) repeated_sample: bool,
     /// The step length the force was planned for.
     pub(crate) horizon: f64,
+    /// The actuation delay the force was planned for, samples.
+    pub(crate) delay: usize,
 }
 
 impl<const N: usize> Step<N> {
@@ -316,5 +322,11 @@ impl<const N: usize> Step<N> {
     /// The step length the force was planned for, s.
     pub fn horizon(&self) -> f64 {
         self.horizon
+    }
+
+    /// The actuation delay the force was planned for, in samples: it acts
+    /// that many steps after the sample (§16).
+    pub fn actuation_delay(&self) -> usize {
+        self.delay
     }
 }

@@ -2,6 +2,7 @@
 //! tank pays for the time-varying part through the valve, eqs. (25)-(29) with
 //! the sign of (26) corrected (docs/controller.md §1-§6).
 
+use super::delay::{self, InFlight};
 use super::law::{Booked, TankLaw};
 use super::step::TankReading;
 use super::{
@@ -34,6 +35,8 @@ pub struct TankController<const N: usize, L> {
     memory: ControllerState<N>,
     /// The closed valve's factor for the step length last committed.
     newmark: Option<Newmark<N>>,
+    /// Samples by which the plant holds each force late (§16).
+    delay: usize,
     law: core::marker::PhantomData<L>,
 }
 
@@ -66,6 +69,28 @@ pub(crate) struct Plan<'a, const N: usize> {
 /// `v = 1` gives `e''_open` bit for bit, i.e. exactly (18).
 fn blend<const N: usize>(closed: &Vector<N>, open: &Vector<N>, v: f64) -> Vector<N> {
     closed * (1.0 - v) + open * v
+}
+
+/// The sample as measured, and its error and storage (23).
+struct Actual<'a, const N: usize> {
+    s: &'a Sample<N>,
+    e: Vector<N>,
+    e_dot: Vector<N>,
+    v_c: f64,
+}
+
+/// The error of a robot at `(x, v)` a step `h` after `s`, against the
+/// reference extrapolated with its jerk (as the valve's prediction assumes).
+fn error_at<const N: usize>(
+    s: &Sample<N>,
+    jerk: &Vector<N>,
+    h: f64,
+    x: &Vector<N>,
+    v: &Vector<N>,
+) -> (Vector<N>, Vector<N>) {
+    let x_d = s.x_d + s.v_d * h + s.a_d * (0.5 * h * h) + jerk * (h * h * h / 6.0);
+    let v_d = s.v_d + s.a_d * h + jerk * (0.5 * h * h);
+    (x - x_d, v - v_d)
 }
 
 /// What step 2 chose: the force, the valve, the tank it predicts for the
@@ -153,29 +178,37 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
 
     /// Step 3: the step's report, and the memory the next sample books from:
     /// the law's tank, the storage (27), the port's work, the reference and
-    /// the model error.
+    /// the model error, all at the sample (`actual`; the plan may be for a
+    /// later state, §16), and the forces in flight with the new one.
+    /// `acting` is the force the plant holds over the next step, the tank it
+    /// is predicted to leave there, the forces in flight before this one and
+    /// how many of them were acting.
     #[allow(clippy::too_many_arguments)]
     fn record(
         &self,
         plan: &Plan<N>,
+        actual: Actual<'_, N>,
         prev: Option<(&Memory<N>, &TankMemory<N>)>,
         reference: Followed<N>,
         booked: Booked,
         observed: Observation<N>,
         force: Force<N>,
+        acting: (Vector<N>, f64, InFlight<N>, usize),
         inertia_limited: bool,
     ) -> Result<Step<N>, ControlError> {
-        let (s, tank) = (plan.s, booked.tank);
+        let Actual { s, e, e_dot, v_c } = actual;
+        let tank = booked.tank;
         let Force {
             f_tau,
             valve,
-            predicted,
+            predicted: _,
             recovery,
         } = force;
+        let (acts, predicted, in_flight, delay) = acting;
         let before = prev.map(|(_, t)| t.stored.energy(self.tank_fn));
         let tank_low_started = self.why_low(prev, before, tank, observed.unplanned);
         let stored = L::remember(self, plan, &booked, valve)?;
-        let w = plan.v_c + tank; // (27)
+        let w = v_c + tank; // (27)
         let (port_work, w0) = carried(
             prev.map(|p| p.0),
             self.sensing,
@@ -191,18 +224,19 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         Ok(Step {
             memory: Memory {
                 t: s.t,
-                e: plan.e,
-                e_dot: plan.e_dot,
+                e,
+                e_dot,
                 v: s.v,
                 f_ext: s.f_ext,
-                impedance_energy: plan.v_c,
+                impedance_energy: v_c,
                 port_work,
                 w0,
                 reference: reference.remember(s),
                 tank: Some(TankMemory {
                     stored,
                     predicted,
-                    model_error: observed.remember(plan.robot.acceleration(&f_tau, s)),
+                    model_error: observed.remember(plan.robot.acceleration(&acts, s)),
+                    in_flight: in_flight.pushed(f_tau),
                 }),
             },
             f_tau,
@@ -221,7 +255,23 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             reference_jump_started: reference.started,
             repeated_sample: reference.departure.repeated,
             horizon: plan.h,
+            delay,
         })
+    }
+
+    /// `T` booked (§5) at a later state of the error, `e_a` with the storage
+    /// `v_c_a`, from the sample's (`e`, `v_c`, `tank`) under the sample's
+    /// held `F_ext`; capped at `T_max` as the books cap it.
+    fn booked_ahead(
+        &self,
+        s: &Sample<N>,
+        e: &Vector<N>,
+        v_c: f64,
+        tank: f64,
+        e_a: &Vector<N>,
+        v_c_a: f64,
+    ) -> f64 {
+        (tank + s.f_ext.dot(&(e_a - e)) - (v_c_a - v_c)).min(self.tank.t_max)
     }
 
     pub fn new(cfg: &ControllerConfig<N>, tank_fn: TankFunction) -> Result<Self, ConfigError> {
@@ -243,11 +293,32 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
                 cfg.overdraw_recovery,
                 cfg.force_sensing,
                 cfg.tank.t_min,
-            ),
+            )
+            .for_delay(cfg.actuation_delay),
             memory: None,
             newmark: None,
+            delay: cfg.actuation_delay,
             law: core::marker::PhantomData,
         })
+    }
+
+    /// From now on the plant holds each force `delay` samples late (at most
+    /// [`crate::MAX_ACTUATION_DELAY`]; more is that). A master that changes
+    /// its call order, or a robot whose cycle changes, says so here.
+    pub fn set_actuation_delay(&mut self, delay: usize) {
+        self.delay = delay.min(crate::config::MAX_ACTUATION_DELAY);
+        self.model_error = self.model_error.for_delay(self.delay);
+    }
+
+    /// The model-error observer's gain in use: `model_error_gain / (1 +
+    /// delay)` (§16).
+    pub fn model_error_gain(&self) -> f64 {
+        self.model_error.gain()
+    }
+
+    /// The actuation delay the controller plans for, samples.
+    pub fn actuation_delay(&self) -> usize {
+        self.delay
     }
 
     pub(crate) fn tank_params(&self) -> &TankParams {
@@ -393,33 +464,65 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
             .observe(robot, prev, s, dt, booked.uncapped, tank_low);
 
         // 2. The force for the next step: the valve (26) opened as far as the
-        // tank can pay, through the robot model (29).
+        // tank can pay, through the robot model (29), for the state at which
+        // it will act (§16).
         let h = horizon_or_zero(horizon).max(self.h_max);
+        let in_flight = prev.map_or(InFlight::empty(), |(_, t)| t.in_flight);
+        let acting = in_flight.last(self.delay);
+        let ahead = (!acting.is_empty()).then(|| {
+            delay::ahead(
+                s,
+                robot,
+                acting,
+                &observed.disturbance,
+                &reference.jerk.0,
+                h,
+            )
+        });
+        let (at, e_at, e_dot_at, v_c_at, tank_at) = match &ahead {
+            None => (s, e, e_dot, v_c, booked.tank),
+            Some(a) => {
+                let (e_a, e_dot_a) = (a.sample.x - a.sample.x_d, a.sample.v - a.sample.v_d);
+                let v_c_a = self.imp.energy(&e_a, &e_dot_a);
+                let tank_a = self.booked_ahead(s, &e, v_c, booked.tank, &e_a, v_c_a);
+                (&a.sample, e_a, e_dot_a, v_c_a, tank_a)
+            }
+        };
         let (plan, inertia_limited) = self.plan(
-            s,
-            robot,
-            e,
-            e_dot,
-            v_c,
-            booked.tank,
-            h,
-            &reference,
-            &observed,
+            at, robot, e_at, e_dot_at, v_c_at, tank_at, h, &reference, &observed,
         );
-        let force = self.force(&plan, &booked, &observed)?;
+        let mut force = self.force(&plan, &booked, &observed)?;
+        // a master reading the outputs again before it set new inputs gets
+        // the force it read before: that is the one its plant holds
+        if reference.departure.repeated {
+            if let Some(f) = in_flight.newest() {
+                force.f_tau = f;
+            }
+        }
+        // what the plant holds over the next step, and the tank it leaves
+        let (acts, predicted_next) = match (&ahead, acting.first()) {
+            (Some(a), Some(f)) => {
+                let (x, v) = a.next;
+                let (e1, e_dot1) = error_at(s, &reference.jerk.0, h, &x, &v);
+                let v_c1 = self.imp.energy(&e1, &e_dot1);
+                (*f, self.booked_ahead(s, &e, v_c, booked.tank, &e1, v_c1))
+            }
+            _ => (force.f_tau, force.predicted),
+        };
 
         // 3. What the next sample books from.
         self.record(
             &plan,
+            Actual { s, e, e_dot, v_c },
             prev,
             reference,
             booked,
             observed,
             force,
+            (acts, predicted_next, in_flight, acting.len()),
             inertia_limited,
         )
     }
-
     /// Accept an evaluation, and keep the closed valve's factor for its step
     /// length (the next step is likely as long).
     fn commit(&mut self, step: &Step<N>) {

@@ -32,6 +32,7 @@ fn run(ex: CartesianExperiment, kind: ControllerKind, gain: f64) -> Seen {
         ArmRun {
             kind,
             model_error_gain: gain,
+            actuation: Default::default(),
         },
         |s, o| {
             if s.t >= 0.01 {

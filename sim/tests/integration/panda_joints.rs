@@ -24,6 +24,7 @@ fn run(
         ArmRun {
             kind,
             model_error_gain: gain,
+            actuation: Default::default(),
         },
         |s, o| {
             if s.t >= 0.01 {
