@@ -28,11 +28,18 @@ fn main() {
             }
             for &kind in kinds {
                 let after = run::<1>(&sc, preset.name(), RunSpec::new(kind), |_, _| {}).unwrap();
+                // min T before is the books': T itself stops at 0 and the
+                // debt shows in the margin (docs/controller.md §16)
+                let mut books: Option<f64> = None;
                 let before = run::<1>(
                     &sc,
                     preset.name(),
                     RunSpec::new(kind).assuming_exact_model(),
-                    |_, _| {},
+                    |_, o| {
+                        if let Some(b) = o.tank_books() {
+                            books = Some(books.map_or(b, |m| m.min(b)));
+                        }
+                    },
                 )
                 .unwrap();
                 let f = |v: Option<f64>| v.map_or("-".into(), |v| format!("{v:.4}"));
@@ -51,7 +58,7 @@ fn main() {
                     preset.name(),
                     case.name,
                     kind.name(),
-                    f(before.summary.tank_energy_min),
+                    f(books),
                     f(after.summary.tank_energy_min),
                     f(after.summary.true_tank_min),
                     e(&before),

@@ -276,8 +276,7 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
             "the controller compensates at most {} samples of actuation delay, got {}",
             tank_impedance_core::MAX_ACTUATION_DELAY,
             actuation.told()
-        )
-        .into());
+        ));
     }
     let gain = model_error_gain.unwrap_or(0.0);
     if let Some(arm @ (PresetArg::PandaJoints | PresetArg::PandaCartesian)) = scenario {

@@ -89,6 +89,11 @@ pub struct ReferenceJump {
     /// the axis where they are farthest.
     pub position: f64,
     pub velocity: f64,
+    /// The measured robot state jumped, not the reference: its position
+    /// moved in a way its own velocities cannot explain (a master's first
+    /// samples, which start at 0). `position` is then how far, on the axis
+    /// where it is farthest.
+    pub measured: bool,
 }
 
 /// What the reference did over the step that ended at a sample.
@@ -187,6 +192,18 @@ pub(crate) fn follow<const N: usize>(
     let departure = match prev {
         None => Departure::none(e, e_dot, storage),
         Some(m) if repeated(m, s, e) => Departure::repeated(e, e_dot, storage),
+        Some(m) if let Some(moved) = teleported(m, s) => Departure {
+            e: m.e,
+            e_dot: m.e_dot,
+            storage: m.impedance_energy,
+            jump: Some(ReferenceJump {
+                energy: storage - m.impedance_energy,
+                position: moved,
+                velocity: (s.v - m.v).amax(),
+                measured: true,
+            }),
+            repeated: false,
+        },
         Some(m) => departure(
             &m.reference.reference,
             &m.reference.jerk,
@@ -220,6 +237,32 @@ pub(crate) fn follow<const N: usize>(
         departure,
         jerk,
     })
+}
+
+/// The robot's measured position moved from `m` to `s` by more than its
+/// measured velocities can explain: `|x_k+1 - x_k - h/2 (v_k + v_k+1)|`
+/// beyond `h (|v_k| + |v_k+1|)` (any motion whose acceleration keeps its
+/// sign within the step stays within half of that) plus 1e-9 of the
+/// position. Not a robot but a master's first samples, which start at 0, or
+/// a sensor that was re-zeroed: the step books nothing, and the storage's
+/// change is counted as a jump (§14). How far, when it did.
+fn teleported<const N: usize>(m: &Memory<N>, s: &Sample<N>) -> Option<f64> {
+    let h = s.t - m.t;
+    if h.is_nan() || h <= 0.0 {
+        return None;
+    }
+    let x_before = m.e + m.reference.reference.x_d;
+    let mut worst: Option<f64> = None;
+    for i in 0..N {
+        let dx = s.x[i] - x_before[i];
+        let unexplained = (dx - 0.5 * h * (m.v[i] + s.v[i])).abs();
+        let allowed =
+            h * (m.v[i].abs() + s.v[i].abs()) + 1e-9 * (1.0 + s.x[i].abs() + x_before[i].abs());
+        if unexplained > allowed {
+            worst = Some(worst.map_or(dx.abs(), |w| w.max(dx.abs())));
+        }
+    }
+    worst
 }
 
 /// `s` holds the inputs of the sample `m` remembers, bit for bit, only later,
@@ -283,6 +326,7 @@ pub(crate) fn departure<const N: usize>(
                 energy: jump,
                 position: (now.x_d - x_hat).amax(),
                 velocity: (now.v_d - v_hat).amax(),
+                measured: false,
             }),
             repeated: false,
         }

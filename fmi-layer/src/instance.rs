@@ -133,6 +133,8 @@ pub struct Instance {
     pub start_time: f64,
     pub stop_time: Option<f64>,
     outputs_stale: bool,
+    /// The master read an output since the inputs last changed.
+    outputs_read: bool,
 }
 
 impl Instance {
@@ -160,6 +162,7 @@ impl Instance {
             start_time: 0.0,
             stop_time: None,
             outputs_stale: true,
+            outputs_read: false,
         }
     }
 
@@ -425,6 +428,11 @@ impl Instance {
         self.refresh(function)?;
         for (o, vr) in out.iter_mut().zip(vrs) {
             *o = self.values.reals[vr as usize];
+            let output = self
+                .table
+                .get(vr)
+                .is_some_and(|spec| spec.causality == Causality::Output);
+            self.outputs_read |= output;
         }
         Ok(())
     }
@@ -564,6 +572,10 @@ impl Instance {
                 ));
             }
         }
+        // whether the master read the outputs of the inputs it set last: if
+        // not, it acts on outputs it read earlier (a Jacobi master)
+        let read = !self.outputs_stale && self.outputs_read;
+        self.model.before_step(read);
         // the outputs of t are what the master read; commit exactly those
         self.refresh(function)?;
         self.time = t;
@@ -606,5 +618,6 @@ impl Instance {
     /// they are next read or committed.
     pub fn mark_outputs_stale(&mut self) {
         self.outputs_stale = true;
+        self.outputs_read = false;
     }
 }

@@ -75,6 +75,13 @@ pub trait Model: Send {
     /// outputs are read whenever an input changed, and before every step.
     /// Must not advance the model.
     fn update_outputs(&mut self, values: &mut Values, t: f64) -> Result<(), ModelError>;
+    /// Called before each step, before the outputs for `t` are brought up
+    /// to date: whether the master read an output after it last set the
+    /// inputs. When it did not, the outputs it passes on are ones it read
+    /// earlier, for earlier inputs (a Jacobi master reads every output after
+    /// a step and then sets every input): a model whose outputs drive
+    /// another FMU may then want to know that they act late.
+    fn before_step(&mut self, _outputs_read: bool) {}
     /// Advance from `t` to `t + h` (the outputs for `t` are up to date).
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), ModelError>;
     /// The model's own state beyond the values, for FMU state save/restore.

@@ -4,13 +4,16 @@ use crate::adapter::{
     axis, choice_code, choose, diagonal, entry, enum_type, identifier, input, output, param,
     restore_state, save_state, Adapter,
 };
-use fmi_layer::{MatVar, Model, ModelError, Notice, Table, Values, Var, VarSpec, VecVar};
+use fmi_layer::{
+    Causality, MatVar, Model, ModelError, Notice, Table, Values, Var, VarSpec, VecVar,
+};
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use tank_impedance_core::numbers::Human;
 use tank_impedance_core::{
     build_controller, AnyController, ControllerConfig, ControllerKind, ControllerState,
     ForceSensing, RobotModel, RobotModelSource, Sample, Step, TankLow, TankParams, TankUpdate,
+    MAX_ACTUATION_DELAY,
 };
 
 /// Value references of the controller FMU.
@@ -60,6 +63,7 @@ pub(super) struct Vars<const N: usize> {
     robot_model_code: Var,
     lambda_m: MatVar<N>,
     mu_m: MatVar<N>,
+    actuation_delay: Var,
 }
 
 /// The paper's section 5 values are the start values.
@@ -353,7 +357,21 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         f_tau.vrs().chain([valve.0]).chain(model_error_force.vrs()),
         &model,
     );
+    // appended: a plant that holds F_tau late (docs/controller.md 16)
+    let actuation_delay = t.scalar(
+        "actuation_delay",
+        VarSpec::integer(
+            Causality::Parameter,
+            0,
+            Some(0),
+            &format!(
+                "Samples by which the plant holds F_tau late beyond the master's call order (a robot's cycle between reading the state and applying the torque): the tank controllers plan each force for the state at which it acts. A master that passes F_tau on from before it set the inputs (a Jacobi master: fmpy's SSP loop, libcosim) is detected and adds 1. At most {MAX_ACTUATION_DELAY} in all"
+            ),
+        )
+        .max_integer(MAX_ACTUATION_DELAY as i32 - 1),
+    );
     let vars = Vars {
+        actuation_delay,
         controller,
         tank_update,
         lambda_c,
@@ -416,6 +434,17 @@ pub struct ControllerFmu<const N: usize> {
     /// new inputs (a Jacobi master): the plant then holds a force computed
     /// from the previous step's states, which a warning names.
     late_reads: bool,
+    /// The parameter `actuation_delay`.
+    declared_delay: usize,
+    /// The master did not read the outputs of the inputs it set before this
+    /// step: the plant holds a force one more sample late.
+    late: bool,
+    /// No robot model has arrived yet (`Lambda_m` all zero): the output
+    /// holds `F_g` and nothing is committed.
+    holding: bool,
+    /// Told the importer of the hold / of the delay (once each).
+    told_hold: bool,
+    told_delay: bool,
 }
 
 /// `F_max` at or above this means no actuator limit. It is the parameter's
@@ -457,6 +486,11 @@ impl<const N: usize> Adapter for ControllerFmu<N> {
             pending: None,
             notices: VecDeque::new(),
             late_reads: false,
+            declared_delay: 0,
+            late: false,
+            holding: false,
+            told_hold: false,
+            told_delay: false,
         }
     }
 }
@@ -490,7 +524,7 @@ impl<const N: usize> ControllerFmu<N> {
                 w.force_sensing_code,
                 "force_sensing",
             )?,
-            actuation_delay: 0,
+            actuation_delay: v.int(w.actuation_delay).max(0) as usize,
         };
         Ok((kind, cfg))
     }
@@ -527,6 +561,19 @@ impl<const N: usize> ControllerFmu<N> {
     /// why (warning).
     fn tell(&mut self, values: &Values, t: f64, o: &Step<N>) {
         if let (Some(jump), true) = (o.reference_jump(), o.reference_jump_started()) {
+            if jump.measured {
+                self.notices.push_back(Notice::Info(format!(
+                    "at t = {t} s the measured robot state jumped: x moved by {} where its velocities explain \
+                     no such move (a master whose connectors start at 0 passing the robot's state on only now, \
+                     or a re-zeroed sensor). Nothing is booked for that step; the storage's change, {} J, is \
+                     booked as reference_energy ({} J so far), not charged to the tank. Told once until the \
+                     inputs are continuous again",
+                    Human(jump.position),
+                    Human(jump.energy),
+                    Human(o.reference_energy()),
+                )));
+                return self.tell_low(values, t, o);
+            }
             self.notices.push_back(Notice::Info(format!(
                 "at t = {t} s the reference jumped: x_d and v_d are {} m and {} m/s from where the step \
                  assumed them. The error's storage changed by {} J at once; that is booked as \
@@ -539,6 +586,11 @@ impl<const N: usize> ControllerFmu<N> {
                 Human(o.reference_energy()),
             )));
         }
+        self.tell_low(values, t, o)
+    }
+
+    /// The tank falling below `T_min`, with why (a warning, once per episode).
+    fn tell_low(&mut self, values: &Values, t: f64, o: &Step<N>) {
         let Some(low) = o.tank_low_started() else {
             return;
         };
@@ -553,8 +605,9 @@ impl<const N: usize> ControllerFmu<N> {
                 "the robot did not move over the step as the controller planned, and that took {} J more than \
                  the valve planned (model_error_energy = {} J so far). This master reads F_tau after each step \
                  before it sets the new inputs (a Jacobi master, as fmpy's SSP loop and libcosim are), so the \
-                 plant holds a force computed from the previous step's states, which the plan cannot know; a \
-                 master that sets the controller's inputs before it reads F_tau avoids it",
+                 plant holds each force a step late; the plan is for the state at which it acts, predicted \
+                 with the robot model (docs/controller.md 16), and what it could not predict (the model's \
+                 error, a force that changed within the delay) took this",
                 Human(taken),
                 Human(o.model_error_energy())
             ),
@@ -590,6 +643,7 @@ impl<const N: usize> Model for ControllerFmu<N> {
         let source =
             choose::<RobotModelSource>(values, w.robot_model, w.robot_model_code, "robot_model")?;
         self.controller = Some(build_controller(kind, &cfg)?);
+        self.declared_delay = cfg.actuation_delay;
         self.model_source = source;
         self.hint = values.real(self.vars.step_size_hint);
         self.last_step = None;
@@ -603,7 +657,21 @@ impl<const N: usize> Model for ControllerFmu<N> {
             .as_ref()
             .ok_or_else(|| ModelError("not initialized".into()))?;
         let horizon = self.last_step.unwrap_or(self.hint);
-        let step = c.evaluate(&self.sample(values, t), horizon)?;
+        let sample = self.sample(values, t);
+        if sample
+            .robot
+            .is_some_and(|m| m.lambda.iter().all(|x| *x == 0.0))
+        {
+            // a master that starts its connectors at 0 (fmpy's SSP loop) has
+            // not passed the arm's model on yet: hold gravity compensation
+            // and book nothing until it does
+            values.set_vector(self.vars.f_tau, &sample.f_g);
+            self.holding = true;
+            self.pending = None;
+            return Ok(());
+        }
+        self.holding = false;
+        let step = c.evaluate(&sample, horizon)?;
         let o = &step;
         self.late_reads |= o.repeated_sample();
         let w = &self.vars;
@@ -622,11 +690,43 @@ impl<const N: usize> Model for ControllerFmu<N> {
         Ok(())
     }
 
+    fn before_step(&mut self, outputs_read: bool) {
+        self.late = !outputs_read;
+        self.late_reads |= self.late;
+        let delay = (self.declared_delay + usize::from(self.late)).min(MAX_ACTUATION_DELAY);
+        if let Some(c) = self.controller.as_mut() {
+            c.set_actuation_delay(delay);
+        }
+    }
+
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64) -> Result<(), ModelError> {
         if self.pending.is_none() {
             self.update_outputs(values, t)?;
         }
+        if self.holding {
+            if !self.told_hold {
+                self.told_hold = true;
+                self.notices.push_back(Notice::Warning(format!(
+                    "at t = {t} s Lambda_m is all zeros: no robot model has arrived yet (a master that \
+                     starts every connector at 0, as fmpy's SSP loop does). F_tau holds F_g and nothing \
+                     is booked until a model arrives; the controller starts there with T = T_0. Told once"
+                )));
+            }
+            self.last_step = Some(h);
+            return Ok(());
+        }
         let step = self.pending.take().expect("evaluated above");
+        if step.actuation_delay() > self.declared_delay && !self.told_delay {
+            self.told_delay = true;
+            self.notices.push_back(Notice::Info(format!(
+                "at t = {t} s: this master passes F_tau on from before it set the inputs (a Jacobi master, \
+                 as fmpy's SSP loop and libcosim are), so the plant holds each force {} sample(s) after the \
+                 one it was computed from. The controller plans each force for the state at which it will \
+                 act, books the force that acted, and its model-error observer follows at \
+                 model_error_gain / (1 + delay) (docs/controller.md 16). Told once",
+                step.actuation_delay()
+            )));
+        }
         self.tell(values, t, &step);
         self.controller.as_mut().expect("initialized").commit(&step);
         self.last_step = Some(h);
@@ -644,6 +744,11 @@ impl<const N: usize> Model for ControllerFmu<N> {
             pending: None,
             notices: VecDeque::new(),
             late_reads: false,
+            declared_delay: 0,
+            late: false,
+            holding: false,
+            told_hold: false,
+            told_delay: false,
         };
     }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TankImpedanceController7" instantiationToken="{778b4b61-ccc1-54b2-b95a-17c71ac142bf}" description="Time-varying impedance controller with an energy tank (7 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TankImpedanceController7" instantiationToken="{6bf8c387-bb6a-5ac5-ab48-974227c78e6e}" description="Time-varying impedance controller with an energy tank (7 DOF): computes the robot force F_tau that makes the robot behave like Lambda_d(t) e'' + D_d(t) e' + K_d(t) e = F_ext while the tank keeps the loop passive" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TankImpedanceController7" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -164,6 +164,7 @@
       <Dimension start="7"/>
       <Dimension start="7"/>
     </Float64>
+    <Int32 name="actuation_delay" valueReference="45" description="Samples by which the plant holds F_tau late beyond the master's call order (a robot's cycle between reading the state and applying the torque): the tank controllers plan each force for the state at which it acts. A master that passes F_tau on from before it set the inputs (a Jacobi master: fmpy's SSP loop, libcosim) is detected and adds 1. At most 8 in all" causality="parameter" variability="fixed" initial="exact" min="0" max="7" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="24" dependencies="14 15 16 17 18 19 20 21 22 23 43 44"/>
@@ -177,16 +178,16 @@
     <Output valueReference="34" dependencies="14 15 16 17 18 19 20 22"/>
     <Output valueReference="35" dependencies="14 15 16 17 18 19 20 22 43 44"/>
     <Output valueReference="40" dependencies="14 15 16 17 18 19 20 22"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44"/>
-    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 17 32 33 36 37 38 39 41 42"/>
-    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
-    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
-    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
-    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44"/>
-    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
-    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
-    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
-    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 43 44"/>
-    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44 45"/>
+    <InitialUnknown valueReference="25" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 17 32 33 36 37 38 39 41 42 45"/>
+    <InitialUnknown valueReference="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 45"/>
+    <InitialUnknown valueReference="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 45"/>
+    <InitialUnknown valueReference="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 45"/>
+    <InitialUnknown valueReference="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 32 33 36 37 38 39 41 42 43 44 45"/>
+    <InitialUnknown valueReference="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 45"/>
+    <InitialUnknown valueReference="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 45"/>
+    <InitialUnknown valueReference="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 45"/>
+    <InitialUnknown valueReference="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 43 44 45"/>
+    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 22 32 33 36 37 38 39 41 42 45"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -116,8 +116,11 @@ mod tests {
         }
         let top = (MAX_ACTUATION_DELAY + 2) as f64;
         assert_eq!(f.newest(), Some(Vector::<1>::new(top)));
-        let last: Vec<f64> = f.last(3).iter().map(|v| v[0]).collect();
-        assert_eq!(last, vec![top - 2.0, top - 1.0, top]);
+        let last = f.last(3);
+        assert_eq!(
+            [last[0][0], last[1][0], last[2][0]],
+            [top - 2.0, top - 1.0, top]
+        );
         assert_eq!(f.last(100).len(), MAX_ACTUATION_DELAY);
     }
 

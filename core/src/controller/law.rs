@@ -123,12 +123,10 @@ impl sealed::Law for ExactBookkeeping {
                 tank.stored.energy(c.tank_function()) + port - (v_c - m.impedance_energy)
             }
         };
-        // T is an energy: it cannot be below 0. What the loop took beyond
-        // it is energy the loop generated; the margin keeps it (§16)
         let (tank, sigma) = if booked > params.t_max {
             (params.t_max, 0.0)
         } else {
-            (booked.max(0.0), 1.0)
+            (booked, 1.0)
         };
         Ok(Booked {
             tank,

@@ -164,8 +164,11 @@ pub enum TankLow {
 /// The tank at the sample, as reported.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct TankReading {
-    /// `T`, J.
+    /// `T`, J: an energy, never below 0.
     pub energy: f64,
+    /// `T` as booked (§5): below 0 when the loop took more than the tank
+    /// held, by the energy the loop generated (§16).
+    pub books: f64,
     pub sigma: f64,
     pub function: TankFunction,
 }
@@ -213,9 +216,18 @@ impl<const N: usize> Step<N> {
         &self.memory.e_dot
     }
 
-    /// Tank energy `T`, J (`None` without a tank).
+    /// Tank energy `T`, J (`None` without a tank): never below 0. When the
+    /// loop took more than the tank held, `T` is 0 and the shortfall shows
+    /// in the passivity margin ([`Step::tank_books`] has it, §16).
     pub fn tank_energy(&self) -> Option<f64> {
         self.tank.map(|t| t.energy)
+    }
+
+    /// `T` as the books have it (§5), J: below 0 by the energy the loop
+    /// generated when it took more than the tank held; the controller plans
+    /// from it, so that it pays the debt back before it spends again.
+    pub fn tank_books(&self) -> Option<f64> {
+        self.tank.map(|t| t.books)
     }
 
     /// Tank state `x_t`, whose energy `T(x_t)` is (`None` without a tank).

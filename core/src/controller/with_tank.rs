@@ -241,7 +241,9 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             },
             f_tau,
             tank: Some(TankReading {
-                energy: tank,
+                // an energy: the books' debt shows in the margin (§16)
+                energy: tank.max(0.0),
+                books: tank,
                 sigma: booked.sigma,
                 function: self.tank_fn,
             }),
@@ -469,16 +471,27 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         let h = horizon_or_zero(horizon).max(self.h_max);
         let in_flight = prev.map_or(InFlight::empty(), |(_, t)| t.in_flight);
         let acting = in_flight.last(self.delay);
-        let ahead = (!acting.is_empty()).then(|| {
-            delay::ahead(
-                s,
-                robot,
-                acting,
-                &observed.disturbance,
-                &reference.jerk.0,
-                h,
-            )
-        });
+        let ahead = (!acting.is_empty())
+            .then(|| {
+                delay::ahead(
+                    s,
+                    robot,
+                    acting,
+                    &observed.disturbance,
+                    &reference.jerk.0,
+                    h,
+                )
+            })
+            // an absurd horizon predicts nothing: plan at the sample
+            .filter(|a| {
+                let s = &a.sample;
+                s.x.iter()
+                    .chain(s.v.iter())
+                    .chain(s.x_d.iter())
+                    .chain(s.v_d.iter())
+                    .chain(s.a_d.iter())
+                    .all(|x| x.is_finite())
+            });
         let (at, e_at, e_dot_at, v_c_at, tank_at) = match &ahead {
             None => (s, e, e_dot, v_c, booked.tank),
             Some(a) => {

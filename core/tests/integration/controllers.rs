@@ -536,21 +536,29 @@ fn force_limit_is_respected_and_booked() {
 fn a_limit_too_tight_to_track_puts_the_tank_in_debt_honestly() {
     // At 8 N the robot cannot follow x_d; the energy the runaway reference
     // pumps into V_c is booked against the tank like all non-port energy. The
-    // bookkeeping stays exact (margin >= 0) and the outputs finite; T reports
-    // the debt instead of hiding it (docs/controller.md, "Actuator limit").
+    // bookkeeping stays exact and the outputs finite; T stops at 0 and the
+    // passivity margin reports the debt instead of hiding it, as the books
+    // do (docs/controller.md, "Actuator limit", §16).
     let mut sc = Preset::Step.scenario();
     sc.t_end = 60.0;
     let spec = RunSpec {
         f_max: 8.0,
         ..RunSpec::new(ControllerKind::Exponential)
     };
+    let mut books = f64::INFINITY;
     let r = sim::run::<1>(&sc, "step", spec, |_, o| {
         assert!(o.f_tau()[0].abs() <= 8.0);
         assert!(o.x_t().unwrap().is_finite());
+        let (t, b) = (o.tank_energy().unwrap(), o.tank_books().unwrap());
+        assert_eq!(t, b.max(0.0));
+        // the margin is the debt, to rounding
+        assert!((o.passivity_margin() - b.min(0.0)).abs() < 1e-9);
+        books = books.min(b);
     })
     .unwrap();
     assert!(!r.summary.diverged);
-    assert!(r.summary.passivity_margin_min >= -1e-9);
-    assert!(r.summary.tank_energy_min.unwrap() < 0.0);
+    assert!(books < 0.0);
+    assert_eq!(r.summary.tank_energy_min, Some(0.0));
+    assert!((r.summary.passivity_margin_min - books).abs() < 1e-9);
     assert_eq!(r.valve_min, 0.0);
 }

@@ -213,19 +213,19 @@ fn the_issues_table_before_and_after() {
         });
         (s.plant.lambda, s.plant.mu) = (lambda, mu);
         let kind = ControllerKind::Exponential;
+        // the books: the debt below 0 that T (stopping at 0) does not show
+        let mut books = f64::INFINITY;
         let before = sim::run::<1>(
             &s,
             "step",
             RunSpec::new(kind).assuming_exact_model(),
-            |_, _| {},
+            |_, o| books = books.min(o.tank_books().unwrap()),
         )
         .unwrap();
         let after = sim::run::<1>(&s, "step", RunSpec::new(kind), |_, _| {}).unwrap();
         let (b, a) = (before.summary, after.summary);
-        assert!(
-            (b.tank_energy_min.unwrap() - issue).abs() < 0.005,
-            "{lambda} {mu}: {b:?}"
-        );
+        assert!((books - issue).abs() < 0.005, "{lambda} {mu}: {b:?}");
+        assert!((b.passivity_margin_min - books.min(0.0)).abs() < 1e-9);
         assert!(
             a.tank_energy_min.unwrap() >= 0.65 * s.tank.t_min,
             "{lambda} {mu}: {a:?}"

@@ -464,16 +464,19 @@ fn the_actuator_limit_numbers_are_the_documented_ones() {
             f_max,
             ..RunSpec::new(k)
         };
+        let mut books = f64::INFINITY;
         let r = sim::run::<1>(&Preset::Step.scenario(), "step", spec, |_, o| {
             saturated += (o.f_tau().amax() == f_max) as usize;
-            if o.tank_energy().unwrap() < 0.0 {
+            let b = o.tank_books().unwrap();
+            books = books.min(b);
+            if b < 0.0 {
                 debt_x_t.push(o.x_t().unwrap());
             }
         })
         .unwrap();
-        (r, saturated, debt_x_t)
+        (r, saturated, debt_x_t, books)
     };
-    let (r, saturated, _) = limited(20.0, ControllerKind::Exponential);
+    let (r, saturated, _, _) = limited(20.0, ControllerKind::Exponential);
     assert!(
         saturated > 4000,
         "F_max = 20 N binds at {saturated} samples"
@@ -483,13 +486,11 @@ fn the_actuator_limit_numbers_are_the_documented_ones() {
         (ControllerKind::Exponential, "-708.4"),
         (ControllerKind::Quadratic, "0.0"),
     ] {
-        let (r, _, debt) = limited(8.0, k);
-        assert!(!r.summary.diverged && r.summary.passivity_margin_min >= -1e-9);
-        assert_printed(
-            &format!("{} debt at F_max = 8 N", k.name()),
-            "-6.3",
-            r.summary.tank_energy_min.unwrap(),
-        );
+        let (r, _, debt, books) = limited(8.0, k);
+        // T stops at 0; the books and the margin carry the debt (§16)
+        assert!(!r.summary.diverged && r.summary.tank_energy_min == Some(0.0));
+        assert_printed(&format!("{} debt at F_max = 8 N", k.name()), "-6.3", books);
+        assert!((r.summary.passivity_margin_min - books).abs() < 1e-9);
         assert!(!debt.is_empty());
         for v in debt {
             assert_printed("x_t in debt", x_t, v);
@@ -513,11 +514,13 @@ fn the_model_error_table_matches_the_readme() {
         let s = case.scenario();
         let kind = ControllerKind::Exponential;
         let after = sim::run::<1>(&s, "step", RunSpec::new(kind), |_, _| {}).unwrap();
+        // "min T before" is the books' (T itself stops at 0, §16)
+        let mut books = f64::INFINITY;
         let before = sim::run::<1>(
             &s,
             "step",
             RunSpec::new(kind).assuming_exact_model(),
-            |_, _| {},
+            |_, o| books = books.min(o.tank_books().unwrap()),
         )
         .unwrap();
         let what = |col: &str| format!("{name}: {col}");
@@ -525,11 +528,7 @@ fn the_model_error_table_matches_the_readme() {
             !before.summary.diverged && !after.summary.diverged,
             "{name}"
         );
-        assert_printed_opt(
-            &what("min T before"),
-            before_t,
-            before.summary.tank_energy_min,
-        );
+        assert_printed_opt(&what("min T before"), before_t, Some(books));
         assert_printed_opt(&what("min T after"), after_t, after.summary.tank_energy_min);
         assert_printed_opt(&what("true min T"), true_t, after.summary.true_tank_min);
         assert_printed(
