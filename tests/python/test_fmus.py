@@ -118,7 +118,17 @@ def test_simulate_fmu_on_the_controller_alone():
             np.sin(t_in), np.cos(t_in), 0.8, 0.3, 0.0, 3 * np.cos(2 * t_in), 5 + np.sin(t_in), 2.0, 4.0, 2.0
         )
         # the input table is sampled every 10 ms like the output, so no interpolation error
-        np.testing.assert_allclose(res["F_tau"], expected, rtol=1e-9, atol=1e-9)
+        if controller == CONTROLLERS["conventional"]:
+            np.testing.assert_allclose(res["F_tau"], expected, rtol=1e-9, atol=1e-9)
+        else:
+            # simulate_fmu never reads the outputs of the inputs it set before
+            # it steps, which is how a Jacobi master passes F_tau on: the tank
+            # controller then plans for the state one step ahead, predicted
+            # with its model (docs/controller.md 16); here the inputs are
+            # signals the force does not move, so it is near the force at the
+            # sample, not equal to it
+            assert np.abs(res["F_tau"] - expected)[2:].max() > 1e-3
+            np.testing.assert_allclose(res["F_tau"], expected, rtol=0, atol=0.2)
         np.testing.assert_allclose(res["e"], np.sin(t_in) - 0.8, rtol=1e-9, atol=1e-12)
         if controller == CONTROLLERS["exponential"]:
             assert np.all(res["valve"] == 1.0)

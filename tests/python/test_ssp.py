@@ -80,17 +80,16 @@ def test_fmpy_simulate_ssp_equals_our_master_and_stays_passive(package, preset, 
     theirs = simulate_ssp(SSP, stop_time=T_END, step_size=DT, parameter_set=read_ssv(os.path.join(package.dir, "resources", f"{preset}.ssv")))
     # fmpy's default logger prints what the FMUs log (warnings reach it with
     # logging off). Nothing about the tank at the start, whose jump is the
-    # reference's. The random preset dips below T_min once, at 16.9 s, by
-    # 2.5 %: each component reads its inputs a step old (a Jacobi loop), so
-    # the plant holds a force computed from the previous step's states (as
-    # in libcosim, below); the warning says so
+    # reference's. Each component reads its inputs a step old (a Jacobi
+    # loop), so the plant holds each force a step late; the controller
+    # detects it (an info, once, which fmpy's logger does not print with
+    # logging off) and plans for the state at which its force
+    # acts (docs/controller.md 16): no preset dips below T_min any more
+    # (before, random dipped at 16.9 s by 2.5 %, step at 30.4 s)
     printed = capfd.readouterr()
-    warnings = [line for line in (printed.out + printed.err).splitlines() if "T_min" in line]
-    if preset == "random":
-        assert len(warnings) == 1 and "at t = 16.9" in warnings[0], warnings
-        assert "a Jacobi master" in warnings[0], warnings
-    else:
-        assert warnings == [], warnings
+    lines = (printed.out + printed.err).splitlines()
+    warnings = [line for line in lines if "T_min" in line]
+    assert warnings == [], warnings
     names = ["time"] + [f"{name}.{c}" for name, _, cs in package.components for c, _ in cs]
     assert list(theirs.dtype.names) == names
     assert ours.shape == (len(theirs), len(names))
@@ -104,8 +103,7 @@ def test_fmpy_simulate_ssp_equals_our_master_and_stays_passive(package, preset, 
     # jump of the reference, booked as reference energy (5 J), not charged
     # to the tank (docs/controller.md §14)
     tank = theirs["controller.T"]
-    assert tank.min() >= 0.9 * 0.1, preset
-    assert tank[theirs["time"] < 16.9].min() >= 0.1 * (1 - 1e-6), preset
+    assert tank.min() >= 0.1 * (1 - 1e-6), preset
     # the jump's 5 J (e' from 0 to -1 m/s) is the reference's; the outputs
     # fmpy records are read after each step, before new inputs, so they hold
     # a step's worth of stale reference (about 1e-2 J here), never committed
