@@ -19,6 +19,7 @@ from __future__ import annotations
 import functools
 import math
 import os
+from collections import deque
 from ctypes import byref
 from dataclasses import dataclass, field
 
@@ -379,17 +380,39 @@ def _component(spec: dict, n: int, path: str, unzipped: str, tag: str, messages:
     return c
 
 
-def run(experiment: dict, fmus: dict[str, tuple[str, str]], controller: str, scenario: str, tag: str = "run") -> dict:
+def run(
+    experiment: dict,
+    fmus: dict[str, tuple[str, str]],
+    controller: str,
+    scenario: str,
+    tag: str = "run",
+    master: str = "native",
+    actuation_delay: int = 0,
+) -> dict:
     """Runs `experiment` with `fmus` ({model identifier: (fmu path, unzipped
     dir)}) and returns the native runner's JSON summary keys. `true_tank_min`
     needs the plant's own port work, which the plant FMU does not output: it
-    is None here (the native engine has it)."""
+    is None here (the native engine has it).
+
+    `master`: "native" sets the controller's inputs, reads its outputs, then
+    sets the plant's and steps every FMU (the native runner's order, bit for
+    bit); "jacobi" reads every output after a step, then sets every input
+    and steps (fmpy's SSP loop, libcosim: the plant holds F_tau a step late,
+    which the controller detects). `actuation_delay`: the plant holds each
+    F_tau that many more samples late (0 before the first arrives), and the
+    controller is told so by its parameter `actuation_delay`
+    (`tank-impedance simulate --master jacobi --actuation-delay D`)."""
     n, dt, t_end = experiment["dof"], experiment["dt"], experiment["t_end"]
     messages: list[tuple] = []
     comps = {}
+    jacobi = master == "jacobi"
+    if master not in ("native", "jacobi"):
+        raise ValueError(f"master must be native or jacobi, not {master!r}")
     try:
         for spec in experiment["components"]:
             path, unzipped = fmus[spec["model_identifier"]]
+            if actuation_delay and spec["name"] == "controller":
+                spec = {**spec, "parameters": [*spec["parameters"], {"name": "actuation_delay", "value": {"integer": actuation_delay}}]}
             comps[spec["name"]] = _component(spec, n, path, unzipped, tag, messages)
         sc, ctrl, plant = comps["scenario"], comps["controller"], comps["plant"]
         # each destination's inputs, grouped by source: (source, source vrs, destination vrs)
@@ -437,15 +460,36 @@ def run(experiment: dict, fmus: dict[str, tuple[str, str]], controller: str, sce
         }
         steps = step_count(t_end, dt)
         t, sum_sq, samples = 0.0, 0.0, 0
+        # the controller's forces on their way to the plant
+        in_flight = deque()
+
+        def late(source, values):
+            if source is not ctrl or not actuation_delay:
+                return values
+            in_flight.append(values)
+            return in_flight.popleft() if len(in_flight) > actuation_delay else [0.0] * len(values)
+
         for k in range(steps + 1):
             try:
-                for dest in ("controller", "plant"):
-                    target = comps[dest]
-                    for source, src_vrs, dst_vrs in feeds[dest]:
-                        target.slave.setReal(dst_vrs, source.slave.getReal(src_vrs))
-                    if dest == "controller":
-                        out = ctrl.slave.getReal(e_vr + f_vr + mon_vr)
-                xv = plant.slave.getReal(xv_vr)
+                if jacobi:
+                    # every output as the last step left it, then every input
+                    out = ctrl.slave.getReal(e_vr + f_vr + mon_vr)
+                    xv = plant.slave.getReal(xv_vr)
+                    passed = {
+                        dest: [(src_vrs, dst_vrs, late(source, source.slave.getReal(src_vrs))) for source, src_vrs, dst_vrs in feeds[dest]]
+                        for dest in ("controller", "plant")
+                    }
+                    for dest, wires in passed.items():
+                        for _, dst_vrs, values in wires:
+                            comps[dest].slave.setReal(dst_vrs, values)
+                else:
+                    for dest in ("controller", "plant"):
+                        target = comps[dest]
+                        for source, src_vrs, dst_vrs in feeds[dest]:
+                            target.slave.setReal(dst_vrs, late(source, source.slave.getReal(src_vrs)))
+                        if dest == "controller":
+                            out = ctrl.slave.getReal(e_vr + f_vr + mon_vr)
+                    xv = plant.slave.getReal(xv_vr)
             except Exception as err:  # the FMU refused: as the runner's controller error
                 summary.update(diverged=True, t_diverged=t, reason=f"the FMU failed at t = {rust_display(t)} s: {err}")
                 break

@@ -5,6 +5,7 @@
 
 mod common;
 mod controllers;
+mod late_forces;
 mod model_error;
 mod no_alloc;
 mod passivity;
