@@ -1,21 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario7" guid="{55da6ffa-7cc2-5447-a036-aa4ba296da32}" description="The paper's section 5 as a source (7 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario7" guid="{9305aeb2-51a6-58cf-b8ff-cf3ddd51c1bc}" description="The paper's section 5 as a source (7 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario7" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="m">
-      <BaseUnit m="1"/>
-    </Unit>
-    <Unit name="m/s">
-      <BaseUnit m="1" s="-1"/>
-    </Unit>
-    <Unit name="m/s2">
-      <BaseUnit m="1" s="-2"/>
-    </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
-    </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -35,6 +23,21 @@
     <Unit name="rad">
       <BaseUnit/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="ForceKind" description="External force profile">
@@ -53,7 +56,7 @@
   <DefaultExperiment startTime="0.0" stopTime="100.0" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="trajectory.amplitude" valueReference="0" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.omega" valueReference="1" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
@@ -89,7 +92,7 @@
       <Enumeration declaredType="ForceKind" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="force.magnitude" valueReference="12" description="Step height, or RMS of the random force" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" max="1000000000000000.0" start="5.0"/>
+      <Real unit="N.m" min="0.0" max="1000000000000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="force.time" valueReference="13" description="Step time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000000000000.0" start="20.0"/>
@@ -104,1000 +107,1000 @@
       <Integer min="1" start="64"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[1]" valueReference="17" description="Desired position (axis 1)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[2]" valueReference="18" description="Desired position (axis 2)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[3]" valueReference="19" description="Desired position (axis 3)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[4]" valueReference="20" description="Desired position (axis 4)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[5]" valueReference="21" description="Desired position (axis 5)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[6]" valueReference="22" description="Desired position (axis 6)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="x_d[7]" valueReference="23" description="Desired position (axis 7)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[1]" valueReference="24" description="Desired velocity (axis 1)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[2]" valueReference="25" description="Desired velocity (axis 2)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[3]" valueReference="26" description="Desired velocity (axis 3)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[4]" valueReference="27" description="Desired velocity (axis 4)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[5]" valueReference="28" description="Desired velocity (axis 5)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[6]" valueReference="29" description="Desired velocity (axis 6)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="v_d[7]" valueReference="30" description="Desired velocity (axis 7)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[1]" valueReference="31" description="Desired acceleration (axis 1)" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[2]" valueReference="32" description="Desired acceleration (axis 2)" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[3]" valueReference="33" description="Desired acceleration (axis 3)" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[4]" valueReference="34" description="Desired acceleration (axis 4)" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[5]" valueReference="35" description="Desired acceleration (axis 5)" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[6]" valueReference="36" description="Desired acceleration (axis 6)" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="a_d[7]" valueReference="37" description="Desired acceleration (axis 7)" causality="output" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="rad/s2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,1]" valueReference="38" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,2]" valueReference="39" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,3]" valueReference="40" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,4]" valueReference="41" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,5]" valueReference="42" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,6]" valueReference="43" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[1,7]" valueReference="44" description="Desired inertia Lambda_c + Lambda_v, for plots (row 1, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,1]" valueReference="45" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,2]" valueReference="46" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,3]" valueReference="47" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,4]" valueReference="48" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,5]" valueReference="49" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,6]" valueReference="50" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[2,7]" valueReference="51" description="Desired inertia Lambda_c + Lambda_v, for plots (row 2, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,1]" valueReference="52" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,2]" valueReference="53" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,3]" valueReference="54" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,4]" valueReference="55" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,5]" valueReference="56" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,6]" valueReference="57" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[3,7]" valueReference="58" description="Desired inertia Lambda_c + Lambda_v, for plots (row 3, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[4,1]" valueReference="59" description="Desired inertia Lambda_c + Lambda_v, for plots (row 4, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[4,2]" valueReference="60" description="Desired inertia Lambda_c + Lambda_v, for plots (row 4, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[4,3]" valueReference="61" description="Desired inertia Lambda_c + Lambda_v, for plots (row 4, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[4,4]" valueReference="62" description="Desired inertia Lambda_c + Lambda_v, for plots (row 4, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[4,5]" valueReference="63" description="Desired inertia Lambda_c + Lambda_v, for plots (row 4, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[4,6]" valueReference="64" description="Desired inertia Lambda_c + Lambda_v, for plots (row 4, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[4,7]" valueReference="65" description="Desired inertia Lambda_c + Lambda_v, for plots (row 4, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[5,1]" valueReference="66" description="Desired inertia Lambda_c + Lambda_v, for plots (row 5, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[5,2]" valueReference="67" description="Desired inertia Lambda_c + Lambda_v, for plots (row 5, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[5,3]" valueReference="68" description="Desired inertia Lambda_c + Lambda_v, for plots (row 5, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[5,4]" valueReference="69" description="Desired inertia Lambda_c + Lambda_v, for plots (row 5, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[5,5]" valueReference="70" description="Desired inertia Lambda_c + Lambda_v, for plots (row 5, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[5,6]" valueReference="71" description="Desired inertia Lambda_c + Lambda_v, for plots (row 5, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[5,7]" valueReference="72" description="Desired inertia Lambda_c + Lambda_v, for plots (row 5, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[6,1]" valueReference="73" description="Desired inertia Lambda_c + Lambda_v, for plots (row 6, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[6,2]" valueReference="74" description="Desired inertia Lambda_c + Lambda_v, for plots (row 6, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[6,3]" valueReference="75" description="Desired inertia Lambda_c + Lambda_v, for plots (row 6, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[6,4]" valueReference="76" description="Desired inertia Lambda_c + Lambda_v, for plots (row 6, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[6,5]" valueReference="77" description="Desired inertia Lambda_c + Lambda_v, for plots (row 6, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[6,6]" valueReference="78" description="Desired inertia Lambda_c + Lambda_v, for plots (row 6, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[6,7]" valueReference="79" description="Desired inertia Lambda_c + Lambda_v, for plots (row 6, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[7,1]" valueReference="80" description="Desired inertia Lambda_c + Lambda_v, for plots (row 7, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[7,2]" valueReference="81" description="Desired inertia Lambda_c + Lambda_v, for plots (row 7, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[7,3]" valueReference="82" description="Desired inertia Lambda_c + Lambda_v, for plots (row 7, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[7,4]" valueReference="83" description="Desired inertia Lambda_c + Lambda_v, for plots (row 7, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[7,5]" valueReference="84" description="Desired inertia Lambda_c + Lambda_v, for plots (row 7, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[7,6]" valueReference="85" description="Desired inertia Lambda_c + Lambda_v, for plots (row 7, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_d[7,7]" valueReference="86" description="Desired inertia Lambda_c + Lambda_v, for plots (row 7, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,1]" valueReference="87" description="Desired damping D_c + D_v, for plots (row 1, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,2]" valueReference="88" description="Desired damping D_c + D_v, for plots (row 1, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,3]" valueReference="89" description="Desired damping D_c + D_v, for plots (row 1, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,4]" valueReference="90" description="Desired damping D_c + D_v, for plots (row 1, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,5]" valueReference="91" description="Desired damping D_c + D_v, for plots (row 1, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,6]" valueReference="92" description="Desired damping D_c + D_v, for plots (row 1, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[1,7]" valueReference="93" description="Desired damping D_c + D_v, for plots (row 1, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,1]" valueReference="94" description="Desired damping D_c + D_v, for plots (row 2, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,2]" valueReference="95" description="Desired damping D_c + D_v, for plots (row 2, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,3]" valueReference="96" description="Desired damping D_c + D_v, for plots (row 2, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,4]" valueReference="97" description="Desired damping D_c + D_v, for plots (row 2, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,5]" valueReference="98" description="Desired damping D_c + D_v, for plots (row 2, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,6]" valueReference="99" description="Desired damping D_c + D_v, for plots (row 2, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[2,7]" valueReference="100" description="Desired damping D_c + D_v, for plots (row 2, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,1]" valueReference="101" description="Desired damping D_c + D_v, for plots (row 3, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,2]" valueReference="102" description="Desired damping D_c + D_v, for plots (row 3, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,3]" valueReference="103" description="Desired damping D_c + D_v, for plots (row 3, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,4]" valueReference="104" description="Desired damping D_c + D_v, for plots (row 3, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,5]" valueReference="105" description="Desired damping D_c + D_v, for plots (row 3, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,6]" valueReference="106" description="Desired damping D_c + D_v, for plots (row 3, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[3,7]" valueReference="107" description="Desired damping D_c + D_v, for plots (row 3, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[4,1]" valueReference="108" description="Desired damping D_c + D_v, for plots (row 4, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[4,2]" valueReference="109" description="Desired damping D_c + D_v, for plots (row 4, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[4,3]" valueReference="110" description="Desired damping D_c + D_v, for plots (row 4, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[4,4]" valueReference="111" description="Desired damping D_c + D_v, for plots (row 4, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[4,5]" valueReference="112" description="Desired damping D_c + D_v, for plots (row 4, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[4,6]" valueReference="113" description="Desired damping D_c + D_v, for plots (row 4, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[4,7]" valueReference="114" description="Desired damping D_c + D_v, for plots (row 4, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[5,1]" valueReference="115" description="Desired damping D_c + D_v, for plots (row 5, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[5,2]" valueReference="116" description="Desired damping D_c + D_v, for plots (row 5, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[5,3]" valueReference="117" description="Desired damping D_c + D_v, for plots (row 5, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[5,4]" valueReference="118" description="Desired damping D_c + D_v, for plots (row 5, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[5,5]" valueReference="119" description="Desired damping D_c + D_v, for plots (row 5, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[5,6]" valueReference="120" description="Desired damping D_c + D_v, for plots (row 5, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[5,7]" valueReference="121" description="Desired damping D_c + D_v, for plots (row 5, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[6,1]" valueReference="122" description="Desired damping D_c + D_v, for plots (row 6, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[6,2]" valueReference="123" description="Desired damping D_c + D_v, for plots (row 6, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[6,3]" valueReference="124" description="Desired damping D_c + D_v, for plots (row 6, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[6,4]" valueReference="125" description="Desired damping D_c + D_v, for plots (row 6, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[6,5]" valueReference="126" description="Desired damping D_c + D_v, for plots (row 6, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[6,6]" valueReference="127" description="Desired damping D_c + D_v, for plots (row 6, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[6,7]" valueReference="128" description="Desired damping D_c + D_v, for plots (row 6, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[7,1]" valueReference="129" description="Desired damping D_c + D_v, for plots (row 7, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[7,2]" valueReference="130" description="Desired damping D_c + D_v, for plots (row 7, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[7,3]" valueReference="131" description="Desired damping D_c + D_v, for plots (row 7, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[7,4]" valueReference="132" description="Desired damping D_c + D_v, for plots (row 7, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[7,5]" valueReference="133" description="Desired damping D_c + D_v, for plots (row 7, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[7,6]" valueReference="134" description="Desired damping D_c + D_v, for plots (row 7, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_d[7,7]" valueReference="135" description="Desired damping D_c + D_v, for plots (row 7, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,1]" valueReference="136" description="Desired stiffness K_c + K_v, for plots (row 1, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,2]" valueReference="137" description="Desired stiffness K_c + K_v, for plots (row 1, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,3]" valueReference="138" description="Desired stiffness K_c + K_v, for plots (row 1, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,4]" valueReference="139" description="Desired stiffness K_c + K_v, for plots (row 1, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,5]" valueReference="140" description="Desired stiffness K_c + K_v, for plots (row 1, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,6]" valueReference="141" description="Desired stiffness K_c + K_v, for plots (row 1, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[1,7]" valueReference="142" description="Desired stiffness K_c + K_v, for plots (row 1, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,1]" valueReference="143" description="Desired stiffness K_c + K_v, for plots (row 2, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,2]" valueReference="144" description="Desired stiffness K_c + K_v, for plots (row 2, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,3]" valueReference="145" description="Desired stiffness K_c + K_v, for plots (row 2, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,4]" valueReference="146" description="Desired stiffness K_c + K_v, for plots (row 2, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,5]" valueReference="147" description="Desired stiffness K_c + K_v, for plots (row 2, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,6]" valueReference="148" description="Desired stiffness K_c + K_v, for plots (row 2, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[2,7]" valueReference="149" description="Desired stiffness K_c + K_v, for plots (row 2, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,1]" valueReference="150" description="Desired stiffness K_c + K_v, for plots (row 3, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,2]" valueReference="151" description="Desired stiffness K_c + K_v, for plots (row 3, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,3]" valueReference="152" description="Desired stiffness K_c + K_v, for plots (row 3, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,4]" valueReference="153" description="Desired stiffness K_c + K_v, for plots (row 3, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,5]" valueReference="154" description="Desired stiffness K_c + K_v, for plots (row 3, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,6]" valueReference="155" description="Desired stiffness K_c + K_v, for plots (row 3, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[3,7]" valueReference="156" description="Desired stiffness K_c + K_v, for plots (row 3, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[4,1]" valueReference="157" description="Desired stiffness K_c + K_v, for plots (row 4, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[4,2]" valueReference="158" description="Desired stiffness K_c + K_v, for plots (row 4, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[4,3]" valueReference="159" description="Desired stiffness K_c + K_v, for plots (row 4, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[4,4]" valueReference="160" description="Desired stiffness K_c + K_v, for plots (row 4, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[4,5]" valueReference="161" description="Desired stiffness K_c + K_v, for plots (row 4, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[4,6]" valueReference="162" description="Desired stiffness K_c + K_v, for plots (row 4, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[4,7]" valueReference="163" description="Desired stiffness K_c + K_v, for plots (row 4, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[5,1]" valueReference="164" description="Desired stiffness K_c + K_v, for plots (row 5, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[5,2]" valueReference="165" description="Desired stiffness K_c + K_v, for plots (row 5, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[5,3]" valueReference="166" description="Desired stiffness K_c + K_v, for plots (row 5, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[5,4]" valueReference="167" description="Desired stiffness K_c + K_v, for plots (row 5, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[5,5]" valueReference="168" description="Desired stiffness K_c + K_v, for plots (row 5, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[5,6]" valueReference="169" description="Desired stiffness K_c + K_v, for plots (row 5, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[5,7]" valueReference="170" description="Desired stiffness K_c + K_v, for plots (row 5, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[6,1]" valueReference="171" description="Desired stiffness K_c + K_v, for plots (row 6, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[6,2]" valueReference="172" description="Desired stiffness K_c + K_v, for plots (row 6, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[6,3]" valueReference="173" description="Desired stiffness K_c + K_v, for plots (row 6, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[6,4]" valueReference="174" description="Desired stiffness K_c + K_v, for plots (row 6, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[6,5]" valueReference="175" description="Desired stiffness K_c + K_v, for plots (row 6, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[6,6]" valueReference="176" description="Desired stiffness K_c + K_v, for plots (row 6, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[6,7]" valueReference="177" description="Desired stiffness K_c + K_v, for plots (row 6, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[7,1]" valueReference="178" description="Desired stiffness K_c + K_v, for plots (row 7, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[7,2]" valueReference="179" description="Desired stiffness K_c + K_v, for plots (row 7, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[7,3]" valueReference="180" description="Desired stiffness K_c + K_v, for plots (row 7, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[7,4]" valueReference="181" description="Desired stiffness K_c + K_v, for plots (row 7, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[7,5]" valueReference="182" description="Desired stiffness K_c + K_v, for plots (row 7, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[7,6]" valueReference="183" description="Desired stiffness K_c + K_v, for plots (row 7, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_d[7,7]" valueReference="184" description="Desired stiffness K_c + K_v, for plots (row 7, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[1]" valueReference="185" description="External force (axis 1)" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[2]" valueReference="186" description="External force (axis 2)" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[3]" valueReference="187" description="External force (axis 3)" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[4]" valueReference="188" description="External force (axis 4)" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[5]" valueReference="189" description="External force (axis 5)" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[6]" valueReference="190" description="External force (axis 6)" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="F_ext[7]" valueReference="191" description="External force (axis 7)" causality="output" variability="continuous">
-      <Real unit="N"/>
+      <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[1,1]" valueReference="192" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[1,2]" valueReference="193" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[1,3]" valueReference="194" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[1,4]" valueReference="195" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[1,5]" valueReference="196" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[1,6]" valueReference="197" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[1,7]" valueReference="198" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 1, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[2,1]" valueReference="199" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[2,2]" valueReference="200" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[2,3]" valueReference="201" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[2,4]" valueReference="202" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[2,5]" valueReference="203" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[2,6]" valueReference="204" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[2,7]" valueReference="205" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 2, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[3,1]" valueReference="206" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[3,2]" valueReference="207" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[3,3]" valueReference="208" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[3,4]" valueReference="209" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[3,5]" valueReference="210" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[3,6]" valueReference="211" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[3,7]" valueReference="212" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 3, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[4,1]" valueReference="213" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 4, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[4,2]" valueReference="214" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 4, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[4,3]" valueReference="215" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 4, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[4,4]" valueReference="216" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 4, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[4,5]" valueReference="217" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 4, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[4,6]" valueReference="218" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 4, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[4,7]" valueReference="219" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 4, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[5,1]" valueReference="220" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 5, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[5,2]" valueReference="221" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 5, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[5,3]" valueReference="222" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 5, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[5,4]" valueReference="223" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 5, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[5,5]" valueReference="224" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 5, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[5,6]" valueReference="225" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 5, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[5,7]" valueReference="226" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 5, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[6,1]" valueReference="227" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 6, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[6,2]" valueReference="228" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 6, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[6,3]" valueReference="229" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 6, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[6,4]" valueReference="230" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 6, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[6,5]" valueReference="231" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 6, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[6,6]" valueReference="232" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 6, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[6,7]" valueReference="233" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 6, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[7,1]" valueReference="234" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 7, column 1)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[7,2]" valueReference="235" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 7, column 2)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[7,3]" valueReference="236" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 7, column 3)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[7,4]" valueReference="237" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 7, column 4)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[7,5]" valueReference="238" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 7, column 5)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[7,6]" valueReference="239" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 7, column 6)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="Lambda_v[7,7]" valueReference="240" description="Time-varying part of the desired inertia (connect to the controller's Lambda_v) (row 7, column 7)" causality="output" variability="continuous">
-      <Real unit="kg"/>
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[1,1]" valueReference="241" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[1,2]" valueReference="242" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[1,3]" valueReference="243" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[1,4]" valueReference="244" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[1,5]" valueReference="245" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[1,6]" valueReference="246" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[1,7]" valueReference="247" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 1, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[2,1]" valueReference="248" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[2,2]" valueReference="249" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[2,3]" valueReference="250" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[2,4]" valueReference="251" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[2,5]" valueReference="252" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[2,6]" valueReference="253" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[2,7]" valueReference="254" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 2, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[3,1]" valueReference="255" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[3,2]" valueReference="256" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[3,3]" valueReference="257" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[3,4]" valueReference="258" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[3,5]" valueReference="259" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[3,6]" valueReference="260" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[3,7]" valueReference="261" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 3, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[4,1]" valueReference="262" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 4, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[4,2]" valueReference="263" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 4, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[4,3]" valueReference="264" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 4, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[4,4]" valueReference="265" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 4, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[4,5]" valueReference="266" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 4, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[4,6]" valueReference="267" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 4, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[4,7]" valueReference="268" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 4, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[5,1]" valueReference="269" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 5, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[5,2]" valueReference="270" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 5, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[5,3]" valueReference="271" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 5, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[5,4]" valueReference="272" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 5, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[5,5]" valueReference="273" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 5, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[5,6]" valueReference="274" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 5, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[5,7]" valueReference="275" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 5, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[6,1]" valueReference="276" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 6, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[6,2]" valueReference="277" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 6, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[6,3]" valueReference="278" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 6, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[6,4]" valueReference="279" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 6, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[6,5]" valueReference="280" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 6, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[6,6]" valueReference="281" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 6, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[6,7]" valueReference="282" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 6, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[7,1]" valueReference="283" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 7, column 1)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[7,2]" valueReference="284" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 7, column 2)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[7,3]" valueReference="285" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 7, column 3)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[7,4]" valueReference="286" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 7, column 4)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[7,5]" valueReference="287" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 7, column 5)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[7,6]" valueReference="288" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 7, column 6)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="D_v[7,7]" valueReference="289" description="Time-varying part of the desired damping (connect to the controller's D_v) (row 7, column 7)" causality="output" variability="continuous">
-      <Real unit="N.s/m"/>
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1,1]" valueReference="290" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1,2]" valueReference="291" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1,3]" valueReference="292" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1,4]" valueReference="293" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1,5]" valueReference="294" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1,6]" valueReference="295" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[1,7]" valueReference="296" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 1, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2,1]" valueReference="297" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2,2]" valueReference="298" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2,3]" valueReference="299" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2,4]" valueReference="300" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2,5]" valueReference="301" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2,6]" valueReference="302" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[2,7]" valueReference="303" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 2, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3,1]" valueReference="304" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3,2]" valueReference="305" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3,3]" valueReference="306" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3,4]" valueReference="307" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3,5]" valueReference="308" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3,6]" valueReference="309" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[3,7]" valueReference="310" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 3, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4,1]" valueReference="311" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 4, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4,2]" valueReference="312" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 4, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4,3]" valueReference="313" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 4, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4,4]" valueReference="314" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 4, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4,5]" valueReference="315" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 4, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4,6]" valueReference="316" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 4, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[4,7]" valueReference="317" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 4, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5,1]" valueReference="318" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 5, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5,2]" valueReference="319" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 5, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5,3]" valueReference="320" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 5, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5,4]" valueReference="321" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 5, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5,5]" valueReference="322" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 5, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5,6]" valueReference="323" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 5, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[5,7]" valueReference="324" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 5, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6,1]" valueReference="325" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 6, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6,2]" valueReference="326" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 6, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6,3]" valueReference="327" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 6, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6,4]" valueReference="328" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 6, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6,5]" valueReference="329" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 6, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6,6]" valueReference="330" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 6, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[6,7]" valueReference="331" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 6, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[7,1]" valueReference="332" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 7, column 1)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[7,2]" valueReference="333" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 7, column 2)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[7,3]" valueReference="334" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 7, column 3)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[7,4]" valueReference="335" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 7, column 4)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[7,5]" valueReference="336" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 7, column 5)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[7,6]" valueReference="337" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 7, column 6)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="K_v[7,7]" valueReference="338" description="Time-varying part of the desired stiffness (connect to the controller's K_v) (row 7, column 7)" causality="output" variability="continuous">
-      <Real unit="N/m"/>
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <ScalarVariable name="force.kind_code" valueReference="339" description="External force profile as an Integer, for importers without Enumerations: 1 = none, 2 = step, 3 = random; 0 uses force.kind" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.goal_offset" valueReference="340" description="A new goal at runtime: from trajectory.goal_time on, x_d is offset by this (a jump of the reference)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.goal_time" valueReference="341" description="When x_d jumps by trajectory.goal_offset" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.offset[1]" valueReference="342" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.offset[2]" valueReference="343" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.offset[3]" valueReference="344" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.offset[4]" valueReference="345" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.offset[5]" valueReference="346" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.offset[6]" valueReference="347" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.offset[7]" valueReference="348" description="Centre of axis i's sinusoid (a joint's pose, a circle's centre) (axis 7)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.scale[1]" valueReference="349" description="Axis i's amplitude as a fraction of trajectory.amplitude (0: no sinusoid) (axis 1)" causality="parameter" variability="fixed" initial="exact">
       <Real min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
@@ -1145,25 +1148,25 @@
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift[1]" valueReference="364" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift[2]" valueReference="365" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift[3]" valueReference="366" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift[4]" valueReference="367" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift[5]" valueReference="368" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift[6]" valueReference="369" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift[7]" valueReference="370" description="A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump) (axis 7)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+      <Real unit="rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.shift_time" valueReference="371" description="When the move by trajectory.shift starts" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" max="1000000000000000.0" start="0.0"/>

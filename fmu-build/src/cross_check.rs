@@ -35,6 +35,9 @@ struct Sim {
     table: Table,
     values: Values,
     model: Box<dyn Model>,
+    /// An output was read since the inputs were last set (what the FMI
+    /// layer tells the model before each step).
+    read: bool,
 }
 
 impl Sim {
@@ -54,6 +57,7 @@ impl Sim {
             table,
             values,
             model,
+            read: false,
         })
     }
 
@@ -79,6 +83,7 @@ impl Sim {
     fn set(&mut self, name: &str, x: f64) {
         let v = self.var(name);
         self.values.set_real(v, x);
+        self.read = false;
     }
 
     fn value(&self, name: &str) -> f64 {
@@ -87,15 +92,27 @@ impl Sim {
 
     /// The outputs for `t` from the current inputs (what `fmi2GetReal` after
     /// `fmi2SetReal` makes the model do); it does not advance the model.
+    /// (every caller reads outputs after it)
     fn update(&mut self, t: f64) -> Result<(), String> {
+        self.read = true;
         self.model
             .update_outputs(&mut self.values, t)
             .map_err(|e| e.0)
     }
 
+    /// A step as the FMI layer makes it: the model told whether the
+    /// master read its outputs since it set the inputs, the outputs for `t`
+    /// brought up to date, the step.
     fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        self.update(t)?;
-        self.model.do_step(&mut self.values, t, h).map_err(|e| e.0)
+        self.model.before_step(self.read);
+        self.model
+            .update_outputs(&mut self.values, t)
+            .map_err(|e| e.0)?;
+        self.model
+            .do_step(&mut self.values, t, h)
+            .map_err(|e| e.0)?;
+        self.read = false;
+        Ok(())
     }
 }
 

@@ -4,6 +4,7 @@ use crate::adapter::{
     axis, choice_code, choose, diagonal, entry, enum_type, identifier, input, output, param,
     restore_state, save_state, Adapter,
 };
+use crate::units::units;
 use fmi_layer::{
     Causality, MatVar, Model, ModelError, Notice, Table, Values, Var, VarSpec, VecVar,
 };
@@ -68,6 +69,7 @@ pub(super) struct Vars<const N: usize> {
 
 /// The paper's section 5 values are the start values.
 fn table<const N: usize>() -> (Table, Vars<N>) {
+    let u = units(N);
     let mut t = Table::new(
         &identifier("TankImpedanceController", N),
         &identifier("TankImpedanceController", N),
@@ -103,21 +105,21 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let lambda_c = mat(
         &mut t,
         "Lambda_c",
-        Some("kg"),
+        Some(u.inertia),
         10.0,
         "Constant part of the desired inertia (eq. 22), SPD",
     );
     let d_c = mat(
         &mut t,
         "D_c",
-        Some("N.s/m"),
+        Some(u.damping),
         1.0,
         "Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank",
     );
     let k_c = mat(
         &mut t,
         "K_c",
-        Some("N/m"),
+        Some(u.stiffness),
         12.0,
         "Constant part of the desired stiffness (eq. 22), PSD",
     );
@@ -151,21 +153,21 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let lambda = mat(
         &mut t,
         "Lambda",
-        Some("kg"),
+        Some(u.inertia),
         10.0,
         "Robot inertia used for compensation (eq. 29), SPD",
     );
     let mu = mat(
         &mut t,
         "mu",
-        Some("N.s/m"),
+        Some(u.damping),
         0.05,
         "Robot damping/Coriolis matrix used for compensation (eq. 29)",
     );
     let f_max = t.scalar(
         "F_max",
         param(
-            Some("N"),
+            Some(u.force),
             NO_FORCE_LIMIT,
             "Actuator limit per component of F_tau (1e300 or more, the default, or INF: unlimited)",
         )
@@ -183,12 +185,12 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let vec_in = |t: &mut Table, name: &str, unit, desc: &str| {
         t.vector::<N>(name, |i| input(unit, 0.0, &axis(desc, N, i)))
     };
-    let x = vec_in(&mut t, "x", Some("m"), "Measured robot position");
-    let v = vec_in(&mut t, "v", Some("m/s"), "Measured robot velocity");
-    let f_ext = vec_in(&mut t, "F_ext", Some("N"), "Measured external force");
-    let x_d = vec_in(&mut t, "x_d", Some("m"), "Desired position");
-    let v_d = vec_in(&mut t, "v_d", Some("m/s"), "Desired velocity");
-    let a_d = vec_in(&mut t, "a_d", Some("m/s2"), "Desired acceleration");
+    let x = vec_in(&mut t, "x", Some(u.position), "Measured robot position");
+    let v = vec_in(&mut t, "v", Some(u.velocity), "Measured robot velocity");
+    let f_ext = vec_in(&mut t, "F_ext", Some(u.force), "Measured external force");
+    let x_d = vec_in(&mut t, "x_d", Some(u.position), "Desired position");
+    let v_d = vec_in(&mut t, "v_d", Some(u.velocity), "Desired velocity");
+    let a_d = vec_in(&mut t, "a_d", Some(u.acceleration), "Desired acceleration");
     // The time-varying parts of (22): zero when unconnected, so an importer
     // that leaves them at their start values or grounds them to 0 gets the
     // constant impedance Lambda_c, D_c, K_c the parameters say.
@@ -198,22 +200,22 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let lambda_v = mat_in(
         &mut t,
         "Lambda_v",
-        Some("kg"),
+        Some(u.inertia),
         "Time-varying part of the desired inertia (eq. 22): Lambda_d(t) = Lambda_c + Lambda_v(t)",
     );
     let d_v = mat_in(
         &mut t,
         "D_v",
-        Some("N.s/m"),
+        Some(u.damping),
         "Time-varying part of the desired damping (eq. 22): D_d(t) = D_c + D_v(t)",
     );
     let k_v = mat_in(
         &mut t,
         "K_v",
-        Some("N/m"),
+        Some(u.stiffness),
         "Time-varying part of the desired stiffness (eq. 22): K_d(t) = K_c + K_v(t)",
     );
-    let f_g = vec_in(&mut t, "F_g", Some("N"), "Gravity compensation force");
+    let f_g = vec_in(&mut t, "F_g", Some(u.force), "Gravity compensation force");
     let inputs: Vec<u32> = [x, v, f_ext, x_d, v_d, a_d, f_g]
         .iter()
         .flat_map(|w| w.vrs())
@@ -230,13 +232,13 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         .collect();
     let f_tau = t.vector::<N>("F_tau", |i| {
         output(
-            Some("N"),
+            Some(u.force),
             &axis("Control force, held over the next step", N, i),
         )
         .depends_on(inputs.clone())
     });
     let e = t.vector::<N>("e", |i| {
-        output(Some("m"), &axis("Tracking error x - x_d", N, i))
+        output(Some(u.position), &axis("Tracking error x - x_d", N, i))
             .depends_on(x.vrs().chain(x_d.vrs()))
     });
     let out = |t: &mut Table, name: &str, unit, desc: &str, deps: &[u32]| {
@@ -296,7 +298,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     );
     let model_error_force = t.vector::<N>("F_model_error", |i| {
         output(
-            Some("N"),
+            Some(u.force),
             &axis("Force by which the robot model was wrong over the step that ended, Lambda (x''_measured - x''_model); 0 while exact to 1e-6", N, i),
         )
         .depends_on(booked.clone())
@@ -341,14 +343,14 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let lambda_m = model_in(
         &mut t,
         "Lambda_m",
-        Some("kg"),
+        Some(u.inertia),
         10.0,
         "Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite",
     );
     let mu_m = model_in(
         &mut t,
         "mu_m",
-        Some("N.s/m"),
+        Some(u.damping),
         0.05,
         "Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11)",
     );

@@ -25,6 +25,7 @@ mod panda_cartesian;
 mod panda_joints;
 mod plant;
 mod scenario;
+mod units;
 pub mod variables;
 
 use adapter::factory;

@@ -5,6 +5,7 @@ use crate::adapter::{
     axis, choice_code, choose, entry, enum_type, identifier, output, param, restore_state,
     save_state, Adapter,
 };
+use crate::units::units;
 use fmi_layer::{Causality, MatVar, Model, ModelError, Table, Values, Var, VarSpec, VecVar};
 use tank_impedance_core::Vector;
 use tank_impedance_sim::scenario::{
@@ -53,10 +54,11 @@ struct AxesVars<const N: usize> {
 
 impl<const N: usize> AxesVars<N> {
     fn declare(t: &mut Table) -> Self {
+        let u = units(N);
         let d = Axes::<N>::default();
         let offset = t.vector::<N>("trajectory.offset", |i| {
             param(
-                Some("m"),
+                Some(u.position),
                 d.offset[i],
                 &axis(
                     "Centre of axis i's sinusoid (a joint's pose, a circle's centre)",
@@ -97,7 +99,7 @@ impl<const N: usize> AxesVars<N> {
         );
         let shift = t.vector::<N>("trajectory.shift", |i| {
             param(
-                Some("m"),
+                Some(u.position),
                 d.shift[i],
                 &axis("A smooth move of axis i's centre by this, over trajectory.shift_duration from trajectory.shift_time (a quintic blend: no jump)", N, i),
             )
@@ -146,6 +148,7 @@ impl<const N: usize> AxesVars<N> {
 }
 
 fn table<const N: usize>() -> (Table, Vars<N>) {
+    let u = units(N);
     let mut t = Table::new(
         &identifier("ImpedanceScenario", N),
         &identifier("ImpedanceScenario", N),
@@ -159,7 +162,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let amplitude = t.scalar(
         "trajectory.amplitude",
         param(
-            Some("m"),
+            Some(u.position),
             preset.trajectory.amplitude,
             "x_d = amplitude sin(omega t)",
         ),
@@ -209,7 +212,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let magnitude = t.scalar(
         "force.magnitude",
         param(
-            Some("N"),
+            Some(u.force),
             f.magnitude,
             "Step height, or RMS of the random force",
         )
@@ -243,39 +246,39 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         ),
     );
     let x_d = t.vector::<N>("x_d", |i| {
-        output(Some("m"), &axis("Desired position", N, i))
+        output(Some(u.position), &axis("Desired position", N, i))
     });
     let v_d = t.vector::<N>("v_d", |i| {
-        output(Some("m/s"), &axis("Desired velocity", N, i))
+        output(Some(u.velocity), &axis("Desired velocity", N, i))
     });
     let a_d = t.vector::<N>("a_d", |i| {
-        output(Some("m/s2"), &axis("Desired acceleration", N, i))
+        output(Some(u.acceleration), &axis("Desired acceleration", N, i))
     });
     let lambda_d = t.matrix::<N>("Lambda_d", |i, j| {
         output(
-            Some("kg"),
+            Some(u.inertia),
             &entry("Desired inertia Lambda_c + Lambda_v, for plots", N, i, j),
         )
     });
     let d_d = t.matrix::<N>("D_d", |i, j| {
         output(
-            Some("N.s/m"),
+            Some(u.damping),
             &entry("Desired damping D_c + D_v, for plots", N, i, j),
         )
     });
     let k_d = t.matrix::<N>("K_d", |i, j| {
         output(
-            Some("N/m"),
+            Some(u.stiffness),
             &entry("Desired stiffness K_c + K_v, for plots", N, i, j),
         )
     });
     let f_ext = t.vector::<N>("F_ext", |i| {
-        output(Some("N"), &axis("External force", N, i))
+        output(Some(u.force), &axis("External force", N, i))
     });
     // what the controller's inputs take (its parameters hold the constant parts)
     let lambda_v = t.matrix::<N>("Lambda_v", |i, j| {
         output(
-            Some("kg"),
+            Some(u.inertia),
             &entry(
                 "Time-varying part of the desired inertia (connect to the controller's Lambda_v)",
                 N,
@@ -286,7 +289,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     });
     let d_v = t.matrix::<N>("D_v", |i, j| {
         output(
-            Some("N.s/m"),
+            Some(u.damping),
             &entry(
                 "Time-varying part of the desired damping (connect to the controller's D_v)",
                 N,
@@ -297,7 +300,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     });
     let k_v = t.matrix::<N>("K_v", |i, j| {
         output(
-            Some("N/m"),
+            Some(u.stiffness),
             &entry(
                 "Time-varying part of the desired stiffness (connect to the controller's K_v)",
                 N,
@@ -311,7 +314,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let goal_offset = t.scalar(
         "trajectory.goal_offset",
         param(
-            Some("m"),
+            Some(u.position),
             0.0,
             "A new goal at runtime: from trajectory.goal_time on, x_d is offset by this (a jump of the reference)",
         ),

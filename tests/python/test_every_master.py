@@ -88,3 +88,24 @@ def test_our_master_in_jacobi_order_is_detected_and_planned_for(packages):
     s = run(package.experiment("inputs", t_end=3.0), package.fmus(), "exponential", "panda-joints", tag="jacobi", master="jacobi")
     assert not s["diverged"], s
     assert s["tank_energy_min"] >= 0.9 and s["passivity_margin_min"] >= -1e-9, s
+
+
+@pytest.mark.parametrize("key", list(PACKAGES))
+def test_every_connection_joins_equal_units(packages, key):
+    # OMSimulator refuses a connection whose ends declare different units
+    # (before, plant.q[1] in rad -> controller.x[1] in m): the N = 7 models
+    # are the Panda's joints, in rad and N m (docs/fmus.md, "Units")
+    import xml.etree.ElementTree as ET
+
+    from tank_impedance_study.ssp import NS
+
+    package = packages[key]
+    root = ET.parse(os.path.join(package.dir, "SystemStructure.ssd")).getroot()
+    unit = {}
+    for c in root.find("ssd:System/ssd:Elements", NS):
+        for k in c.find("ssd:Connectors", NS):
+            real = k.find("ssc:Real", NS)
+            unit[(c.get("name"), k.get("name"))] = None if real is None else real.get("unit")
+    assert package.wires
+    for a, va, b, vb in package.wires:
+        assert unit[(a, va)] == unit[(b, vb)], (key, a, va, unit[(a, va)], b, vb, unit[(b, vb)])

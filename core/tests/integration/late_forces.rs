@@ -82,17 +82,19 @@ fn run(c: &Case) -> Result<(), TestCaseError> {
         lambda: M::new(a, off, off, b),
         mu: M::new(0.1, 0.02, 0.02, 0.05),
     };
-    let mut cfg = ControllerConfig::<2>::default();
-    cfg.lambda_c = M::new(2.0, 0.3, 0.3, 1.5);
-    cfg.d_c = M::new(1.0, 0.1, 0.1, 0.8);
-    cfg.k_c = M::new(8.0, 1.0, 1.0, 6.0);
-    cfg.robot = robot;
-    cfg.tank = TankParams {
-        t_max: 20.0,
-        t_min: 0.1,
-        t_0: c.t_0,
+    let cfg = ControllerConfig::<2> {
+        lambda_c: M::new(2.0, 0.3, 0.3, 1.5),
+        d_c: M::new(1.0, 0.1, 0.1, 0.8),
+        k_c: M::new(8.0, 1.0, 1.0, 6.0),
+        robot,
+        tank: TankParams {
+            t_max: 20.0,
+            t_min: 0.1,
+            t_0: c.t_0,
+        },
+        model_error_gain: 0.5,
+        ..ControllerConfig::default()
     };
-    cfg.model_error_gain = 0.5;
     let mut ctrl = build_controller(c.kind, &cfg).unwrap();
     let mut plant = Plant::new(PlantParams::from(&robot), V::new(0.2, -0.1), V::zeros()).unwrap();
     let mut in_flight: VecDeque<V> = VecDeque::new();

@@ -28,6 +28,7 @@ const UNITS: &[(&str, i32, i32, i32)] = &[
     ("N.m", 1, 2, -2),
     ("kg.m2", 1, 2, 0),
     ("N.m.s/rad", 1, 2, -1),
+    ("N.m/rad", 1, 2, -2),
 ];
 
 /// A unit's SI base-unit exponents `(kg, m, s)`, for other formats that
@@ -59,6 +60,7 @@ const UNIT_TYPES: &[(&str, &str)] = &[
     ("N.m", "Torque"),
     ("kg.m2", "Inertia"),
     ("N.m.s/rad", "RotationalDamping"),
+    ("N.m/rad", "RotationalStiffness"),
 ];
 
 /// The name of the type that carries `unit`.
