@@ -783,6 +783,7 @@ impl<const N: usize> Model for ControllerFmu<N> {
                 self.last_step = saved.last_step;
                 self.late_reads = saved.late_reads;
                 self.pending = None;
+                self.holding = false;
             }
             None => self.reset(),
         }

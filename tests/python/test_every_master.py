@@ -5,6 +5,7 @@ applied as initial values). Each run completes, keeps T >= T_min (1 - 1e-5) and 
 >= -1e-9 J, and tracks within 1.5 times the native runner's rms error."""
 
 import json
+import math
 import os
 import subprocess
 
@@ -109,3 +110,37 @@ def test_every_connection_joins_equal_units(packages, key):
     assert package.wires
     for a, va, b, vb in package.wires:
         assert unit[(a, va)] == unit[(b, vb)], (key, a, va, unit[(a, va)], b, vb, unit[(b, vb)])
+
+
+def test_the_controller_holds_f_g_until_a_model_arrives_and_tells_a_jacobi_master():
+    # TankImpedanceController7 with its model from the inputs, driven as a
+    # Jacobi master drives it: first samples all 0 (no model yet), then the
+    # inputs of each step set and the step taken without reading the outputs
+    from tank_impedance_study.master import Fmu
+
+    messages = []  # (the master's log sink is FMI 2.0's)
+    c = Fmu("TankImpedanceController", "hold", n=7, messages=messages, logging_on=True)
+    c.initialize({"robot_model_code": 2, "controller": 3})
+    eye = [1.0 if i == j else 0.0 for i in range(7) for j in range(7)]
+    f_g = [float(i) for i in range(7)]
+    c.set(c.vrs("Lambda_m"), [0.0] * 49)
+    c.set(c.vrs("F_g"), f_g)
+    assert c.get(c.vrs("F_tau")) == f_g  # F_g is held
+    t, h = 0.0, 1e-3
+    c.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+    t += h
+    texts = [m[2] for m in messages]
+    assert sum("Lambda_m is all zeros" in x for x in texts) == 1, texts
+    # the model arrives; the master sets inputs and steps without a read
+    c.set(c.vrs("Lambda_m"), eye)
+    for k in range(5):
+        c.set(c.vrs("x"), [0.01 * k] * 7)
+        c.set(c.vrs("v"), [0.01] * 7)
+        c.slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        t += h
+        read = c.get(c.vrs("F_tau"))  # after the step, as a Jacobi master reads
+        assert all(math.isfinite(x) for x in read)
+    texts = [m[2] for m in messages]
+    assert sum("a Jacobi master" in x and "plans each force" in x for x in texts) == 1, texts
+    assert c.get(c.vrs("T"))[0] >= 0.0
+    c.free()
