@@ -86,8 +86,9 @@ pub struct ControllerConfig<const N: usize> {
     pub actuation_delay: usize,
 }
 
-/// The longest actuation delay a controller compensates, in samples.
-pub const MAX_ACTUATION_DELAY: usize = 8;
+/// The longest actuation delay a controller compensates, in samples: a
+/// Jacobi master's one and a robot's cycle of up to 3.
+pub const MAX_ACTUATION_DELAY: usize = 4;
 
 /// What the measured external force is over a step.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

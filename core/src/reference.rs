@@ -252,17 +252,14 @@ fn teleported<const N: usize>(m: &Memory<N>, s: &Sample<N>) -> Option<f64> {
         return None;
     }
     let x_before = m.e + m.reference.reference.x_d;
-    let mut worst: Option<f64> = None;
-    for i in 0..N {
-        let dx = s.x[i] - x_before[i];
-        let unexplained = (dx - 0.5 * h * (m.v[i] + s.v[i])).abs();
-        let allowed =
-            h * (m.v[i].abs() + s.v[i].abs()) + 1e-9 * (1.0 + s.x[i].abs() + x_before[i].abs());
-        if unexplained > allowed {
-            worst = Some(worst.map_or(dx.abs(), |w| w.max(dx.abs())));
-        }
+    let dx = s.x - x_before;
+    let unexplained = (dx - (m.v + s.v) * (0.5 * h)).abs();
+    let allowed = (m.v.abs() + s.v.abs()) * h + (s.x.abs() + x_before.abs()).add_scalar(1.0) * 1e-9;
+    // (the inputs are finite: checked before)
+    if (unexplained - allowed).max() <= 0.0 {
+        return None;
     }
-    worst
+    Some(dx.amax())
 }
 
 /// `s` holds the inputs of the sample `m` remembers, bit for bit, only later,

@@ -47,8 +47,8 @@ impl<const N: usize> InFlight<N> {
     }
 
     /// The force committed last.
-    pub fn newest(&self) -> Option<Vector<N>> {
-        self.len.checked_sub(1).map(|i| self.forces[i])
+    pub fn newest(f: &Self) -> Option<Vector<N>> {
+        f.len.checked_sub(1).map(|i| f.forces[i])
     }
 }
 
@@ -109,13 +109,13 @@ mod tests {
     #[test]
     fn the_last_forces_are_kept_oldest_first() {
         let mut f = InFlight::<1>::empty();
-        assert_eq!(f.newest(), None);
+        assert_eq!(InFlight::newest(&f), None);
         assert!(f.last(2).is_empty());
         for i in 0..(MAX_ACTUATION_DELAY + 3) {
             f = f.pushed(Vector::<1>::new(i as f64));
         }
         let top = (MAX_ACTUATION_DELAY + 2) as f64;
-        assert_eq!(f.newest(), Some(Vector::<1>::new(top)));
+        assert_eq!(InFlight::newest(&f), Some(Vector::<1>::new(top)));
         let last = f.last(3);
         assert_eq!(
             [last[0][0], last[1][0], last[2][0]],

@@ -193,7 +193,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         booked: Booked,
         observed: Observation<N>,
         force: Force<N>,
-        acting: (Vector<N>, f64, InFlight<N>, usize),
+        acting: (Vector<N>, f64, Option<&InFlight<N>>, usize),
         inertia_limited: bool,
     ) -> Result<Step<N>, ControlError> {
         let Actual { s, e, e_dot, v_c } = actual;
@@ -236,7 +236,8 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
                     stored,
                     predicted,
                     model_error: observed.remember(plan.robot.acceleration(&acts, s)),
-                    in_flight: in_flight.pushed(f_tau),
+                    in_flight: in_flight
+                        .map_or_else(|| InFlight::empty().pushed(f_tau), |f| f.pushed(f_tau)),
                 }),
             },
             f_tau,
@@ -469,8 +470,8 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         // tank can pay, through the robot model (29), for the state at which
         // it will act (§16).
         let h = horizon_or_zero(horizon).max(self.h_max);
-        let in_flight = prev.map_or(InFlight::empty(), |(_, t)| t.in_flight);
-        let acting = in_flight.last(self.delay);
+        let in_flight = prev.map(|(_, t)| &t.in_flight);
+        let acting = in_flight.map_or(&[][..], |f| f.last(self.delay));
         let ahead = (!acting.is_empty())
             .then(|| {
                 delay::ahead(
@@ -508,7 +509,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         // a master reading the outputs again before it set new inputs gets
         // the force it read before: that is the one its plant holds
         if reference.departure.repeated {
-            if let Some(f) = in_flight.newest() {
+            if let Some(f) = in_flight.and_then(InFlight::newest) {
                 force.f_tau = f;
             }
         }
