@@ -8,6 +8,7 @@
 //! library's model crate fills with [`models!`](crate::models).
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+pub use crate::front::{not_provided, status, with};
 use crate::guard::{self, c_str, c_string, slice, slice_mut};
 use crate::instance::{Call, Instance, Integers, Interface, Phase};
 use crate::model::Described;
@@ -21,17 +22,6 @@ use std::ffi::CString;
 pub const OK: fmi2Status = fmi2Status_fmi2OK;
 #[doc(hidden)]
 pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
-
-#[doc(hidden)]
-pub fn status(s: Status) -> fmi2Status {
-    match s {
-        Status::Ok => fmi2Status_fmi2OK,
-        Status::Warning => fmi2Status_fmi2Warning,
-        Status::Discard => fmi2Status_fmi2Discard,
-        Status::Error => fmi2Status_fmi2Error,
-        Status::Fatal => fmi2Status_fmi2Fatal,
-    }
-}
 
 /// The importer's variadic logger and the instance's name.
 #[doc(hidden)]
@@ -74,18 +64,7 @@ pub fn send_log(
     }
 }
 
-/// Runs `f` on the instance behind `c` (see [`guard::with`]).
-///
-///
-/// # Safety
-/// `c` is null or an instance this library made (see [`guard::with`]).
-#[doc(hidden)]
-pub unsafe fn with(c: fmi2Component, f: impl FnOnce(&mut Instance) -> Outcome) -> fmi2Status {
-    // SAFETY: as the caller promises
-    status(unsafe { guard::with_ok(c, f) })
-}
-
-/// `fmi2Instantiate` over `models` (called by the generated export).
+/// `fmi2Instantiate` over `models` (called by the export `fmi2Instantiate`, with the registry's models).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn instantiate(
     models: &'static [Described],
@@ -182,20 +161,6 @@ pub unsafe fn no_such_type(c: fmi2Component, function: &str, call: Call, nvr: us
     with(c, |i| i.no_such_type(function, call, nvr))
 }
 
-/// A capability the XML declares false: always an error, with why.
-///
-///
-/// # Safety
-/// `c` is null or an instance this library made (see [`guard::with`]).
-#[doc(hidden)]
-pub unsafe fn not_provided(
-    c: fmi2Component,
-    function: &'static str,
-    why: &'static str,
-) -> fmi2Status {
-    with(c, |i| Err(i.fail(function, why)))
-}
-
 /// A status query: allowed after a step only; `f` answers or refuses, and an
 /// unanswerable kind is fmi2Discard.
 ///
@@ -234,7 +199,7 @@ pub unsafe fn answer<T>(i: &Instance, function: &str, value: *mut T, x: T) -> Ou
 //
 // Ordinary `extern "C"` functions of this crate, exported from the shared
 // library under the standard's names; fmu-build's export list keeps them and
-// nothing else (crate::FMI2_FUNCTIONS). Every one runs through [`with`] or
+// nothing else (`fmi2::FUNCTIONS`). Every one runs through [`with`] or
 // [`guard::free`]: a null or foreign instance is an error, a panic is
 // fmi2Fatal, an error leaves the instance in the error state.
 //

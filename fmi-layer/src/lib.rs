@@ -23,6 +23,8 @@ pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;
 #[allow(unsafe_code)]
+mod front;
+#[allow(unsafe_code)]
 pub mod guard;
 pub mod instance;
 pub mod listing;
