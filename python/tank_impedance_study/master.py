@@ -8,7 +8,7 @@ study engine, the tests, the examples and the benchmarks) runs through it.
   the controller's force is read and set into the plant, and the three FMUs
   step. Time is the running sum of the steps (`step_length`), so a run here
   reproduces `tank-impedance simulate` bit for bit.
-- `run`: one run of an `Experiment` (fmus/src/experiment.rs: components,
+- `run`: one run of an `Experiment` (fmus/src/experiment/: components,
   parameters, connections, as data) in the same order, returning the native
   runner's JSON summary: the study's fmu engine.
 - `run_like_libcosim`: libcosim's fixed-step algorithm, for comparing with it.

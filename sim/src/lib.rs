@@ -7,6 +7,10 @@
 //!   each step, the plant integrated exactly under it), its JSON summary and
 //!   CSV rows.
 //! * [`studies`]: the named studies docs/results.md publishes.
+//! * [`panda`]: the Panda's joint-space experiment (`simulate --scenario
+//!   panda-joints`) and the loop both arm experiments share.
+//! * [`panda_cartesian`]: the task-space experiment (`--scenario
+//!   panda-cartesian`): a circle, a table, a new goal.
 
 pub mod panda;
 pub mod panda_cartesian;
