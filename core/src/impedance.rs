@@ -141,11 +141,6 @@ impl<const N: usize> ConstantImpedance<N> {
         self.lambda * e_dd
     }
 
-    /// `Lambda_c^{-1} f`.
-    pub fn solve_inertia(&self, f: &Vector<N>) -> Vector<N> {
-        self.lambda_chol.solve(f)
-    }
-
     /// Smallest eigenvalue of `Lambda_c` (the reference for [`InertiaFloor`]).
     pub fn min_inertia(&self) -> f64 {
         min_eigenvalue(&self.lambda)

@@ -70,6 +70,7 @@ pub mod choice;
 mod config;
 mod controller;
 pub mod elementary;
+mod error;
 mod impedance;
 mod model_error;
 pub mod numbers;
@@ -77,7 +78,9 @@ pub mod numbers;
 mod plant;
 mod reference;
 mod robot;
+mod sample;
 mod tank;
+pub mod tuning;
 
 pub use choice::Choice;
 pub use config::{
@@ -85,16 +88,14 @@ pub use config::{
     MAX_ACTUATION_DELAY,
 };
 pub use controller::{
-    build_controller, AnyController, ControlError, Controller, ControllerKind, ControllerState,
-    Conventional, ExactBookkeeping, Memory, PaperOde, Sample, StateError, Step, TankController,
-    TankFailure, TankLaw, TankLow, BOOKING_RANGE,
+    build_controller, AnyController, Controller, ControllerKind, ControllerState, Conventional,
+    ExactBookkeeping, Memory, PaperOde, StateError, Step, TankController, TankLaw, TankLow,
 };
-pub use impedance::{ConstantImpedance, InertiaFloor, Newmark};
-pub use model_error::{JUMP_FACTOR, RECOVERY_B_MAX, RESERVE_FACTOR, RESERVE_MEMORY};
+pub use error::{ControlError, ModelProblem, TankFailure};
 #[cfg(feature = "std")]
 pub use plant::{Environment, Plant, PlantParams, Wall, Work, MAX_SUBSTEP, MAX_SUBSTEPS};
-pub use reference::{ReferenceJump, JUMP_TOLERANCE, SURPRISE_TOLERANCE};
-pub use robot::{ModelProblem, MODEL_SYMMETRY_TOLERANCE};
+pub use reference::ReferenceJump;
+pub use sample::Sample;
 pub use tank::{TankFunction, TankUpdate};
 
 /// An `N`-vector of `f64` (positions, velocities, forces).

@@ -18,30 +18,14 @@
 //! keep, whether to damp, and what to remember.
 
 use crate::config::ForceSensing;
-use crate::controller::{Memory, Sample, TankMemory};
 use crate::robot::RobotDynamics;
+use crate::sample::Sample;
+use crate::tuning::{JUMP_FACTOR, RECOVERY_B_MAX, RESERVE_FACTOR, RESERVE_MEMORY};
 use crate::{Matrix, Vector};
 // the reserve's decay: std's exp with the `std` feature (as before the
 // crate split), libm's without
 use nalgebra::ComplexField;
 
-/// How long an overdraw is remembered in the valve's reserve, s.
-pub const RESERVE_MEMORY: f64 = 2.0;
-/// The reserve kept per joule of the largest recent overdraw.
-pub const RESERVE_FACTOR: f64 = 1.5;
-/// The reserve kept per joule that the largest jump of the model error seen
-/// so far would cost over the next step, `h |Lambda_c e'| jump`. Chosen from
-/// the family search of docs/controller.md §13: 1 left 1.3 T_min undershoot
-/// at 20 ms, 2 left 0.63, 3 left 0.14.
-pub const JUMP_FACTOR: f64 = 3.0;
-/// The most recovery damping one step injects, as `b = beta h / 2`. With the
-/// force applied as computed, the damped midpoint law multiplies `e'` by
-/// `(1 - b)/(1 + b)` per step; a master that applies each force one step late
-/// (a Jacobi master: fmpy's SSP loop, libcosim) gives
-/// `e'_{k+1} = e'_k - 2b/(1 + b) e'_{k-1}`, which oscillates without decay
-/// at `b = 1` and decays by `sqrt(2b/(1 + b))` per step below it: 0.82 at
-/// 1/2 (docs/controller.md §13).
-pub const RECOVERY_B_MAX: f64 = 0.5;
 /// A model error (as a force, relative to `1 + |Lambda x''|`) or an overdraw
 /// (relative to `T_min`) below this is rounding and the neglected
 /// higher-order terms of an exact model.
@@ -84,6 +68,17 @@ pub(crate) struct ModelErrorMemory<const N: usize> {
     /// of it from one step to the next seen so far.
     measured: Vector<N>,
     jump: f64,
+}
+
+/// What the observer needs of the previous sample.
+#[derive(Clone, Copy)]
+pub(crate) struct Before<'a, const N: usize> {
+    /// The robot's velocity and the sensed external force there.
+    pub v: &'a Vector<N>,
+    pub f_ext: &'a Vector<N>,
+    /// `T` the valve predicted for this sample (NaN: not predicted).
+    pub predicted: f64,
+    pub memory: &'a ModelErrorMemory<N>,
 }
 
 /// What the step that ended at a sample says about the robot model.
@@ -153,15 +148,14 @@ impl ModelErrorCompensation {
     pub fn observe<const N: usize>(
         &self,
         robot: &RobotDynamics<N>,
-        prev: Option<(&Memory<N>, &TankMemory<N>)>,
+        prev: Option<Before<'_, N>>,
         s: &Sample<N>,
         dt: f64,
         uncapped: f64,
         tank_low: bool,
     ) -> Observation<N> {
-        let mine = prev.map(|(_, tank)| &tank.model_error);
-        let measured =
-            prev.and_then(|(m, tank)| self.measure(robot, m.v, m.f_ext, &tank.model_error, s, dt));
+        let mine = prev.map(|b| b.memory);
+        let measured = prev.and_then(|b| self.measure(robot, *b.v, *b.f_ext, b.memory, s, dt));
         // the estimate follows the measurement at the rate `gain`: with a
         // plant ρ times lighter than the model the estimate converges by
         // 1 - gain ρ per step, without alternating for gain ρ < 1
@@ -172,7 +166,7 @@ impl ModelErrorCompensation {
             (None, _) => Vector::<N>::zeros(),
         };
         let unplanned = match prev {
-            Some((_, tank)) if tank.predicted.is_finite() && dt > 0.0 => uncapped - tank.predicted,
+            Some(b) if b.predicted.is_finite() && dt > 0.0 => uncapped - b.predicted,
             _ => 0.0,
         };
         let jump = match (mine, measured) {
@@ -191,9 +185,7 @@ impl ModelErrorCompensation {
             // plant overdrew the tank (a tank that starts low is not
             // recovering)
             recovering: tank_low
-                && prev.is_some_and(|(_, tank)| {
-                    tank.model_error.recovering || tank.predicted >= self.t_min
-                }),
+                && prev.is_some_and(|b| b.memory.recovering || b.predicted >= self.t_min),
             enabled: self.recovery,
         }
     }
@@ -335,8 +327,6 @@ impl<const N: usize> Observation<N> {
 mod tests {
     use super::*;
     use crate::config::RobotModel;
-    use crate::controller::{Memory, TankMemory};
-    use crate::reference::{Reference, ReferenceMemory};
 
     type V = Vector<1>;
     const T_MIN: f64 = 0.1;
@@ -362,29 +352,8 @@ mod tests {
         accel: f64,
         predicted: f64,
         me: Option<ModelErrorMemory<1>>,
-    ) -> (Memory<1>, TankMemory<1>) {
+    ) -> (ModelErrorMemory<1>, f64) {
         let zero = V::zeros();
-        let memory = Memory {
-            t: 0.0,
-            e: zero,
-            e_dot: zero,
-            v: zero,
-            f_ext: zero,
-            impedance_energy: 0.0,
-            port_work: 0.0,
-            w0: 0.0,
-            reference: ReferenceMemory {
-                reference: Reference {
-                    x_d: zero,
-                    v_d: zero,
-                    a_d: zero,
-                },
-                jerk: zero,
-                energy: 0.0,
-                jumped: false,
-            },
-            tank: None,
-        };
         let me = me.unwrap_or(ModelErrorMemory {
             accel: V::new(accel),
             disturbance: zero,
@@ -394,13 +363,18 @@ mod tests {
             measured: zero,
             jump: 0.0,
         });
-        let tank = TankMemory {
-            stored: crate::controller::StoredTank::Energy(1.0),
-            predicted,
-            model_error: me,
-            in_flight: crate::controller::InFlight::empty(),
-        };
-        (memory, tank)
+        (me, predicted)
+    }
+
+    const ZERO: V = V::new(0.0);
+
+    fn before(prev: &(ModelErrorMemory<1>, f64)) -> Before<'_, 1> {
+        Before {
+            v: &ZERO,
+            f_ext: &ZERO,
+            predicted: prev.1,
+            memory: &prev.0,
+        }
     }
 
     /// The sample `DT` later with the robot at velocity `v`.
@@ -411,13 +385,13 @@ mod tests {
 
     fn observe(
         c: &ModelErrorCompensation,
-        prev: &(Memory<1>, TankMemory<1>),
+        prev: &(ModelErrorMemory<1>, f64),
         v: f64,
         uncapped: f64,
     ) -> Observation<1> {
         c.observe(
             &robot(),
-            Some((&prev.0, &prev.1)),
+            Some(before(prev)),
             &sample(v),
             DT,
             uncapped,
@@ -464,12 +438,11 @@ mod tests {
         assert!((o.reserve - RESERVE_FACTOR * 0.1).abs() < 1e-15, "{o:?}");
         // one second later with nothing unplanned, the reserve has decayed by
         // exp(-1 / RESERVE_MEMORY)
-        let mut later = previous(0.0, 0.4, Some(o.remember(V::zeros())));
-        later.0.t = 0.0;
+        let later = previous(0.0, 0.4, Some(o.remember(V::zeros())));
         let c = compensation(0.5);
         let o2 = c.observe(
             &robot(),
-            Some((&later.0, &later.1)),
+            Some(before(&later)),
             &Sample {
                 t: 1.0,
                 ..sample(0.0)

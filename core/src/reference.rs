@@ -12,27 +12,10 @@
 //! booked as if the reference had continued as assumed, and the storage's jump
 //! is reported on its own, as the energy the reference change added.
 
-use crate::controller::{ControlError, Memory, Sample};
+use crate::error::ControlError;
+use crate::sample::Sample;
+use crate::tuning::{JUMP_TOLERANCE, SURPRISE_TOLERANCE};
 use crate::Vector;
-
-/// Samples whose own derivatives do not explain the change between them, by
-/// more than this fraction of `T_min` in storage, hold a jump. The samples
-/// are compared by the two-sided (Hermite) rule, which is exact for a quintic
-/// reference whatever its jerk. It is the level below which the tank's other
-/// mechanisms count an energy as rounding (an overdraw, `T` below `T_min`),
-/// so a jump too small to be seen cannot start a tank-low episode. On the
-/// published runs the largest residue is 3.3e-7 `T_min` (docs/controller.md
-/// §14); a goal change of 0.13 mm on the paper's stiffness is 1e-6 `T_min`.
-pub const JUMP_TOLERANCE: f64 = 1e-6;
-
-/// A reference whose samples are consistent but that departs from what the
-/// controller assumed (its jerk changed: an onset, an oscillation at the
-/// sampling rate) by more than this fraction of `T_min` in storage is a
-/// discontinuity too. Below it, the departure is the sampling residue §6's
-/// undershoot bound covers, booked to the tank as before; on the published
-/// runs it is at most 2e-4 `T_min` (the first step at 20 ms, whose
-/// extrapolated jerk is zero).
-pub const SURPRISE_TOLERANCE: f64 = 1e-2;
 
 /// Both tolerances also allow this fraction of the storage itself: the
 /// rounding of a difference of two large storages (a diverging conventional
@@ -177,11 +160,24 @@ impl<const N: usize> Followed<N> {
     }
 }
 
+/// What [`follow`] needs of the previous sample: its time, the error, its
+/// rate and the storage there, the robot's velocity, and the reference's
+/// own memory.
+#[derive(Clone, Copy)]
+pub(crate) struct Before<'a, const N: usize> {
+    pub t: f64,
+    pub e: &'a Vector<N>,
+    pub e_dot: &'a Vector<N>,
+    pub v: &'a Vector<N>,
+    pub storage: f64,
+    pub reference: &'a ReferenceMemory<N>,
+}
+
 /// What the reference did over the step from `prev` that ended at `s`.
 /// `e`, `e_dot` are the sample's error and `storage` the storage function
 /// `energy` there; `t_min` sets the tolerances' energy scale.
 pub(crate) fn follow<const N: usize>(
-    prev: Option<&Memory<N>>,
+    prev: Option<Before<'_, N>>,
     s: &Sample<N>,
     e: &Vector<N>,
     e_dot: &Vector<N>,
@@ -191,13 +187,13 @@ pub(crate) fn follow<const N: usize>(
 ) -> Result<Followed<N>, ControlError> {
     let departure = match prev {
         None => Departure::none(e, e_dot, storage),
-        Some(m) if repeated(m, s, e) => Departure::repeated(e, e_dot, storage),
-        Some(m) if let Some(moved) = teleported(m, s) => Departure {
-            e: m.e,
-            e_dot: m.e_dot,
-            storage: m.impedance_energy,
+        Some(m) if repeated(&m, s, e) => Departure::repeated(e, e_dot, storage),
+        Some(m) if let Some(moved) = teleported(&m, s) => Departure {
+            e: *m.e,
+            e_dot: *m.e_dot,
+            storage: m.storage,
             jump: Some(ReferenceJump {
-                energy: storage - m.impedance_energy,
+                energy: storage - m.storage,
                 position: moved,
                 velocity: (s.v - m.v).amax(),
                 measured: true,
@@ -246,7 +242,7 @@ pub(crate) fn follow<const N: usize>(
 /// position. Not a robot but a master's first samples, which start at 0, or
 /// a sensor that was re-zeroed: the step books nothing, and the storage's
 /// change is counted as a jump (§14). How far, when it did.
-fn teleported<const N: usize>(m: &Memory<N>, s: &Sample<N>) -> Option<f64> {
+fn teleported<const N: usize>(m: &Before<'_, N>, s: &Sample<N>) -> Option<f64> {
     let h = s.t - m.t;
     if h.is_nan() || h <= 0.0 {
         return None;
@@ -265,10 +261,10 @@ fn teleported<const N: usize>(m: &Memory<N>, s: &Sample<N>) -> Option<f64> {
 /// `s` holds the inputs of the sample `m` remembers, bit for bit, only later,
 /// although the robot or the reference moves: the master read the outputs
 /// again (a robot at rest on a goal at rest repeats its samples honestly).
-fn repeated<const N: usize>(m: &Memory<N>, s: &Sample<N>, e: &Vector<N>) -> bool {
+fn repeated<const N: usize>(m: &Before<'_, N>, s: &Sample<N>, e: &Vector<N>) -> bool {
     let r = &m.reference.reference;
     let moving = s.v.iter().chain(s.v_d.iter()).any(|&v| v != 0.0);
-    moving && *e == m.e && s.v == m.v && s.x_d == r.x_d && s.v_d == r.v_d && s.a_d == r.a_d
+    moving && e == m.e && s.v == *m.v && s.x_d == r.x_d && s.v_d == r.v_d && s.a_d == r.a_d
 }
 
 /// Compares the sample's reference `now` with `before`, `h` earlier, from

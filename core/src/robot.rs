@@ -3,25 +3,11 @@
 //! and the acceleration the model expects under a held force.
 
 use crate::config::RobotModel;
-use crate::controller::{ControlError, Sample};
+use crate::error::{ControlError, ModelProblem};
 use crate::impedance::min_eigenvalue;
+use crate::sample::Sample;
+use crate::tuning::MODEL_SYMMETRY_TOLERANCE;
 use crate::{Matrix, Vector};
-
-/// A model input's `Lambda` may be asymmetric by this much, relative to its
-/// largest entry (a model computed in floating point is symmetric to
-/// rounding, not exactly); beyond it the input is refused.
-pub const MODEL_SYMMETRY_TOLERANCE: f64 = 1e-9;
-
-/// Why a robot model given with a sample ([`Sample::robot`]) is refused.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum ModelProblem {
-    /// `Lambda` is asymmetric by `asymmetry` (the largest `|Lambda -
-    /// Lambda^T|`, relative to the largest `|Lambda|`), beyond
-    /// [`MODEL_SYMMETRY_TOLERANCE`].
-    Asymmetric { asymmetry: f64 },
-    /// `Lambda` is not positive definite: its smallest eigenvalue.
-    NotPositiveDefinite { smallest_eigenvalue: f64 },
-}
 
 /// [`RobotModel`] with `Lambda^{-1}` computed once, and the actuator limit.
 #[derive(Clone, Debug)]

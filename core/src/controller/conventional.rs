@@ -1,15 +1,15 @@
 //! The desired impedance (18) applied directly, no tank: the unprotected
 //! baseline.
 
-use super::step::Keeper;
-use super::{
-    carried, check_inputs, feedforward, horizon_or_zero, ControlError, Controller, ControllerKind,
-    ControllerState, Memory, Sample, StateError, Step,
-};
+use super::interface::{Controller, ControllerKind};
+use super::sampled::{carried, check_inputs, feedforward, horizon_or_zero};
+use super::step::{ControllerState, Keeper, Memory, StateError, Step};
 use crate::config::{ConfigError, ControllerConfig, ForceSensing};
+use crate::error::ControlError;
 use crate::impedance::{impedance_rhs, solve_unprotected};
 use crate::reference;
 use crate::robot::RobotDynamics;
+use crate::sample::Sample;
 use crate::Vector;
 
 /// The desired impedance (18) applied directly, no tank.
@@ -49,7 +49,15 @@ impl<const N: usize> Controller<N> for Conventional<N> {
             0.5 * e_dot.dot(&(s.lambda_d * e_dot)) + 0.5 * e.dot(&(s.k_d * e))
         };
         let w = storage(&e, &e_dot);
-        let reference = reference::follow(prev, s, &e, &e_dot, w, storage, self.t_min)?;
+        let reference = reference::follow(
+            prev.map(Memory::before),
+            s,
+            &e,
+            &e_dot,
+            w,
+            storage,
+            self.t_min,
+        )?;
         // (18) solved for e'', Lambda_d(t) used as given.
         let e_dd = solve_unprotected(
             &s.lambda_d,

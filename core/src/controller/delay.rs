@@ -5,9 +5,9 @@
 //! model where they take the robot ([`Ahead`]), and plans its force for that
 //! state; its books and its observer use the force that acted.
 
-use super::Sample;
 use crate::config::MAX_ACTUATION_DELAY;
 use crate::robot::RobotDynamics;
+use crate::sample::Sample;
 use crate::Vector;
 
 /// The last forces committed, oldest first: with a delay of `d` the last `d`

@@ -1,19 +1,30 @@
 //! The tank's update rule, the one place where the exact bookkeeping and the
 //! paper's ODE differ (docs/controller.md §5-§6 and §10).
 
-use super::step::Keeper;
-use super::with_tank::{Plan, TankController};
-use super::{port_work, ControlError, Memory, Sample, StoredTank, TankFailure, TankMemory};
+use super::plan::Plan;
+use super::sampled::port_work;
+use super::step::{Keeper, Memory, StoredTank, TankMemory};
+use crate::config::{ForceSensing, TankParams};
+use crate::error::{ControlError, TankFailure};
+use crate::impedance::ConstantImpedance;
+use crate::sample::Sample;
+use crate::tank::TankFunction;
+use crate::tuning::BOOKING_RANGE;
 use crate::Vector;
 use core::fmt;
 
-/// The exact bookkeeping subtracts energies of the size of the error's
-/// storage; it resolves `T_min` to 1e-4 of itself only while they are below
-/// this many `T_min` (4.5e11: at the paper's `K_c` and `T_min`, an error of
-/// 9e4 m). Beyond, a step is refused rather than booked to rounding.
-pub const BOOKING_RANGE: f64 = 1e-4 / f64::EPSILON;
+/// What a law reads of its controller: its tank's parameters and function,
+/// how `F_ext` is sensed, its constant impedance, and its valve search.
+pub(crate) trait Parts<const N: usize> {
+    fn tank_params(&self) -> &TankParams;
+    fn tank_function(&self) -> TankFunction;
+    fn sensing(&self) -> ForceSensing;
+    fn impedance(&self) -> &ConstantImpedance<N>;
+    /// The largest valve that keeps the predicted tank at `need` (§6).
+    fn choose_valve(&self, p: &Plan<N>, need: f64) -> (f64, f64);
+}
 
-/// How a [`TankController`] books its tank and opens its valve: the exact
+/// How a [`TankController`](crate::TankController) books its tank and opens its valve: the exact
 /// bookkeeping ([`ExactBookkeeping`]) or the paper's ODE ([`PaperOde`]).
 /// Sealed: the two laws are the crate's.
 pub trait TankLaw: sealed::Law {}
@@ -50,7 +61,7 @@ pub(crate) mod sealed {
     use super::*;
 
     /// The three steps of a law, in the order the controller takes them.
-    #[allow(private_interfaces)]
+    #[allow(private_interfaces, private_bounds)]
     pub trait Law: Clone + fmt::Debug + Send + Sync + 'static {
         /// Whose memory this law keeps.
         const KEEPER: Keeper;
@@ -58,7 +69,7 @@ pub(crate) mod sealed {
         /// Step 1: the tank at this sample, from the step that just ended
         /// (booked with the error `e` and the storage `v_c` the step assumed).
         fn book<const N: usize>(
-            c: &TankController<N, Self>,
+            c: &impl Parts<N>,
             prev: Option<(&Memory<N>, &TankMemory<N>)>,
             s: &Sample<N>,
             e: &Vector<N>,
@@ -69,7 +80,7 @@ pub(crate) mod sealed {
         /// next, and the `T` predicted for the next sample with it (NaN: not
         /// predicted), keeping `reserve` J above `T_min`.
         fn valve<const N: usize>(
-            c: &TankController<N, Self>,
+            c: &impl Parts<N>,
             plan: &Plan<N>,
             booked: &Booked,
             reserve: f64,
@@ -77,7 +88,7 @@ pub(crate) mod sealed {
 
         /// Step 3: what the memory keeps of the tank.
         fn remember<const N: usize>(
-            c: &TankController<N, Self>,
+            c: &impl Parts<N>,
             plan: &Plan<N>,
             booked: &Booked,
             valve: f64,
@@ -87,12 +98,12 @@ pub(crate) mod sealed {
 
 // (the sealed trait cannot be named outside the crate, so neither can the
 // crate's types in its items)
-#[allow(private_interfaces)]
+#[allow(private_interfaces, private_bounds)]
 impl sealed::Law for ExactBookkeeping {
     const KEEPER: Keeper = Keeper::Exact;
 
     fn book<const N: usize>(
-        c: &TankController<N, Self>,
+        c: &impl Parts<N>,
         prev: Option<(&Memory<N>, &TankMemory<N>)>,
         s: &Sample<N>,
         e: &Vector<N>,
@@ -137,7 +148,7 @@ impl sealed::Law for ExactBookkeeping {
     }
 
     fn valve<const N: usize>(
-        c: &TankController<N, Self>,
+        c: &impl Parts<N>,
         plan: &Plan<N>,
         _booked: &Booked,
         reserve: f64,
@@ -146,7 +157,7 @@ impl sealed::Law for ExactBookkeeping {
     }
 
     fn remember<const N: usize>(
-        _c: &TankController<N, Self>,
+        _c: &impl Parts<N>,
         _plan: &Plan<N>,
         booked: &Booked,
         _valve: f64,
@@ -157,12 +168,12 @@ impl sealed::Law for ExactBookkeeping {
 
 // (the sealed trait cannot be named outside the crate, so neither can the
 // crate's types in its items)
-#[allow(private_interfaces)]
+#[allow(private_interfaces, private_bounds)]
 impl sealed::Law for PaperOde {
     const KEEPER: Keeper = Keeper::Paper;
 
     fn book<const N: usize>(
-        c: &TankController<N, Self>,
+        c: &impl Parts<N>,
         prev: Option<(&Memory<N>, &TankMemory<N>)>,
         s: &Sample<N>,
         _e: &Vector<N>,
@@ -204,7 +215,7 @@ impl sealed::Law for PaperOde {
 
     /// The gate of (26).
     fn valve<const N: usize>(
-        c: &TankController<N, Self>,
+        c: &impl Parts<N>,
         _plan: &Plan<N>,
         booked: &Booked,
         _reserve: f64,
@@ -220,7 +231,7 @@ impl sealed::Law for PaperOde {
     /// (25)/(36): the tank pays F_w^T e' while open and stores e'^T D_c e'
     /// while sigma = 1.
     fn remember<const N: usize>(
-        c: &TankController<N, Self>,
+        c: &impl Parts<N>,
         plan: &Plan<N>,
         booked: &Booked,
         valve: f64,

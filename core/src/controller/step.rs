@@ -6,7 +6,7 @@
 
 use super::delay::InFlight;
 use crate::model_error::ModelErrorMemory;
-use crate::reference::{ReferenceJump, ReferenceMemory};
+use crate::reference::{Before, ReferenceJump, ReferenceMemory};
 use crate::tank::TankFunction;
 use crate::Vector;
 use core::fmt;
@@ -33,6 +33,20 @@ pub struct Memory<const N: usize> {
     pub(crate) reference: ReferenceMemory<N>,
     /// The tank's part (`None` for the conventional controller).
     pub(crate) tank: Option<TankMemory<N>>,
+}
+
+impl<const N: usize> Memory<N> {
+    /// What the reference's follower needs of this sample.
+    pub(crate) fn before(&self) -> Before<'_, N> {
+        Before {
+            t: self.t,
+            e: &self.e,
+            e_dot: &self.e_dot,
+            v: &self.v,
+            storage: self.impedance_energy,
+            reference: &self.reference,
+        }
+    }
 }
 
 /// What a tank controller adds to the memory.

@@ -3,17 +3,18 @@
 //! the sign of (26) corrected (docs/controller.md §1-§6).
 
 use super::delay::{self, InFlight};
-use super::law::{Booked, TankLaw};
-use super::step::TankReading;
-use super::{
-    carried, check_inputs, feedforward, horizon_or_zero, ControlError, Controller, ControllerKind,
-    ControllerState, Memory, Sample, StateError, Step, TankLow, TankMemory,
-};
+use super::interface::{Controller, ControllerKind};
+use super::law::{Booked, Parts, TankLaw};
+use super::plan::Plan;
+use super::sampled::{carried, check_inputs, feedforward, horizon_or_zero};
+use super::step::{ControllerState, Memory, StateError, Step, TankLow, TankMemory, TankReading};
 use crate::config::{ConfigError, ControllerConfig, ForceSensing, TankParams};
+use crate::error::ControlError;
 use crate::impedance::{impedance_rhs, ConstantImpedance, InertiaFloor, Newmark};
-use crate::model_error::{ModelErrorCompensation, Observation};
+use crate::model_error::{self, ModelErrorCompensation, Observation};
 use crate::reference::{self, Followed};
 use crate::robot::RobotDynamics;
+use crate::sample::Sample;
 use crate::tank::TankFunction;
 use crate::Vector;
 
@@ -40,35 +41,23 @@ pub struct TankController<const N: usize, L> {
     law: core::marker::PhantomData<L>,
 }
 
-/// What the valve's search needs to predict the tank over the next step.
-pub(crate) struct Plan<'a, const N: usize> {
-    pub s: &'a Sample<N>,
-    /// The robot model of this step (the sample's, or the configuration's).
-    pub robot: &'a RobotDynamics<N>,
-    pub e: Vector<N>,
-    pub e_dot: Vector<N>,
-    pub v_c: f64,
-    pub tank: f64,
-    pub h: f64,
-    /// Jerk of the reference, extrapolated from the previous sample, and the
-    /// interval it was measured over.
-    pub jerk: (Vector<N>, f64),
-    /// Feedforward acceleration held over the step.
-    pub a_ff: Vector<N>,
-    /// What the force law asks the model for besides `e''`: `a_ff` less the
-    /// model error it cancels.
-    pub a_cmd: Vector<N>,
-    /// `e''` of the constant impedance (22) (the closed valve) and of the
-    /// desired one (18) (the open valve).
-    pub e_dd_closed: Vector<N>,
-    pub e_dd_open: Vector<N>,
-}
-
 /// The commanded error acceleration for valve `v`: the constant impedance plus
 /// the fraction `v` of the tank force `F_w = Lambda_c (e''_open - e''_closed)`.
 /// `v = 1` gives `e''_open` bit for bit, i.e. exactly (18).
 fn blend<const N: usize>(closed: &Vector<N>, open: &Vector<N>, v: f64) -> Vector<N> {
     closed * (1.0 - v) + open * v
+}
+
+/// What the model-error observer needs of the previous sample.
+fn observer_before<'a, const N: usize>(
+    (m, tank): (&'a Memory<N>, &'a TankMemory<N>),
+) -> model_error::Before<'a, N> {
+    model_error::Before {
+        v: &m.v,
+        f_ext: &m.f_ext,
+        predicted: tank.predicted,
+        memory: &tank.model_error,
+    }
 }
 
 /// The sample as measured, and its error and storage (23).
@@ -324,19 +313,6 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         self.delay
     }
 
-    pub(crate) fn tank_params(&self) -> &TankParams {
-        &self.tank
-    }
-    pub(crate) fn tank_function(&self) -> TankFunction {
-        self.tank_fn
-    }
-    pub(crate) fn sensing(&self) -> ForceSensing {
-        self.sensing
-    }
-    pub(crate) fn impedance(&self) -> &ConstantImpedance<N> {
-        &self.imp
-    }
-
     /// Tank energy predicted at the end of the next step for a commanded
     /// error acceleration `e_dd`: the same bookkeeping as
     /// [`Controller::evaluate`] applies afterwards, on the predicted error.
@@ -413,6 +389,25 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     }
 }
 
+/// What the tank's law reads of its controller.
+impl<const N: usize, L: TankLaw> Parts<N> for TankController<N, L> {
+    fn tank_params(&self) -> &TankParams {
+        &self.tank
+    }
+    fn tank_function(&self) -> TankFunction {
+        self.tank_fn
+    }
+    fn sensing(&self) -> ForceSensing {
+        self.sensing
+    }
+    fn impedance(&self) -> &ConstantImpedance<N> {
+        &self.imp
+    }
+    fn choose_valve(&self, p: &Plan<N>, need: f64) -> (f64, f64) {
+        TankController::choose_valve(self, p, need)
+    }
+}
+
 impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
     fn kind(&self) -> ControllerKind {
         match self.tank_fn {
@@ -445,7 +440,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         // spending (§14); and what the step says about the robot model (§13).
         let storage = |e: &Vector<N>, e_dot: &Vector<N>| self.imp.energy(e, e_dot);
         let reference = reference::follow(
-            prev.map(|p| p.0),
+            prev.map(|p| p.0.before()),
             s,
             &e,
             &e_dot,
@@ -462,9 +457,14 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         )?;
         let dt = prev.map_or(0.0, |(m, _)| s.t - m.t);
         let tank_low = booked.tank < self.tank.t_min * (1.0 - 1e-6);
-        let observed = self
-            .model_error
-            .observe(robot, prev, s, dt, booked.uncapped, tank_low);
+        let observed = self.model_error.observe(
+            robot,
+            prev.map(observer_before),
+            s,
+            dt,
+            booked.uncapped,
+            tank_low,
+        );
 
         // 2. The force for the next step: the valve (26) opened as far as the
         // tank can pay, through the robot model (29), for the state at which
