@@ -1,4 +1,5 @@
-//! One controller step (evaluate + commit) and one plant step, N = 1, 3, 7.
+//! One controller step (evaluate + commit) and one plant step, N = 1, 3, 7,
+//! and one 1 ms step of the Panda as a plant (10 RK4 sub-steps).
 //! `cargo bench --bench step`; docs/performance.md quotes the medians.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -67,6 +68,24 @@ fn plant_step<const N: usize>(c: &mut Criterion) {
     });
 }
 
+/// The Panda as the plant of its experiments: one 1 ms step (10 RK4
+/// sub-steps, 40 ABA) from a moving state.
+fn panda_plant_step(c: &mut Criterion) {
+    use tank_impedance_arm::{panda, JointVector};
+    let chain = panda::panda(panda::GRAVITY.into()).unwrap();
+    let q = panda::ready() + JointVector::<7>::repeat(0.1);
+    let dq = JointVector::<7>::from_fn(|i, _| 0.3 - 0.1 * i as f64);
+    let tau = JointVector::<7>::repeat(1.0);
+    let mut plant = tank_impedance_sim::ArmPlant::new(chain, JointVector::zeros(), q, dq);
+    let start = plant.state;
+    c.bench_function("panda plant step 1 ms", |b| {
+        b.iter(|| {
+            plant.state = start;
+            plant.step(black_box(&tau), 1e-3).unwrap();
+        })
+    });
+}
+
 fn all(c: &mut Criterion) {
     controller_step::<1>(c);
     controller_step::<3>(c);
@@ -75,6 +94,7 @@ fn all(c: &mut Criterion) {
     plant_step::<1>(c);
     plant_step::<3>(c);
     plant_step::<7>(c);
+    panda_plant_step(c);
 }
 
 criterion_group! {

@@ -1,8 +1,8 @@
-//! The Panda's rigid-body quantities and one 1 ms plant step (10 RK4
-//! sub-steps): `cargo bench -p tank-impedance-arm`.
+//! The Panda's rigid-body quantities: `cargo bench -p tank-impedance-arm`
+//! (the arm as a plant: `cargo bench --bench step`, `panda plant step`).
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
-use tank_impedance_arm::{panda, ArmPlant, JointVector};
+use tank_impedance_arm::{panda, JointVector};
 
 fn arm(c: &mut Criterion) {
     let chain = panda::panda(panda::GRAVITY.into()).unwrap();
@@ -24,14 +24,6 @@ fn arm(c: &mut Criterion) {
     });
     c.bench_function("panda ABA", |b| {
         b.iter(|| chain.forward_dynamics(black_box(&k), black_box(&dq), black_box(&tau)))
-    });
-    let mut plant = ArmPlant::new(chain.clone(), JointVector::zeros(), q, dq);
-    let start = plant.state;
-    c.bench_function("panda plant step 1 ms", |b| {
-        b.iter(|| {
-            plant.state = start;
-            plant.step(black_box(&tau), 1e-3).unwrap();
-        })
     });
 }
 

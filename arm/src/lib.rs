@@ -24,15 +24,21 @@
 //! assert!(ddq.amax() < 1e-9);
 //! ```
 
-pub mod chain;
-pub mod contact;
+mod aba;
+mod coriolis;
+mod crba;
+pub mod data;
+mod energy;
+mod jacobian;
+pub mod model;
+pub mod operational_space;
 pub mod panda;
-pub mod plant;
+mod rnea;
 pub mod spatial;
 pub mod urdf;
 
-pub use chain::{Chain, JointMatrix, JointVector, Joints, Kinematics, OperationalSpace};
-pub use contact::Table;
+pub use data::{Joints, Kinematics};
+pub use model::{Chain, JointMatrix, JointVector};
 pub use nalgebra;
-pub use plant::{ArmPlant, ArmState, StepTooLong, MAX_STEP, MAX_SUBSTEP};
+pub use operational_space::OperationalSpace;
 pub use urdf::UrdfError;

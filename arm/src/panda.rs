@@ -3,7 +3,7 @@
 //! hand and fingers (held at 0) rigidly on link 7, the flange
 //! (`panda_link8`) as the tip.
 
-use crate::chain::{Chain, JointVector};
+use crate::model::{Chain, JointVector};
 use crate::urdf::{chain, UrdfError};
 use nalgebra::Vector3;
 

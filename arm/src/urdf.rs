@@ -1,6 +1,6 @@
 //! A serial [`Chain`] from a URDF description (parsed by `urdf-rs`).
 
-use crate::chain::Chain;
+use crate::model::Chain;
 use crate::spatial::{inertia, inertia_back, rpy, Matrix6, Transform};
 use nalgebra::{Matrix3, Vector3};
 use std::fmt;

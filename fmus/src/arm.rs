@@ -5,7 +5,8 @@ use crate::adapter::{axis, output, param, restore_state, save_state};
 use fmi_layer::{ModelError, Table, Values, Var, VecVar};
 use serde::{Deserialize, Serialize};
 use tank_impedance_arm::nalgebra::Vector3;
-use tank_impedance_arm::{panda, ArmPlant, ArmState, Chain, JointVector};
+use tank_impedance_arm::{panda, Chain, JointVector};
+use tank_impedance_sim::{ArmPlant, ArmState};
 
 pub(crate) const N: usize = panda::DOF;
 

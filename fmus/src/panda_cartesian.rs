@@ -5,7 +5,8 @@
 use crate::adapter::{axis, entry, input, output, param, Adapter};
 use crate::arm::{self, Arm, ArmParams, Books, N};
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
-use tank_impedance_arm::{contact, OperationalSpace};
+use tank_impedance_arm::OperationalSpace;
+use tank_impedance_sim::contact;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Vars {

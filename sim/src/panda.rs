@@ -5,10 +5,11 @@
 //! frozen at the start pose), the arm possibly carrying a payload the model
 //! does not know.
 
+use crate::arm_plant::ArmPlant;
 use crate::runner::{Actuation, RunResult, DIVERGENCE_LIMIT};
 use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
-use tank_impedance_arm::{panda, ArmPlant, Chain, JointVector};
+use tank_impedance_arm::{panda, Chain, JointVector};
 use tank_impedance_core::{
     build_controller, AnyController, ControllerConfig, ControllerKind, Matrix, RobotModel,
     RobotModelSource, Sample, Step, TankParams, Vector,

@@ -6,12 +6,13 @@
 //! all in the scenario FMU's terms ([`Axes`]). The sensed
 //! contact force is the controller's `F_ext`.
 
+use crate::contact::Table;
 use crate::panda::{at_rest, check_run, drive, model, positive, scenario_name, ArmRun};
 use crate::runner::RunResult;
 use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
 use tank_impedance_arm::nalgebra::Vector3;
-use tank_impedance_arm::{panda, Chain, JointVector, Table};
+use tank_impedance_arm::{panda, Chain, JointVector};
 use tank_impedance_core::{
     build_controller, ControllerConfig, Matrix, RobotModel, RobotModelSource, Sample, Step,
     TankParams,

@@ -2,6 +2,7 @@
 //! of docs/results.md re-derived, and the Panda's joint- and task-space runs.
 //! One module alone: `cargo test --release -p tank-impedance-sim --test integration panda_joints::`.
 
+mod arm_plant;
 mod delays;
 mod panda_cartesian;
 mod panda_joints;

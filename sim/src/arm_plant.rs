@@ -1,9 +1,9 @@
 //! An arm as a plant: `M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - B q'
 //! + J^T F_table` integrated over a held step, with its own energy books.
 
-use crate::chain::{Chain, JointVector};
 use crate::contact::Table;
 use nalgebra::Vector3;
+use tank_impedance_arm::{Chain, JointVector};
 
 /// The longest integration sub-step, s: a communication step is cut into
 /// equal sub-steps of at most this.

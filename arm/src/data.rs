@@ -1,0 +1,73 @@
+//! What changes with the configuration: the joint transforms
+//! ([`Joints`]), all the dynamics algorithms need, and every body's pose
+//! ([`Kinematics`]), which the Jacobians and the potential energy need too.
+
+use crate::model::{Chain, JointVector};
+use crate::spatial::Transform;
+use nalgebra::{Matrix3, Vector3};
+
+/// The joint transforms of one configuration, `^iX_{i-1}` (from the base
+/// for `i = 0`): all that the dynamics algorithms need.
+#[derive(Clone, Copy, Debug)]
+pub struct Joints<const N: usize> {
+    pub x: [Transform; N],
+}
+
+/// Where every body is, for one configuration.
+#[derive(Clone, Debug)]
+pub struct Kinematics<const N: usize> {
+    pub joints: Joints<N>,
+    /// Each body's orientation and origin in the base frame.
+    pub rotation: [Matrix3<f64>; N],
+    pub origin: [Vector3<f64>; N],
+    /// The tip frame's orientation and origin in the base frame.
+    pub tip_rotation: Matrix3<f64>,
+    pub tip_origin: Vector3<f64>,
+}
+
+/// The algorithms that need only the joint transforms take either.
+impl<const N: usize> AsRef<Joints<N>> for Joints<N> {
+    fn as_ref(&self) -> &Joints<N> {
+        self
+    }
+}
+
+impl<const N: usize> AsRef<Joints<N>> for Kinematics<N> {
+    fn as_ref(&self) -> &Joints<N> {
+        &self.joints
+    }
+}
+
+impl<const N: usize> Chain<N> {
+    /// The joint transforms at `q`.
+    pub fn joints(&self, q: &JointVector<N>) -> Joints<N> {
+        let mut x = [Transform::identity(); N];
+        for i in 0..N {
+            x[i] = Transform::rot_z_after(q[i], &self.tree[i]);
+        }
+        Joints { x }
+    }
+
+    /// The joint transforms and every body's pose in the base frame at `q`.
+    pub fn kinematics(&self, q: &JointVector<N>) -> Kinematics<N> {
+        let joints = self.joints(q);
+        let mut rotation = [Matrix3::identity(); N];
+        let mut origin = [Vector3::zeros(); N];
+        let (mut r, mut o) = (Matrix3::identity(), Vector3::zeros());
+        for i in 0..N {
+            let x = &joints.x[i];
+            // a frame B reached from A by (e, r): R_B = R_A e^T, o_B = o_A + R_A r
+            o += r * x.r;
+            r *= x.e.transpose();
+            rotation[i] = r;
+            origin[i] = o;
+        }
+        Kinematics {
+            joints,
+            rotation,
+            origin,
+            tip_rotation: r * self.tip.e.transpose(),
+            tip_origin: o + r * self.tip.r,
+        }
+    }
+}

@@ -1,0 +1,47 @@
+//! The recursive Newton-Euler algorithm (RNEA): the joint torques for an
+//! acceleration, `M q'' + C q' (+ g)`, and the gravity torques `g(q)`
+//! (Featherstone, "Rigid Body Dynamics Algorithms", 2008, §5.3).
+
+use crate::data::Joints;
+use crate::model::{axis, Chain, JointVector, AXIS};
+use crate::spatial::{cross_force, cross_motion, Vector6};
+
+impl<const N: usize> Chain<N> {
+    /// RNEA: the joint torques for `q''` at `(q, q')`, with or without
+    /// gravity, `M q'' + C q' (+ g)`.
+    pub fn inverse_dynamics(
+        &self,
+        k: &impl AsRef<Joints<N>>,
+        dq: &JointVector<N>,
+        ddq: &JointVector<N>,
+        with_gravity: bool,
+    ) -> JointVector<N> {
+        let k = k.as_ref();
+        let mut v = [Vector6::zeros(); N];
+        let mut f = [Vector6::zeros(); N];
+        let (mut v_prev, mut a_prev) = (Vector6::zeros(), self.base_acceleration(with_gravity));
+        for i in 0..N {
+            let s_dq = axis(dq[i]);
+            v[i] = k.x[i].motion(&v_prev) + s_dq;
+            let a = k.x[i].motion(&a_prev) + axis(ddq[i]) + cross_motion(&v[i], &s_dq);
+            f[i] = self.inertia[i] * a + cross_force(&v[i], &(self.inertia[i] * v[i]));
+            (v_prev, a_prev) = (v[i], a);
+        }
+        let mut tau = JointVector::<N>::zeros();
+        for i in (0..N).rev() {
+            tau[i] = f[i][AXIS];
+            if i > 0 {
+                let back = k.x[i].force_back(&f[i]);
+                f[i - 1] += back;
+            }
+        }
+        tau
+    }
+
+    /// Gravity torques `g(q)`.
+    pub fn gravity_torque(&self, k: &impl AsRef<Joints<N>>) -> JointVector<N> {
+        let k = k.as_ref();
+        let zero = JointVector::<N>::zeros();
+        self.inverse_dynamics(k, &zero, &zero, true)
+    }
+}
