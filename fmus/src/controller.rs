@@ -1,8 +1,8 @@
 //! `TankImpedanceController`: the controller core as an FMU.
 
 use crate::adapter::{
-    axis, choice_code, choose, diagonal, entry, enum_type, identifier, input, output, param,
-    restore_state, save_state, Adapter,
+    axis, choice_code, choose, entry, enum_type, identifier, input, output, param, restore_state,
+    save_state, Adapter,
 };
 use crate::units::units;
 use fmi_layer::{
@@ -13,8 +13,8 @@ use std::collections::VecDeque;
 use tank_impedance_core::numbers::Human;
 use tank_impedance_core::{
     build_controller, AnyController, ControllerConfig, ControllerKind, ControllerState,
-    ForceSensing, RobotModel, RobotModelSource, Sample, Step, TankLow, TankParams, TankUpdate,
-    MAX_ACTUATION_DELAY,
+    ForceSensing, Matrix, RobotModel, RobotModelSource, Sample, Step, TankLow, TankParams,
+    TankUpdate, MAX_ACTUATION_DELAY,
 };
 
 /// Value references of the controller FMU.
@@ -97,37 +97,37 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
             "Tank update: exact bookkeeping or the paper's ODE",
         ),
     );
-    let mat = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
-        t.matrix::<N>(name, |i, j| {
-            param(unit, diagonal(i, j, d), &entry(desc, N, i, j))
-        })
+    // the start values are the core's defaults
+    let d = ControllerConfig::<N>::default();
+    let mat = |t: &mut Table, name: &str, unit, m: &Matrix<N>, desc: &str| {
+        t.matrix::<N>(name, |i, j| param(unit, m[(i, j)], &entry(desc, N, i, j)))
     };
     let lambda_c = mat(
         &mut t,
         "Lambda_c",
         Some(u.inertia),
-        10.0,
+        &d.lambda_c,
         "Constant part of the desired inertia (eq. 22), SPD",
     );
     let d_c = mat(
         &mut t,
         "D_c",
         Some(u.damping),
-        1.0,
+        &d.d_c,
         "Constant part of the desired damping (eq. 22), PSD; its dissipation fills the tank",
     );
     let k_c = mat(
         &mut t,
         "K_c",
         Some(u.stiffness),
-        12.0,
+        &d.k_c,
         "Constant part of the desired stiffness (eq. 22), PSD",
     );
     let t_max = t.scalar(
         "T_max",
         param(
             Some("J"),
-            20.0,
+            d.tank.t_max,
             "Tank capacity: energy beyond it is dissipated (eq. 8)",
         )
         .min(0.0),
@@ -136,7 +136,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         "T_min",
         param(
             Some("J"),
-            0.1,
+            d.tank.t_min,
             "Tank reserve (eq. 26): the valve plans each step to keep T >= T_min; with an exact robot model T undershoots it by at most 25 % of T_min (docs/controller.md 6), and under model error or actuator saturation T can go lower, even negative",
         )
         .min(0.0),
@@ -145,7 +145,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         "T_0",
         param(
             Some("J"),
-            1.0,
+            d.tank.t_0,
             "Initial tank energy, in [0, T_max]; below T_min the valve stays closed until the damper has refilled the tank",
         )
         .min(0.0),
@@ -154,14 +154,14 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         &mut t,
         "Lambda",
         Some(u.inertia),
-        10.0,
+        &d.robot.lambda,
         "Robot inertia used for compensation (eq. 29), SPD",
     );
     let mu = mat(
         &mut t,
         "mu",
         Some(u.damping),
-        0.05,
+        &d.robot.mu,
         "Robot damping/Coriolis matrix used for compensation (eq. 29)",
     );
     let f_max = t.scalar(
@@ -176,7 +176,7 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     );
     let inertia_floor = t.scalar(
         "inertia_floor",
-        param(None, 0.1, "Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)").min(0.0).max(1.0),
+        param(None, d.inertia_floor, "Smallest realised desired inertia, as a fraction of the smallest eigenvalue of Lambda_c (tank controllers)").min(0.0).max(1.0),
     );
     let step_size_hint = t.scalar(
         "step_size_hint",
@@ -283,11 +283,11 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     // appended, so that the value references above stay what they were
     let h_max = t.scalar(
         "h_max",
-        param(Some("s"), 0.0, "Longest communication step the master will take (tank controllers): each step is planned for max(previous step, h_max). A master that varies its step must set it; 0 plans for the previous step, exact only for constant steps").min(0.0),
+        param(Some("s"), d.h_max, "Longest communication step the master will take (tank controllers): each step is planned for max(previous step, h_max). A master that varies its step must set it; 0 plans for the previous step, exact only for constant steps").min(0.0),
     );
     let model_error_gain = t.scalar(
         "model_error_gain",
-        param(None, 0.0, "Rate at which the tank controllers' estimate of the robot-model error follows each step's measurement; the estimate is cancelled over the next step. 0 (default) trusts the model, as the paper does; 0.5 is recommended when a robot (real or simulated) is in the loop, never when x and v are signals the force does not move (the estimate would wind up)").min(0.0).max(1.0),
+        param(None, d.model_error_gain, "Rate at which the tank controllers' estimate of the robot-model error follows each step's measurement; the estimate is cancelled over the next step. 0 (default) trusts the model, as the paper does; 0.5 is recommended when a robot (real or simulated) is in the loop, never when x and v are signals the force does not move (the estimate would wind up)").min(0.0).max(1.0),
     );
     let model_error_energy = out(
         &mut t,
@@ -335,23 +335,21 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
     let robot_model_code = choice_code::<RobotModelSource>(&mut t, "robot_model");
     // start values: the default parameters, so an unconnected model input
     // is the default constant model
-    let model_in = |t: &mut Table, name: &str, unit, d: f64, desc: &str| {
-        t.matrix::<N>(name, |i, j| {
-            input(unit, diagonal(i, j, d), &entry(desc, N, i, j))
-        })
+    let model_in = |t: &mut Table, name: &str, unit, m: &Matrix<N>, desc: &str| {
+        t.matrix::<N>(name, |i, j| input(unit, m[(i, j)], &entry(desc, N, i, j)))
     };
     let lambda_m = model_in(
         &mut t,
         "Lambda_m",
         Some(u.inertia),
-        10.0,
+        &d.robot.lambda,
         "Robot inertia Lambda(x) at this step, read when robot_model = inputs (eq. 11): symmetric to 1e-9 relative, positive definite",
     );
     let mu_m = model_in(
         &mut t,
         "mu_m",
         Some(u.damping),
-        0.05,
+        &d.robot.mu,
         "Robot Coriolis/damping matrix mu(x, x') at this step, read when robot_model = inputs (eq. 11)",
     );
     let model: Vec<u32> = lambda_m.vrs().chain(mu_m.vrs()).collect();
@@ -736,22 +734,7 @@ impl<const N: usize> Model for ControllerFmu<N> {
     }
 
     fn reset(&mut self) {
-        let vars = self.vars;
-        *self = Self {
-            vars,
-            controller: None,
-            model_source: RobotModelSource::Parameters,
-            hint: 1e-3,
-            last_step: None,
-            pending: None,
-            notices: VecDeque::new(),
-            late_reads: false,
-            declared_delay: 0,
-            late: false,
-            holding: false,
-            told_hold: false,
-            told_delay: false,
-        };
+        *self = Self::fresh(self.vars);
     }
 
     fn take_notice(&mut self) -> Option<Notice> {
