@@ -44,15 +44,13 @@ for experiment in panda-joints panda-cartesian; do
     dir=$([ "$experiment" = panda-joints ] && echo panda || echo panda-cartesian)
     end=$([ "$experiment" = panda-joints ] && echo "$panda_end" || echo 10)
     for c in conventional quadratic exponential; do
-        for model in inputs frozen; do
-            source_flag=$([ "$model" = inputs ] && echo inputs || echo parameters)
-            for payload in 0 1; do
-                name="$out/$dir/$c-$model-payload$payload"
-                ./target/release/tank-impedance simulate --controller "$c" --scenario "$experiment" \
-                    --robot-model "$source_flag" --payload "$payload" --model-error-gain 0.5 \
-                    --t-end "$end" --csv "$name.csv" --json "$name.json"
-            done
-        done
+        # the parameter sets, declared once (sim::panda::SETS)
+        while read -r _set source_flag payload model; do
+            name="$out/$dir/$c-$model-payload$payload"
+            ./target/release/tank-impedance simulate --controller "$c" --scenario "$experiment" \
+                --robot-model "$source_flag" --payload "$payload" --model-error-gain 0.5 \
+                --t-end "$end" --csv "$name.csv" --json "$name.json"
+        done < <(./target/release/tank-impedance sets)
     done
 done
 .venv/bin/python examples/panda_plots.py --csv "$out" --out "$out/plots"

@@ -144,6 +144,11 @@ enum Command {
         #[arg(long, value_enum)]
         print: PresetArg,
     },
+    /// The Panda experiments' parameter sets, one per line: the set's name,
+    /// `--robot-model`, `--payload`, and the model's name in file names
+    /// (`inputs` or `frozen`). The SSP packages, ./run-paper.sh and
+    /// scripts/panda_table.py read the runs from here.
+    Sets,
     /// Expand a parameter study file into its runs, each checked, as JSON
     /// (what `tank-impedance-study` distributes; see src/study.rs).
     Plan {
@@ -497,6 +502,18 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Simulate(args) => simulate(args),
         Command::Scenario { print } => preset(print).map(|p| print!("{}", p.scenario().to_toml())),
+        Command::Sets => {
+            for set in sim::panda::SETS {
+                println!(
+                    "{} {} {} {}",
+                    set.name,
+                    set.model.name(),
+                    set.payload,
+                    set.model_name()
+                );
+            }
+            Ok(())
+        }
         Command::Plan { study, engine } => plan(&study, engine),
         Command::Paper {
             out,

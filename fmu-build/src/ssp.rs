@@ -92,17 +92,10 @@ fn panda_sets(
         model_error_gain: 0.5,
         actuation: Default::default(),
     };
-    let mut sets = Vec::new();
-    for payload in [0.0, 1.0] {
-        for (model, name) in [
-            (RobotModelSource::Inputs, "inputs"),
-            (RobotModelSource::Parameters, "frozen"),
-        ] {
-            let suffix = if payload > 0.0 { "-payload1" } else { "" };
-            sets.push((format!("{name}{suffix}"), make(model, payload, run)));
-        }
-    }
-    sets
+    tank_impedance_sim::panda::SETS
+        .iter()
+        .map(|set| (set.name.to_string(), make(set.model, set.payload, run)))
+        .collect()
 }
 
 pub fn panda_joints() -> Package {

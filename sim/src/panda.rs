@@ -151,6 +151,54 @@ pub struct ArmRun {
     pub actuation: Actuation,
 }
 
+/// One parameter set of both Panda experiments: where the controller's
+/// model comes from and the payload it does not know. The SSP packages'
+/// sets, the native runs of `./run-paper.sh` and docs/panda.md's tables are
+/// these (`tank-impedance sets` prints them).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ArmSet {
+    /// The set's name in the SSP packages (`inputs-payload1`).
+    pub name: &'static str,
+    pub model: RobotModelSource,
+    /// kg at the flange.
+    pub payload: f64,
+}
+
+impl ArmSet {
+    /// The model's name in file names and tables: `inputs` or `frozen`.
+    pub fn model_name(&self) -> &'static str {
+        match self.model {
+            RobotModelSource::Inputs => "inputs",
+            RobotModelSource::Parameters => "frozen",
+        }
+    }
+}
+
+/// The Panda's four parameter sets, `inputs` first (the one the SSP packages
+/// bind).
+pub const SETS: [ArmSet; 4] = [
+    ArmSet {
+        name: "inputs",
+        model: RobotModelSource::Inputs,
+        payload: 0.0,
+    },
+    ArmSet {
+        name: "frozen",
+        model: RobotModelSource::Parameters,
+        payload: 0.0,
+    },
+    ArmSet {
+        name: "inputs-payload1",
+        model: RobotModelSource::Inputs,
+        payload: 1.0,
+    },
+    ArmSet {
+        name: "frozen-payload1",
+        model: RobotModelSource::Parameters,
+        payload: 1.0,
+    },
+];
+
 /// Runs the joint-space experiment: at each sample the controller is told
 /// the arm's state, the reference, the impedance, `g(q)` and (with
 /// `model = inputs`) `M(q)`, `C(q, q')` of the arm without its payload; its
