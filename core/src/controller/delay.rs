@@ -6,6 +6,7 @@
 //! state; its books and its observer use the force that acted.
 
 use crate::config::MAX_ACTUATION_DELAY;
+use crate::reference::Reference;
 use crate::robot::RobotDynamics;
 use crate::sample::Sample;
 use crate::Vector;
@@ -88,12 +89,13 @@ pub(crate) fn ahead<const N: usize>(
         }
     }
     let tau = h * forces.len() as f64;
+    let (x_d, v_d) = Reference::of(s).continued(jerk, tau);
     let sample = Sample {
         t: s.t + tau,
         x,
         v,
-        x_d: s.x_d + s.v_d * tau + s.a_d * (0.5 * tau * tau) + jerk * (tau * tau * tau / 6.0),
-        v_d: s.v_d + s.a_d * tau + jerk * (0.5 * tau * tau),
+        x_d,
+        v_d,
         a_d: s.a_d + jerk * tau,
         ..*s
     };

@@ -60,6 +60,16 @@ fn observer_before<'a, const N: usize>(
     }
 }
 
+/// What acts over the next step (§16): the force the plant holds, the tank
+/// it is predicted to leave at the next sample, the forces in flight before
+/// this step's, and how many of them act before it.
+struct Acting<'a, const N: usize> {
+    force: Vector<N>,
+    predicted: f64,
+    in_flight: Option<&'a InFlight<N>>,
+    delay: usize,
+}
+
 /// The sample as measured, and its error and storage (23).
 struct Actual<'a, const N: usize> {
     s: &'a Sample<N>,
@@ -77,8 +87,7 @@ fn error_at<const N: usize>(
     x: &Vector<N>,
     v: &Vector<N>,
 ) -> (Vector<N>, Vector<N>) {
-    let x_d = s.x_d + s.v_d * h + s.a_d * (0.5 * h * h) + jerk * (h * h * h / 6.0);
-    let v_d = s.v_d + s.a_d * h + jerk * (0.5 * h * h);
+    let (x_d, v_d) = reference::Reference::of(s).continued(jerk, h);
     (x - x_d, v - v_d)
 }
 
@@ -169,9 +178,6 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// the law's tank, the storage (27), the port's work, the reference and
     /// the model error, all at the sample (`actual`; the plan may be for a
     /// later state, §16), and the forces in flight with the new one.
-    /// `acting` is the force the plant holds over the next step, the tank it
-    /// is predicted to leave there, the forces in flight before this one and
-    /// how many of them were acting.
     #[allow(clippy::too_many_arguments)]
     fn record(
         &self,
@@ -182,7 +188,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         booked: Booked,
         observed: Observation<N>,
         force: Force<N>,
-        acting: (Vector<N>, f64, Option<&InFlight<N>>, usize),
+        acting: Acting<'_, N>,
         inertia_limited: bool,
     ) -> Result<Step<N>, ControlError> {
         let Actual { s, e, e_dot, v_c } = actual;
@@ -193,7 +199,12 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             predicted: _,
             recovery,
         } = force;
-        let (acts, predicted, in_flight, delay) = acting;
+        let Acting {
+            force: acts,
+            predicted,
+            in_flight,
+            delay,
+        } = acting;
         let before = prev.map(|(_, t)| t.stored.energy(self.tank_fn));
         let tank_low_started = self.why_low(prev, before, tank, observed.unplanned);
         let stored = L::remember(self, plan, &booked, valve)?;
@@ -533,7 +544,12 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
             booked,
             observed,
             force,
-            (acts, predicted_next, in_flight, acting.len()),
+            Acting {
+                force: acts,
+                predicted: predicted_next,
+                in_flight,
+                delay: acting.len(),
+            },
             inertia_limited,
         )
     }
