@@ -5,8 +5,9 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
-use tank_impedance_core::{Choice, ControllerKind, RobotModelSource, Sample, Step, TankUpdate};
+use tank_impedance_core::{Choice, ControllerKind, Sample, Step, TankUpdate};
 use tank_impedance_sim::scenario::{Preset, Scenario};
+use tank_impedance_sim::RobotModelSource;
 use tank_impedance_sim::{self as sim, CsvSink, RunResult, RunSpec};
 
 mod arm;

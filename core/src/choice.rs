@@ -67,7 +67,7 @@ impl<C: Choice> core::fmt::Display for Listing<C> {
 #[cfg(test)]
 mod tests {
     use super::Choice;
-    use crate::{ControllerKind, ForceSensing, RobotModelSource, TankUpdate};
+    use crate::{ControllerKind, ForceSensing, TankUpdate};
     use std::prelude::rust_2021::*;
     use std::string::ToString;
 
@@ -88,7 +88,6 @@ mod tests {
         round_trips::<ControllerKind>();
         round_trips::<TankUpdate>();
         round_trips::<ForceSensing>();
-        round_trips::<RobotModelSource>();
         assert_eq!(
             ControllerKind::listing().to_string(),
             "1 = conventional, 2 = quadratic, 3 = exponential"

@@ -127,43 +127,6 @@ impl crate::choice::Choice for ForceSensing {
     }
 }
 
-/// Where a controller takes its robot model from: the configuration's constant
-/// [`RobotModel`], or the model given with each sample
-/// ([`Sample::robot`](crate::Sample::robot)), for a robot whose `Lambda(x)`,
-/// `mu(x, x')` change with its configuration (eq. 11).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "lowercase"))]
-pub enum RobotModelSource {
-    /// The constant `Lambda`, `mu` of the configuration.
-    #[default]
-    Parameters,
-    /// A model given with every sample.
-    Inputs,
-}
-
-impl crate::choice::Choice for RobotModelSource {
-    const SET_NAME: &'static str = "RobotModelSource";
-    const SET_DESCRIPTION: &'static str = "Where the controller takes its robot model from";
-    const CHOICES: &'static [Self] = &[RobotModelSource::Parameters, RobotModelSource::Inputs];
-
-    fn name(self) -> &'static str {
-        match self {
-            RobotModelSource::Parameters => "parameters",
-            RobotModelSource::Inputs => "inputs",
-        }
-    }
-
-    fn description(self) -> &'static str {
-        match self {
-            RobotModelSource::Parameters => "The constant parameters Lambda and mu",
-            RobotModelSource::Inputs => {
-                "The inputs Lambda_m and mu_m, read every step: a robot whose dynamics change with its configuration"
-            }
-        }
-    }
-}
-
 impl ForceSensing {
     /// The force whose work over the step from `f_k` to `f_next` is booked.
     pub fn mean<const N: usize>(

@@ -84,8 +84,7 @@ pub mod tuning;
 
 pub use choice::Choice;
 pub use config::{
-    ConfigError, ControllerConfig, ForceSensing, RobotModel, RobotModelSource, TankParams,
-    MAX_ACTUATION_DELAY,
+    ConfigError, ControllerConfig, ForceSensing, RobotModel, TankParams, MAX_ACTUATION_DELAY,
 };
 pub use controller::{
     build_controller, AnyController, Controller, ControllerKind, ControllerState, Conventional,

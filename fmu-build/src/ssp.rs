@@ -16,12 +16,13 @@ use fmi_layer::{Causality, Kind, Table};
 use serde::Serialize;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use tank_impedance_core::{ControllerKind, RobotModelSource};
+use tank_impedance_core::ControllerKind;
 use tank_impedance_fmus::experiment::{Connection, Experiment, Value, CONTROLLER, PLANT};
 use tank_impedance_fmus::FACTORIES;
 use tank_impedance_sim::panda::{ArmRun, JointExperiment};
 use tank_impedance_sim::panda_cartesian::CartesianExperiment;
 use tank_impedance_sim::scenario::Preset;
+use tank_impedance_sim::RobotModelSource;
 use tank_impedance_sim::RunSpec;
 use zip::write::SimpleFileOptions;
 

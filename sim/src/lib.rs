@@ -10,7 +10,8 @@
 //! * [`arm_plant`], [`contact`]: an arm as a plant (RK4 over a held step,
 //!   its energy books) and the table under its flange.
 //! * [`panda`]: the Panda's joint-space experiment (`simulate --scenario
-//!   panda-joints`) and the loop both arm experiments share.
+//!   panda-joints`) and the loop both arm experiments share;
+//!   [`robot_model`]: where they take the robot model from.
 //! * [`panda_cartesian`]: the task-space experiment (`--scenario
 //!   panda-cartesian`): a circle, a table, a new goal.
 
@@ -18,12 +19,14 @@ pub mod arm_plant;
 pub mod contact;
 pub mod panda;
 pub mod panda_cartesian;
+pub mod robot_model;
 pub mod runner;
 pub mod scenario;
 pub mod studies;
 
 pub use arm_plant::{ArmPlant, ArmState, StepTooLong, MAX_STEP, MAX_SUBSTEP};
 pub use contact::Table;
+pub use robot_model::RobotModelSource;
 pub use runner::{
     check, run, step_count, step_length, CsvSink, RunResult, RunSpec, Summary, DIVERGENCE_LIMIT,
 };

@@ -9,10 +9,11 @@ use crate::arm_plant::ArmPlant;
 use crate::runner::{Actuation, RunResult, DIVERGENCE_LIMIT};
 use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
+use crate::RobotModelSource;
 use tank_impedance_arm::{panda, Chain, JointVector};
 use tank_impedance_core::{
-    build_controller, AnyController, ControllerConfig, ControllerKind, Matrix, RobotModel,
-    RobotModelSource, Sample, Step, TankParams, Vector,
+    build_controller, AnyController, ControllerConfig, ControllerKind, Matrix, RobotModel, Sample,
+    Step, TankParams, Vector,
 };
 
 const N: usize = panda::DOF;

@@ -11,11 +11,11 @@ use crate::panda::{at_rest, check_run, drive, model, positive, scenario_name, Ar
 use crate::runner::RunResult;
 use crate::scenario::{Axes, Schedule, Trajectory};
 use crate::ConfigError;
+use crate::RobotModelSource;
 use tank_impedance_arm::nalgebra::Vector3;
 use tank_impedance_arm::{panda, Chain, JointVector};
 use tank_impedance_core::{
-    build_controller, ControllerConfig, Matrix, RobotModel, RobotModelSource, Sample, Step,
-    TankParams,
+    build_controller, ControllerConfig, Matrix, RobotModel, Sample, Step, TankParams,
 };
 
 const N: usize = panda::DOF;

@@ -9,11 +9,12 @@ use super::{Experiment, Value, Values, Wiring, CONTROLLER, PLANT, REFERENCE, SCE
 use crate::adapter::table_of;
 use crate::{ControllerFmu, PandaCartesianFmu, PandaJointsFmu, ScenarioFmu};
 use tank_impedance_arm::panda;
-use tank_impedance_core::{Choice, ControllerConfig, Matrix, RobotModelSource, TankUpdate};
+use tank_impedance_core::{Choice, ControllerConfig, Matrix, TankUpdate};
 use tank_impedance_sim::panda::{model, ArmRun, JointExperiment};
 use tank_impedance_sim::panda_cartesian::CartesianExperiment;
 use tank_impedance_sim::scenario::{Axes, ForceKind, Schedule, Trajectory};
 use tank_impedance_sim::ConfigError;
+use tank_impedance_sim::RobotModelSource;
 
 use Value::{Integer, Real};
 

@@ -6,10 +6,11 @@
 //! FMU detects a Jacobi master. And with delays of 1 to 3 samples the tank
 //! controllers are at least as stable as the conventional one.
 
-use tank_impedance_core::{Choice, ControllerKind, RobotModelSource};
+use tank_impedance_core::{Choice, ControllerKind};
 use tank_impedance_sim::panda::{run_joints, ArmRun, JointExperiment};
 use tank_impedance_sim::panda_cartesian::{run_cartesian, CartesianExperiment};
 use tank_impedance_sim::runner::Actuation;
+use tank_impedance_sim::RobotModelSource;
 use tank_impedance_sim::{Preset, RunSpec, Summary};
 
 /// The orders: native, Jacobi, and a robot's cycle of 1 and 2 samples.

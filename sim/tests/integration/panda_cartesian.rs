@@ -6,9 +6,10 @@
 //! table stiffnesses 1e3-1e4 N/m; an unknown 1 kg payload with
 //! model_error_gain 0.5 keeps T >= 0.
 
-use tank_impedance_core::{ControllerKind, RobotModelSource};
+use tank_impedance_core::ControllerKind;
 use tank_impedance_sim::panda::ArmRun;
 use tank_impedance_sim::panda_cartesian::{run_cartesian, CartesianExperiment};
+use tank_impedance_sim::RobotModelSource;
 use tank_impedance_sim::Summary;
 
 /// What a run showed beyond its summary.

@@ -4,8 +4,9 @@
 //! loop passive; an unknown 1 kg payload with model_error_gain 0.5 keeps
 //! T >= 0; a model frozen at the start pose costs the tank far more.
 
-use tank_impedance_core::{ControllerKind, RobotModelSource};
+use tank_impedance_core::ControllerKind;
 use tank_impedance_sim::panda::{run_joints, ArmRun, JointExperiment};
+use tank_impedance_sim::RobotModelSource;
 
 fn run(
     kind: ControllerKind,
