@@ -6,7 +6,8 @@
 //! [`Model`] over a [`Table`] of variables. Being its own crate, it cannot
 //! see the models' science, and they cannot see which FMI version serves them.
 //!
-//! * [`table`] - the variables: written once, read by both XML writers and both ABIs.
+//! * [`table`] - the variables: written once, read by both XML writers and both ABIs;
+//!   [`variables!`] declares a model's variables in one line each.
 //! * [`instance`] - the version-neutral instance and its state machine
 //!   ([`Status`], [`Outcome`]: every rule returns `Result` and uses `?`).
 //! * [`fmi2`], [`fmi3`] - the two C ABIs, thin front ends over [`Instance`].
@@ -18,6 +19,7 @@
 
 #![deny(unsafe_code)] // only the ABIs, the guard, the registry and FMU-state pointers use it
 
+pub mod declare;
 #[allow(unsafe_code)]
 pub mod fmi2;
 #[allow(unsafe_code)]

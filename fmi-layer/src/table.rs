@@ -319,6 +319,48 @@ impl Table {
         MatVar(first)
     }
 
+    /// `name` for N = 1, `name[1]..name[N]` otherwise, every element `spec`
+    /// with the description of [`axis`].
+    pub fn vector_of<const N: usize>(&mut self, name: &str, spec: VarSpec) -> VecVar<N> {
+        self.vector_from(name, spec, |_| None)
+    }
+
+    /// [`vector_of`](Self::vector_of) with element i starting at `start(i)`
+    /// (`None`: the spec's start).
+    pub fn vector_from<const N: usize>(
+        &mut self,
+        name: &str,
+        spec: VarSpec,
+        start: impl Fn(usize) -> Option<f64>,
+    ) -> VecVar<N> {
+        self.vector::<N>(name, |i| {
+            let mut s = spec.clone().starting_at(start(i));
+            s.description = axis(&spec.description, N, i);
+            s
+        })
+    }
+
+    /// `name` for N = 1, `name[i,j]` otherwise, every entry `spec` with the
+    /// description of [`entry`].
+    pub fn matrix_of<const N: usize>(&mut self, name: &str, spec: VarSpec) -> MatVar<N> {
+        self.matrix_from(name, spec, |_, _| None)
+    }
+
+    /// [`matrix_of`](Self::matrix_of) with entry (i, j) starting at
+    /// `start(i, j)` (`None`: the spec's start).
+    pub fn matrix_from<const N: usize>(
+        &mut self,
+        name: &str,
+        spec: VarSpec,
+        start: impl Fn(usize, usize) -> Option<f64>,
+    ) -> MatVar<N> {
+        self.matrix::<N>(name, |i, j| {
+            let mut s = spec.clone().starting_at(start(i, j));
+            s.description = entry(&spec.description, N, i, j);
+            s
+        })
+    }
+
     pub fn get(&self, vr: u32) -> Option<&VarSpec> {
         self.variables.get(vr as usize)
     }
@@ -394,6 +436,14 @@ impl VarSpec {
             description: description.into(),
             depends_on: Vec::new(),
         }
+    }
+
+    /// A real variable's start replaced by `start`, when there is one.
+    pub fn starting_at(mut self, start: Option<f64>) -> Self {
+        if let (Kind::Real { start: s, .. }, Some(x)) = (&mut self.kind, start) {
+            *s = x;
+        }
+        self
     }
 
     /// The largest value an Integer variable accepts.

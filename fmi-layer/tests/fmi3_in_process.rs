@@ -134,6 +134,58 @@ fn arrays_flow_through_a_whole_run() {
     unsafe { fmi3FreeInstance(c) };
 }
 
+/// `offset` is written in one line of the toy's `variables!` block and
+/// nowhere else: that line alone puts it in both XMLs (value reference,
+/// unit, start, range), in the listing, under the bounds check with its
+/// message, and into the model through its handle.
+#[test]
+fn a_variable_declared_in_one_line_reaches_xml_listing_dispatch_and_model() {
+    let (table, vars) = common::describe();
+    // the last scalar, FMI 2.0 value reference 10 (gain 0, u 1-3, y 4-6, s 7-9)
+    assert_eq!(vars.offset.0, 10);
+    let fmi2 = xml::fmi2::model_description(&table);
+    assert!(
+        fmi2.contains(r#"name="offset" valueReference="10""#),
+        "{fmi2}"
+    );
+    let fmi3 = xml::fmi3::model_description(&table);
+    let line = fmi3
+        .lines()
+        .find(|l| l.contains(r#"name="offset""#))
+        .expect("offset in the FMI 3.0 XML");
+    for attribute in [
+        r#"valueReference="5""#,
+        r#"causality="parameter""#,
+        r#"declaredType="Position""#,
+        r#"min="-1.0""#,
+        r#"max="1.0""#,
+        r#"start="0.0""#,
+    ] {
+        assert!(line.contains(attribute), "{attribute} missing: {line}");
+    }
+    let listing = fmi_layer::listing::markdown(&table);
+    let row = listing
+        .lines()
+        .find(|l| l.starts_with("| `offset`"))
+        .expect("offset in the listing");
+    assert!(row.contains("| 10 | 5 | parameter") && row.contains("Added to y"), "{row}");
+
+    let c = instantiate();
+    // the declared range is enforced, with the variable's name in the message
+    assert_eq!(set(c, "offset", &[2.0]), ERROR);
+    assert!(last_message().contains("offset"), "{}", last_message());
+    assert_eq!(unsafe { fmi3Reset(c) }, OK);
+    assert_eq!(set(c, "offset", &[0.5]), OK);
+    assert_eq!(
+        unsafe { fmi3EnterInitializationMode(c, false, 0.0, 0.5, true, 10.0) },
+        OK
+    );
+    assert_eq!(set(c, "u", &[1.0, 2.0, 3.0]), OK);
+    assert_eq!(get(c, "y", 3), (OK, vec![2.5, 4.5, 6.5]));
+    assert_eq!(get(c, "offset", 1), (OK, vec![0.5]));
+    unsafe { fmi3FreeInstance(c) };
+}
+
 #[test]
 fn bad_values_are_refused_and_change_nothing() {
     let c = instantiate();
