@@ -73,17 +73,19 @@ impl<const N: usize> Output<&SMatrix<f64, N, N>> for MatVar<N> {
 ///   (an enumeration type, a dependency list, the table's other fields).
 ///
 /// The struct may take `<const N: usize>`. `in t` names the table inside the
-/// block; `writes r: &Type` names the value the outputs are read from.
+/// block (`in t(name: Type, ...)`: `declare` takes these too); `writes r: &Type`
+/// names the value the outputs are read from.
 #[macro_export]
 macro_rules! variables {
     (
         $(#[$meta:meta])*
-        $vis:vis struct $name:ident $(<const $n:ident: usize>)? in $t:ident $(, writes $o:ident: $src:ty)? {
+        $vis:vis struct $name:ident $(<const $n:ident: usize>)?
+            in $t:ident $(($($a:ident: $aty:ty),*))? $(, writes $o:ident: $src:ty)? {
             $($body:tt)*
         }
     ) => {
         $crate::variables!(@munch
-            [[$(#[$meta])*] [$vis] $name [$($n)?] $t [$($o $src)?]]
+            [[$(#[$meta])*] [$vis] $name [$($n)?] $t [$($($a: $aty),*)?] [$($o $src)?]]
             [] [] []
             $($body)*
         );
@@ -111,7 +113,7 @@ macro_rules! variables {
     };
 
     // the end: the struct, its declaration, and the outputs' writer
-    (@munch [[$($meta:tt)*] [$vis:vis] $name:ident [$($n:ident)?] $t:ident [$($o:ident $src:ty)?]]
+    (@munch [[$($meta:tt)*] [$vis:vis] $name:ident [$($n:ident)?] $t:ident [$($a:ident: $aty:ty),*] [$($o:ident $src:ty)?]]
         [$($field:ident: $ty:ty,)*] [$($s:tt)*] [$(($wf:ident $wg:expr))*]) => {
         $($meta)*
         #[derive(Clone, Copy, Debug)]
@@ -123,7 +125,7 @@ macro_rules! variables {
             /// Adds the variables to the table in declaration order (which
             /// gives their value references) and returns their handles.
             #[allow(clippy::redundant_locals)]
-            $vis fn declare($t: &mut $crate::Table) -> Self {
+            $vis fn declare($t: &mut $crate::Table $(, $a: $aty)*) -> Self {
                 $($s)*
                 Self { $($field,)* }
             }

@@ -168,7 +168,10 @@ fn a_variable_declared_in_one_line_reaches_xml_listing_dispatch_and_model() {
         .lines()
         .find(|l| l.starts_with("| `offset`"))
         .expect("offset in the listing");
-    assert!(row.contains("| 10 | 5 | parameter") && row.contains("Added to y"), "{row}");
+    assert!(
+        row.contains("| 10 | 5 | parameter") && row.contains("Added to y"),
+        "{row}"
+    );
 
     let c = instantiate();
     // the declared range is enforced, with the variable's name in the message

@@ -1,8 +1,8 @@
 //! What the Panda FMUs share: the arm's parameters, its energy books as
 //! outputs, and its saved state.
 
-use crate::adapter::{axis, output, param, restore_state, save_state};
-use fmi_layer::{ModelError, Table, Values, Var, VecVar};
+use crate::adapter::{output, param, restore_state, save_state};
+use fmi_layer::{ModelError, Values, Var, VecVar};
 use serde::{Deserialize, Serialize};
 use tank_impedance_arm::nalgebra::Vector3;
 use tank_impedance_arm::{panda, Chain, JointVector};
@@ -10,65 +10,22 @@ use tank_impedance_sim::{ArmPlant, ArmState};
 
 pub(crate) const N: usize = panda::DOF;
 
-/// The arm's parameters: initial state, friction, gravity, payload.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct ArmParams {
-    q0: VecVar<N>,
-    dq0: VecVar<N>,
-    friction: VecVar<N>,
-    gravity: VecVar<3>,
-    payload: Var,
+fmi_layer::variables! {
+    /// The arm's parameters: initial state, friction, gravity, payload.
+    pub(crate) struct ArmParams in t(model_outputs: &str) {
+        q0: VecVar<N> = t.vector_from("q0", param(Some("rad"), 0.0,
+            "Initial joint angle (default: the ready pose)"), |i| Some(panda::READY[i]));
+        dq0: VecVar<N> = t.vector_of("dq0", param(Some("rad/s"), 0.0, "Initial joint velocity"));
+        friction: VecVar<N> = t.vector_of("friction", param(Some("N.m.s/rad"), 0.0,
+            &format!("Viscous joint friction: a torque -friction q' that {model_outputs} do not know")).min(0.0));
+        gravity: VecVar<3> = t.vector_from("gravity", param(Some("m/s2"), 0.0, "Gravity in the base frame"),
+            |i| Some(panda::GRAVITY[i]));
+        payload: Var = t.scalar("payload", param(Some("kg"), 0.0,
+            &format!("A point mass at the flange that {model_outputs} do not know: it changes the arm, not what a controller is told")).min(0.0));
+    }
 }
 
 impl ArmParams {
-    pub fn declare(t: &mut Table, model_outputs: &str) -> Self {
-        let q0 = t.vector::<N>("q0", |i| {
-            param(
-                Some("rad"),
-                panda::READY[i],
-                &axis("Initial joint angle (default: the ready pose)", N, i),
-            )
-        });
-        let dq0 = t.vector::<N>("dq0", |i| {
-            param(Some("rad/s"), 0.0, &axis("Initial joint velocity", N, i))
-        });
-        let friction = t.vector::<N>("friction", |i| {
-            param(
-                Some("N.m.s/rad"),
-                0.0,
-                &axis(
-                    &format!("Viscous joint friction: a torque -friction q' that {model_outputs} do not know"),
-                    N,
-                    i,
-                ),
-            )
-            .min(0.0)
-        });
-        let gravity = t.vector::<3>("gravity", |i| {
-            param(
-                Some("m/s2"),
-                panda::GRAVITY[i],
-                &axis("Gravity in the base frame", 3, i),
-            )
-        });
-        let payload = t.scalar(
-            "payload",
-            param(
-                Some("kg"),
-                0.0,
-                &format!("A point mass at the flange that {model_outputs} do not know: it changes the arm, not what a controller is told"),
-            )
-            .min(0.0),
-        );
-        Self {
-            q0,
-            dq0,
-            friction,
-            gravity,
-            payload,
-        }
-    }
-
     pub fn build(&self, v: &Values) -> Result<Arm, ModelError> {
         let gravity: Vector3<f64> = v.vector(self.gravity);
         // bounds a physical arm keeps, so that every output stays finite
@@ -99,42 +56,37 @@ impl ArmParams {
     }
 }
 
-/// The arm's energy books as outputs.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Books {
-    energy: Var,
-    port_work: Var,
-    dissipated: Var,
-    residual: Var,
+/// The arm's energy books at a communication point.
+pub(crate) struct Ledger {
+    energy: f64,
+    port_work: f64,
+    dissipated: f64,
+    residual: f64,
 }
 
-impl Books {
-    pub fn declare(t: &mut Table, port: &str) -> Self {
-        let mut out = |name: &str, desc: &str| t.scalar(name, output(Some("J"), desc));
-        Self {
-            energy: out(
-                "E",
-                "Kinetic plus potential energy of the arm (with its payload)",
-            ),
-            port_work: out("W_port", port),
-            dissipated: out("E_friction", "Energy the joint friction took since the start"),
-            residual: out(
-                "energy_residual",
-                "E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)",
-            ),
-        }
-    }
-
-    pub fn write(&self, v: &mut Values, arm: &Arm) {
+impl Ledger {
+    pub fn of(arm: &Arm) -> Self {
         let s = arm.plant.state;
         let energy = arm.plant.energy();
-        v.set_real(self.energy, energy);
-        v.set_real(self.port_work, s.port_work);
-        v.set_real(self.dissipated, s.dissipated);
-        v.set_real(
-            self.residual,
-            energy - arm.plant.start_energy() - s.port_work + s.dissipated,
-        );
+        Self {
+            energy,
+            port_work: s.port_work,
+            dissipated: s.dissipated,
+            residual: energy - arm.plant.start_energy() - s.port_work + s.dissipated,
+        }
+    }
+}
+
+fmi_layer::variables! {
+    /// The arm's energy books as outputs.
+    pub(crate) struct Books in t(port: &str), writes o: &Ledger {
+        energy: Var = t.scalar("E", output(Some("J"), "Kinetic plus potential energy of the arm (with its payload)"))
+            => o.energy;
+        port_work: Var = t.scalar("W_port", output(Some("J"), port)) => o.port_work;
+        dissipated: Var = t.scalar("E_friction", output(Some("J"), "Energy the joint friction took since the start"))
+            => o.dissipated;
+        residual: Var = t.scalar("energy_residual", output(Some("J"),
+            "E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)")) => o.residual;
     }
 }
 

@@ -2,33 +2,22 @@
 //! with Khatib's operational-space quantities as outputs, so that the
 //! Cartesian controller connects to it as to the point-mass robot.
 
-use crate::adapter::{axis, entry, input, output, param, Adapter};
-use crate::arm::{self, Arm, ArmParams, Books, N};
+use crate::adapter::{input, output, param, Adapter};
+use crate::arm::{self, Arm, ArmParams, Books, Ledger, N};
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
-use tank_impedance_arm::OperationalSpace;
+use tank_impedance_arm::{Kinematics, OperationalSpace};
 use tank_impedance_sim::contact;
-
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Vars {
-    arm: ArmParams,
-    d_ns: Var,
-    f: VecVar<3>,
-    f_ext: VecVar<3>,
-    p: VecVar<3>,
-    dp: VecVar<3>,
-    lambda_p: MatVar<3>,
-    mu_p: MatVar<3>,
-    f_g_p: VecVar<3>,
-    q: VecVar<N>,
-    dq: VecVar<N>,
-    books: Books,
-    table_height: Var,
-    table_stiffness: Var,
-    f_contact: VecVar<3>,
-}
+use tank_impedance_sim::panda_cartesian::CartesianExperiment;
 
 /// The stiffest table the 0.1 ms RK4 sub-steps integrate with a wide margin, N/m.
 const MAX_TABLE_STIFFNESS: f64 = 1e6;
+
+/// The arm and its flange's operational space at a communication point.
+struct Now<'a> {
+    arm: &'a Arm,
+    os: OperationalSpace<N>,
+    k: Kinematics<N>,
+}
 
 fn table() -> (Table, Vars) {
     let mut t = Table::new(
@@ -41,134 +30,47 @@ fn table() -> (Table, Vars) {
          RK4 sub-steps of at most 0.1 ms",
     );
     t.default_experiment = (0.0, 10.0, 1e-3);
-    let arm = ArmParams::declare(&mut t, "the outputs Lambda_p, mu_p and F_g_p");
-    let d_ns = t.scalar(
-        "D_ns",
-        param(
-            Some("N.m.s/rad"),
-            2.0,
-            "Null-space joint damping: -D_ns q' projected into the null space of the flange's translation, so that the redundant joints come to rest without a force at the flange",
-        )
-        .min(0.0),
-    );
-    let f = t.vector::<3>("F", |i| {
-        input(
-            Some("N"),
-            0.0,
-            &axis(
-                "Cartesian force at the flange, base frame (a controller's F_tau)",
-                3,
-                i,
-            ),
-        )
-    });
-    let f_ext = t.vector::<3>("F_ext", |i| {
-        input(
-            Some("N"),
-            0.0,
-            &axis("External force at the flange, base frame (as a wrist sensor measures it: connect it to the controller's F_ext too)", 3, i),
-        )
-    });
-    let p = t.vector::<3>("p", |i| {
-        output(
-            Some("m"),
-            &axis(
-                "Flange (panda_link8) position in the base frame (to the controller's x)",
-                3,
-                i,
-            ),
-        )
-    });
-    let dp = t.vector::<3>("dp", |i| {
-        output(
-            Some("m/s"),
-            &axis("Flange velocity (to the controller's v)", 3, i),
-        )
-    });
-    let lambda_p = t.matrix::<3>("Lambda_p", |i, j| {
-        output(
-            Some("kg"),
-            &entry(
-                "Operational-space inertia (J M^-1 J^T)^-1 (to the controller's Lambda_m)",
-                3,
-                i,
-                j,
-            ),
-        )
-    });
-    let mu_p = t.matrix::<3>("mu_p", |i, j| {
-        output(
-            Some("N.s/m"),
-            &entry("Operational-space Coriolis matrix J_bar^T C J_bar - Lambda_p J' J_bar (to the controller's mu_m)", 3, i, j),
-        )
-    });
-    let f_g_p = t.vector::<3>("F_g_p", |i| {
-        output(
-            Some("N"),
-            &axis(
-                "Operational-space gravity J_bar^T g (to the controller's F_g)",
-                3,
-                i,
-            ),
-        )
-    });
-    let q = t.vector::<N>("q", |i| output(Some("rad"), &axis("Joint angle", N, i)));
-    let dq = t.vector::<N>("dq", |i| {
-        output(Some("rad/s"), &axis("Joint velocity", N, i))
-    });
-    let books = Books::declare(
-        &mut t,
-        "Work of the joint torques (J^T (F + F_ext), the null-space damping and gravity compensation) since the start",
-    );
-    // appended, so that the value references above stay what they were
-    let table_height = t.scalar(
-        "table.height",
-        param(
-            Some("m"),
-            0.0,
-            "Height of a frictionless table under the flange, base frame: it pushes the flange up with table.stiffness (table.height - p[3]) while p[3] < table.height",
-        ),
-    );
-    let table_stiffness = t.scalar(
-        "table.stiffness",
-        param(
-            Some("N/m"),
-            0.0,
-            "Stiffness of the table's contact (0: no table; a table under a compliant tool is 1e3-1e4 N/m, at most 1e6). Its force acts inside every RK4 sub-step",
-        )
-        .min(0.0)
-        .max(MAX_TABLE_STIFFNESS),
-    );
-    let f_contact = t.vector::<3>("F_contact", |i| {
-        output(
-            Some("N"),
-            &axis(
-                "The table's force on the flange, base frame (what a wrist sensor measures: connect it to the controller's F_ext)",
-                3,
-                i,
-            ),
-        )
-    });
-    (
-        t,
-        Vars {
-            arm,
-            d_ns,
-            f,
-            f_ext,
-            p,
-            dp,
-            lambda_p,
-            mu_p,
-            f_g_p,
-            q,
-            dq,
-            books,
-            table_height,
-            table_stiffness,
-            f_contact,
-        },
-    )
+    let vars = Vars::declare(&mut t);
+    (t, vars)
+}
+
+fmi_layer::variables! {
+    /// Value references of the task-space Panda FMU.
+    pub(crate) struct Vars in t, writes o: &Now<'_> {
+        arm: ArmParams = ArmParams::declare(t, "the outputs Lambda_p, mu_p and F_g_p");
+        d_ns: Var = t.scalar("D_ns", param(Some("N.m.s/rad"), CartesianExperiment::default().d_ns,
+            "Null-space joint damping: -D_ns q' projected into the null space of the flange's translation, so that the redundant joints come to rest without a force at the flange").min(0.0));
+        f: VecVar<3> = t.vector_of("F", input(Some("N"), 0.0,
+            "Cartesian force at the flange, base frame (a controller's F_tau)"));
+        f_ext: VecVar<3> = t.vector_of("F_ext", input(Some("N"), 0.0,
+            "External force at the flange, base frame (as a wrist sensor measures it: connect it to the controller's F_ext too)"));
+        p: VecVar<3> = t.vector_of("p", output(Some("m"),
+            "Flange (panda_link8) position in the base frame (to the controller's x)")) => &o.k.tip_origin;
+        dp: VecVar<3> = t.vector_of("dp", output(Some("m/s"), "Flange velocity (to the controller's v)"))
+            => &(o.os.jacobian * o.arm.plant.state.dq);
+        // the controller's model Lambda_p x'' + mu_p x' + F_g_p = F is then
+        // exact: mu_p x' + F_g_p = bias + J_bar^T g
+        lambda_p: MatVar<3> = t.matrix_of("Lambda_p", output(Some("kg"),
+            "Operational-space inertia (J M^-1 J^T)^-1 (to the controller's Lambda_m)")) => &o.os.lambda;
+        mu_p: MatVar<3> = t.matrix_of("mu_p", output(Some("N.s/m"),
+            "Operational-space Coriolis matrix J_bar^T C J_bar - Lambda_p J' J_bar (to the controller's mu_m)")) => &o.os.mu;
+        f_g_p: VecVar<3> = t.vector_of("F_g_p", output(Some("N"),
+            "Operational-space gravity J_bar^T g (to the controller's F_g)"))
+            => &(o.os.gravity + o.os.bias - o.os.mu * (o.os.jacobian * o.arm.plant.state.dq));
+        q: VecVar<N> = t.vector_of("q", output(Some("rad"), "Joint angle")) => &o.arm.plant.state.q;
+        dq: VecVar<N> = t.vector_of("dq", output(Some("rad/s"), "Joint velocity")) => &o.arm.plant.state.dq;
+        books: Books = Books::declare(t,
+            "Work of the joint torques (J^T (F + F_ext), the null-space damping and gravity compensation) since the start");
+        // appended, so that the value references above stay what they were
+        table_height: Var = t.scalar("table.height", param(Some("m"), 0.0,
+            "Height of a frictionless table under the flange, base frame: it pushes the flange up with table.stiffness (table.height - p[3]) while p[3] < table.height"));
+        table_stiffness: Var = t.scalar("table.stiffness", param(Some("N/m"), 0.0,
+            "Stiffness of the table's contact (0: no table; a table under a compliant tool is 1e3-1e4 N/m, at most 1e6). Its force acts inside every RK4 sub-step")
+            .min(0.0).max(MAX_TABLE_STIFFNESS));
+        f_contact: VecVar<3> = t.vector_of("F_contact", output(Some("N"),
+            "The table's force on the flange, base frame (what a wrist sensor measures: connect it to the controller's F_ext)"))
+            => &o.arm.plant.contact_force();
+    }
 }
 
 pub struct PandaCartesianFmu {
@@ -196,9 +98,7 @@ fn not_initialized() -> ModelError {
 }
 
 /// The flange's operational space now, or why there is none.
-fn operational(
-    arm: &Arm,
-) -> Result<(OperationalSpace<N>, tank_impedance_arm::Kinematics<N>), ModelError> {
+fn operational(arm: &Arm) -> Result<(OperationalSpace<N>, Kinematics<N>), ModelError> {
     let s = arm.plant.state;
     let k = arm.model.kinematics(&s.q);
     let os = arm.model.operational_space(&k, &s.dq).ok_or_else(|| {
@@ -240,19 +140,8 @@ impl Model for PandaCartesianFmu {
         let w = self.vars;
         let arm = self.arm.as_ref().ok_or_else(not_initialized)?;
         let (os, k) = operational(arm)?;
-        let s = arm.plant.state;
-        v.set_vector(w.p, &k.tip_origin);
-        v.set_vector(w.dp, &(os.jacobian * s.dq));
-        // the controller's model Lambda_p x'' + mu_p x' + F_g_p = F is then
-        // exact: mu_p x' + F_g_p = bias + J_bar^T g
-        v.set_matrix(w.lambda_p, &os.lambda);
-        v.set_matrix(w.mu_p, &os.mu);
-        let x_dot = os.jacobian * s.dq;
-        v.set_vector(w.f_g_p, &(os.gravity + os.bias - os.mu * x_dot));
-        v.set_vector(w.q, &s.q);
-        v.set_vector(w.dq, &s.dq);
-        w.books.write(v, arm);
-        v.set_vector(w.f_contact, &arm.plant.contact_force());
+        w.write(v, &Now { arm, os, k });
+        w.books.write(v, &Ledger::of(arm));
         Ok(())
     }
 

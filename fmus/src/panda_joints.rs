@@ -2,24 +2,15 @@
 //! `M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - B q'`, with the model
 //! quantities a controller compensates with as outputs.
 
-use crate::adapter::{axis, entry, input, output, Adapter};
-use crate::arm::{self, Arm, ArmParams, Books, N};
+use crate::adapter::{input, output, Adapter};
+use crate::arm::{self, Arm, ArmParams, Books, Ledger, N};
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, VecVar};
-use tank_impedance_arm::JointVector;
+use tank_impedance_arm::{JointVector, Kinematics};
 
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Vars {
-    arm: ArmParams,
-    tau: VecVar<N>,
-    tau_ext: VecVar<N>,
-    q: VecVar<N>,
-    dq: VecVar<N>,
-    m: MatVar<N>,
-    c: MatVar<N>,
-    g: VecVar<N>,
-    p: VecVar<3>,
-    dp: VecVar<3>,
-    books: Books,
+/// The arm and its kinematics at a communication point.
+struct Now<'a> {
+    arm: &'a Arm,
+    k: Kinematics<N>,
 }
 
 fn table() -> (Table, Vars) {
@@ -33,80 +24,32 @@ fn table() -> (Table, Vars) {
          controller's Lambda_m, mu_m and F_g",
     );
     t.default_experiment = (0.0, 10.0, 1e-3);
-    let arm = ArmParams::declare(&mut t, "the outputs M, C and g");
-    let tau = t.vector::<N>("tau", |i| {
-        input(
-            Some("N.m"),
-            0.0,
-            &axis("Joint torque commanded (a controller's F_tau)", N, i),
-        )
-    });
-    let tau_ext = t.vector::<N>("tau_ext", |i| {
-        input(
-            Some("N.m"),
-            0.0,
-            &axis("External joint torque (as a joint torque sensor measures it: connect it to the controller's F_ext too)", N, i),
-        )
-    });
-    let q = t.vector::<N>("q", |i| output(Some("rad"), &axis("Joint angle", N, i)));
-    let dq = t.vector::<N>("dq", |i| {
-        output(Some("rad/s"), &axis("Joint velocity", N, i))
-    });
-    let m = t.matrix::<N>("M", |i, j| {
-        output(
-            Some("kg.m2"),
-            &entry(
-                "Joint-space inertia M(q) (to the controller's Lambda_m)",
-                N,
-                i,
-                j,
-            ),
-        )
-    });
-    let c = t.matrix::<N>("C", |i, j| {
-        output(
-            Some("N.m.s/rad"),
-            &entry("Coriolis/centrifugal matrix C(q, q'), M' - 2C skew-symmetric (to the controller's mu_m)", N, i, j),
-        )
-    });
-    let g = t.vector::<N>("g", |i| {
-        output(
-            Some("N.m"),
-            &axis("Gravity torque g(q) (to the controller's F_g)", N, i),
-        )
-    });
-    let p = t.vector::<3>("p", |i| {
-        output(
-            Some("m"),
-            &axis("Flange (panda_link8) position in the base frame", 3, i),
-        )
-    });
-    let dp = t.vector::<3>("dp", |i| {
-        output(
-            Some("m/s"),
-            &axis("Flange velocity in the base frame", 3, i),
-        )
-    });
-    let books = Books::declare(
-        &mut t,
-        "Work of tau + tau_ext on the joints since the start",
-    );
-    (
-        t,
-        Vars {
-            arm,
-            tau,
-            tau_ext,
-            q,
-            dq,
-            m,
-            c,
-            g,
-            p,
-            dp,
-            books,
-        },
-    )
+    let vars = Vars::declare(&mut t);
+    (t, vars)
+}
+
+fmi_layer::variables! {
+    /// Value references of the joint-space Panda FMU.
+    pub(crate) struct Vars in t, writes o: &Now<'_> {
+        arm: ArmParams = ArmParams::declare(t, "the outputs M, C and g");
+        tau: VecVar<N> = t.vector_of("tau", input(Some("N.m"), 0.0, "Joint torque commanded (a controller's F_tau)"));
+        tau_ext: VecVar<N> = t.vector_of("tau_ext", input(Some("N.m"), 0.0,
+            "External joint torque (as a joint torque sensor measures it: connect it to the controller's F_ext too)"));
+        q: VecVar<N> = t.vector_of("q", output(Some("rad"), "Joint angle")) => &o.arm.plant.state.q;
+        dq: VecVar<N> = t.vector_of("dq", output(Some("rad/s"), "Joint velocity")) => &o.arm.plant.state.dq;
+        m: MatVar<N> = t.matrix_of("M", output(Some("kg.m2"),
+            "Joint-space inertia M(q) (to the controller's Lambda_m)")) => &o.arm.model.mass_matrix(&o.k);
+        c: MatVar<N> = t.matrix_of("C", output(Some("N.m.s/rad"),
+            "Coriolis/centrifugal matrix C(q, q'), M' - 2C skew-symmetric (to the controller's mu_m)"))
+            => &o.arm.model.coriolis_matrix(&o.k, &o.arm.plant.state.dq);
+        g: VecVar<N> = t.vector_of("g", output(Some("N.m"), "Gravity torque g(q) (to the controller's F_g)"))
+            => &o.arm.model.gravity_torque(&o.k);
+        p: VecVar<3> = t.vector_of("p", output(Some("m"), "Flange (panda_link8) position in the base frame"))
+            => &o.k.tip_origin;
+        dp: VecVar<3> = t.vector_of("dp", output(Some("m/s"), "Flange velocity in the base frame"))
+            => &(o.arm.model.tip_jacobian(&o.k).fixed_rows::<3>(0) * o.arm.plant.state.dq);
+        books: Books = Books::declare(t, "Work of tau + tau_ext on the joints since the start");
+    }
 }
 
 pub struct PandaJointsFmu {
@@ -137,17 +80,9 @@ impl Model for PandaJointsFmu {
     fn update_outputs(&mut self, v: &mut Values, _t: f64) -> Result<(), ModelError> {
         let w = self.vars;
         let arm = self.arm.as_ref().ok_or_else(not_initialized)?;
-        let s = arm.plant.state;
-        let k = arm.model.kinematics(&s.q);
-        let jac = arm.model.tip_jacobian(&k);
-        v.set_vector(w.q, &s.q);
-        v.set_vector(w.dq, &s.dq);
-        v.set_matrix(w.m, &arm.model.mass_matrix(&k));
-        v.set_matrix(w.c, &arm.model.coriolis_matrix(&k, &s.dq));
-        v.set_vector(w.g, &arm.model.gravity_torque(&k));
-        v.set_vector(w.p, &k.tip_origin);
-        v.set_vector(w.dp, &(jac.fixed_rows::<3>(0) * s.dq));
-        w.books.write(v, arm);
+        let k = arm.model.kinematics(&arm.plant.state.q);
+        w.write(v, &Now { arm, k });
+        w.books.write(v, &Ledger::of(arm));
         Ok(())
     }
 

@@ -1,30 +1,20 @@
-//! `ImpedancePlant`: the robot of eq. (11) as an FMU.
+//! `ImpedancePlant`: the robot of eq. (11) as an FMU. Its start values are
+//! the plant of the paper's scenarios (sim's `step` preset).
 
 use crate::adapter::{
-    axis, diagonal, entry, identifier, input, output, param, restore_state, save_state, Adapter,
+    diagonal, identifier, input, output, param, restore_state, save_state, Adapter,
 };
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
 use tank_impedance_core::{Environment, Plant, PlantParams, Vector, Wall};
+use tank_impedance_sim::Preset;
 
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Vars<const N: usize> {
-    lambda: MatVar<N>,
-    mu: MatVar<N>,
-    x0: VecVar<N>,
-    v0: VecVar<N>,
-    f_tau: VecVar<N>,
-    f_ext: VecVar<N>,
-    f_g: VecVar<N>,
-    x: VecVar<N>,
-    v: VecVar<N>,
-    a: VecVar<N>,
-    f_c: Var,
-    v_s: Var,
-    wall_x: Var,
-    wall_k: Var,
-    wall_d: Var,
-    f_env: VecVar<N>,
-    f_sensed: VecVar<N>,
+/// What the plant shows at a communication point.
+struct Outputs<const N: usize> {
+    x: Vector<N>,
+    v: Vector<N>,
+    a: Vector<N>,
+    f_env: Vector<N>,
+    f_sensed: Vector<N>,
 }
 
 fn table<const N: usize>() -> (Table, Vars<N>) {
@@ -38,107 +28,44 @@ fn table<const N: usize>() -> (Table, Vars<N>) {
         ),
     );
     t.default_experiment = (0.0, 100.0, 1e-3);
-    let lambda = t.matrix::<N>("Lambda", |i, j| {
-        param(
-            Some("kg"),
-            diagonal(i, j, 10.0),
-            &entry("Inertia, SPD", N, i, j),
-        )
-    });
-    let mu = t.matrix::<N>("mu", |i, j| {
-        param(
-            Some("N.s/m"),
-            diagonal(i, j, 0.05),
-            &entry("Damping / Coriolis matrix", N, i, j),
-        )
-    });
-    let x0 = t.vector::<N>("x0", |i| {
-        param(Some("m"), 0.0, &axis("Initial position", N, i))
-    });
-    let v0 = t.vector::<N>("v0", |i| {
-        param(Some("m/s"), 0.0, &axis("Initial velocity", N, i))
-    });
-    let f_tau = t.vector::<N>("F_tau", |i| {
-        input(Some("N"), 0.0, &axis("Actuator force", N, i))
-    });
-    let f_ext = t.vector::<N>("F_ext", |i| {
-        input(Some("N"), 0.0, &axis("External force", N, i))
-    });
-    let f_g = t.vector::<N>("F_g", |i| {
-        input(Some("N"), 0.0, &axis("Gravity force", N, i))
-    });
-    let x = t.vector::<N>("x", |i| output(Some("m"), &axis("Position", N, i)));
-    let v = t.vector::<N>("v", |i| output(Some("m/s"), &axis("Velocity", N, i)));
-    let forces: Vec<u32> = f_tau.vrs().chain(f_ext.vrs()).chain(f_g.vrs()).collect();
-    let a = t.vector::<N>("a", |i| {
-        output(
-            Some("m/s2"),
-            &axis("Acceleration under the current inputs", N, i),
-        )
-        .depends_on(forces.clone())
-    });
-    // appended, so that the value references above stay what they were
-    let f_c = t.scalar(
-        "F_c",
-        param(Some("N"), 0.0, "Coulomb friction F_c tanh(v / v_s) on every axis (0: none); with it or a wall the plant is integrated by RK4 sub-steps of at most 0.1 ms").min(0.0),
-    );
-    let v_s = t.scalar(
-        "v_s",
-        param(
-            Some("m/s"),
-            1e-3,
-            "Velocity below which the Coulomb friction is smoothed",
-        )
-        .min(1e-9),
-    );
-    let wall_x = t.scalar(
-        "wall_x",
-        param(
-            Some("m"),
-            0.0,
-            "Position of a one-sided wall on every axis: in contact while x > wall_x",
-        ),
-    );
-    let wall_k = t.scalar(
-        "wall_K",
-        param(Some("N/m"), 0.0, "Wall stiffness (0: no wall); the wall pushes with max(0, wall_K (x - wall_x) + wall_D v) and never pulls").min(0.0),
-    );
-    let wall_d = t.scalar("wall_D", param(Some("N.s/m"), 0.0, "Wall damping").min(0.0));
-    let f_env = t.vector::<N>("F_env", |i| {
-        output(
-            Some("N"),
-            &axis("Contact force of the wall on the robot", N, i),
-        )
-    });
-    let f_sensed = t.vector::<N>("F_sensed", |i| {
-        output(
-            Some("N"),
-            &axis("What a force sensor measures, F_ext + F_env: connect it to the controller's F_ext (with force_sensing = continuous when there is a wall)", N, i),
-        )
-        .depends_on(f_ext.vrs())
-    });
-    (
-        t,
-        Vars {
-            lambda,
-            mu,
-            x0,
-            v0,
-            f_tau,
-            f_ext,
-            f_g,
-            x,
-            v,
-            a,
-            f_c,
-            v_s,
-            wall_x,
-            wall_k,
-            wall_d,
-            f_env,
-            f_sensed,
-        },
-    )
+    let vars = Vars::declare(&mut t);
+    (t, vars)
+}
+
+fmi_layer::variables! {
+    /// Value references of the plant FMU.
+    pub(crate) struct Vars<const N: usize> in t, writes o: &Outputs<N> {
+        let p = Preset::Step.scenario().plant;
+        lambda: MatVar<N> = t.matrix_from("Lambda", param(Some("kg"), 0.0, "Inertia, SPD"),
+            |i, j| Some(diagonal(i, j, p.lambda)));
+        mu: MatVar<N> = t.matrix_from("mu", param(Some("N.s/m"), 0.0, "Damping / Coriolis matrix"),
+            |i, j| Some(diagonal(i, j, p.mu)));
+        x0: VecVar<N> = t.vector_of("x0", param(Some("m"), p.x0, "Initial position"));
+        v0: VecVar<N> = t.vector_of("v0", param(Some("m/s"), p.v0, "Initial velocity"));
+        f_tau: VecVar<N> = t.vector_of("F_tau", input(Some("N"), 0.0, "Actuator force"));
+        f_ext: VecVar<N> = t.vector_of("F_ext", input(Some("N"), 0.0, "External force"));
+        f_g: VecVar<N> = t.vector_of("F_g", input(Some("N"), 0.0, "Gravity force"));
+        x: VecVar<N> = t.vector_of("x", output(Some("m"), "Position")) => &o.x;
+        v: VecVar<N> = t.vector_of("v", output(Some("m/s"), "Velocity")) => &o.v;
+        let forces: Vec<u32> = f_tau.vrs().chain(f_ext.vrs()).chain(f_g.vrs()).collect();
+        a: VecVar<N> = t.vector_of("a", output(Some("m/s2"), "Acceleration under the current inputs")
+            .depends_on(forces)) => &o.a;
+        // appended, so that the value references above stay what they were
+        f_c: Var = t.scalar("F_c", param(Some("N"), p.f_c,
+            "Coulomb friction F_c tanh(v / v_s) on every axis (0: none); with it or a wall the plant is integrated by RK4 sub-steps of at most 0.1 ms").min(0.0));
+        v_s: Var = t.scalar("v_s", param(Some("m/s"), p.v_s,
+            "Velocity below which the Coulomb friction is smoothed").min(1e-9));
+        wall_x: Var = t.scalar("wall_x", param(Some("m"), 0.0,
+            "Position of a one-sided wall on every axis: in contact while x > wall_x"));
+        wall_k: Var = t.scalar("wall_K", param(Some("N/m"), 0.0,
+            "Wall stiffness (0: no wall); the wall pushes with max(0, wall_K (x - wall_x) + wall_D v) and never pulls").min(0.0));
+        wall_d: Var = t.scalar("wall_D", param(Some("N.s/m"), 0.0, "Wall damping").min(0.0));
+        f_env: VecVar<N> = t.vector_of("F_env", output(Some("N"), "Contact force of the wall on the robot"))
+            => &o.f_env;
+        f_sensed: VecVar<N> = t.vector_of("F_sensed", output(Some("N"),
+            "What a force sensor measures, F_ext + F_env: connect it to the controller's F_ext (with force_sensing = continuous when there is a wall)")
+            .depends_on(f_ext.vrs())) => &o.f_sensed;
+    }
 }
 
 pub struct PlantFmu<const N: usize> {
@@ -187,12 +114,15 @@ impl<const N: usize> Model for PlantFmu<N> {
             .ok_or_else(|| ModelError("not initialized".into()))?;
         p.set_gravity(v.vector(w.f_g));
         let a = p.acceleration(&v.vector(w.f_tau), &v.vector(w.f_ext));
-        let (x, vel, f_env) = (p.x, p.v, p.contact_force());
-        v.set_vector(w.x, &x);
-        v.set_vector(w.v, &vel);
-        v.set_vector(w.a, &a);
-        v.set_vector(w.f_env, &f_env);
-        v.set_vector(w.f_sensed, &(v.vector(w.f_ext) + f_env));
+        let f_env = p.contact_force();
+        let outputs = Outputs {
+            x: p.x,
+            v: p.v,
+            a,
+            f_env,
+            f_sensed: v.vector(w.f_ext) + f_env,
+        };
+        w.write(v, &outputs);
         Ok(())
     }
 
