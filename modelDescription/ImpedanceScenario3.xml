@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario3" guid="{2e8656e4-6053-5810-9f33-3ddec7a5fa6b}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario3" guid="{cec13fae-4860-55be-a64e-cf99a3533c0e}" description="The paper's section 5 as a source (3 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario3" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -68,7 +68,7 @@
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.constant" valueReference="5" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.amplitude" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
@@ -77,7 +77,7 @@
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.constant" valueReference="8" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
+      <Real unit="N/m" min="0.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.amplitude" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>

@@ -1,16 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario7" guid="{9305aeb2-51a6-58cf-b8ff-cf3ddd51c1bc}" description="The paper's section 5 as a source (7 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImpedanceScenario7" guid="{95627d83-1b26-5cdc-a026-4ac12f131e51}" description="The paper's section 5 as a source (7 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImpedanceScenario7" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="kg">
-      <BaseUnit kg="1"/>
-    </Unit>
-    <Unit name="N.s/m">
-      <BaseUnit kg="1" s="-1"/>
-    </Unit>
-    <Unit name="N/m">
-      <BaseUnit kg="1" s="-2"/>
-    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -62,28 +53,28 @@
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.Lambda.constant" valueReference="2" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+      <Real unit="kg.m2" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.Lambda.amplitude" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+      <Real unit="kg.m2" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.Lambda.omega" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.constant" valueReference="5" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.amplitude" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s/m" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
+      <Real unit="N.m.s/rad" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.D.omega" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.constant" valueReference="8" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
+      <Real unit="N.m/rad" min="0.0" max="1000000000000000.0" start="12.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.amplitude" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+      <Real unit="N.m/rad" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance.K.omega" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>

@@ -4,7 +4,6 @@
 //! only files that know both the science and the FMI layer's
 //! [`Model`](fmi_layer::Model) trait.
 
-pub(crate) use fmi_layer::{axis, entry};
 use fmi_layer::{Causality, EnumType, Model, ModelError, ModelFactory, Product, Table, VarSpec};
 use serde::{de::DeserializeOwned, Serialize};
 use tank_impedance_core::Choice;

@@ -1,16 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ImpedanceScenario7" instantiationToken="{1d3b7af5-d11c-5fa2-9d24-ee8e13acb43c}" description="The paper's section 5 as a source (7 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="ImpedanceScenario7" instantiationToken="{4664ef3a-8855-510c-a74c-8dbc52f3e1ee}" description="The paper's section 5 as a source (7 DOF): desired trajectory, time-varying desired impedance and external force, each a function of time (parameters named like the scenario file's keys)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="ImpedanceScenario7" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
-    <Unit name="kg">
-      <BaseUnit kg="1"/>
-    </Unit>
-    <Unit name="N.s/m">
-      <BaseUnit kg="1" s="-1"/>
-    </Unit>
-    <Unit name="N/m">
-      <BaseUnit kg="1" s="-2"/>
-    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -40,9 +31,6 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
-    <Float64Type name="Mass" unit="kg"/>
-    <Float64Type name="Damping" unit="N.s/m"/>
-    <Float64Type name="Stiffness" unit="N/m"/>
     <Float64Type name="Time" unit="s"/>
     <Float64Type name="Frequency" unit="Hz"/>
     <Float64Type name="AngularVelocity" unit="rad/s"/>
@@ -68,14 +56,14 @@
     <Float64 name="time" valueReference="0" description="Simulation time" causality="independent" variability="continuous" declaredType="Time"/>
     <Float64 name="trajectory.amplitude" valueReference="1" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" declaredType="Angle" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     <Float64 name="trajectory.omega" valueReference="2" description="x_d = amplitude sin(omega t)" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
-    <Float64 name="impedance.Lambda.constant" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
-    <Float64 name="impedance.Lambda.amplitude" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Mass" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.Lambda.constant" valueReference="3" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Inertia" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.Lambda.amplitude" valueReference="4" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Inertia" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     <Float64 name="impedance.Lambda.omega" valueReference="5" description="Lambda_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="0.1"/>
-    <Float64 name="impedance.D.constant" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
-    <Float64 name="impedance.D.amplitude" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Damping" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
+    <Float64 name="impedance.D.constant" valueReference="6" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="RotationalDamping" min="0.0" max="1000000000000000.0" start="1.0"/>
+    <Float64 name="impedance.D.amplitude" valueReference="7" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="RotationalDamping" min="-1000000000000000.0" max="1000000000000000.0" start="0.6"/>
     <Float64 name="impedance.D.omega" valueReference="8" description="D_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
-    <Float64 name="impedance.K.constant" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="12.0"/>
-    <Float64 name="impedance.K.amplitude" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
+    <Float64 name="impedance.K.constant" valueReference="9" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: constant part (eq. 22)" causality="parameter" variability="fixed" initial="exact" declaredType="RotationalStiffness" min="0.0" max="1000000000000000.0" start="12.0"/>
+    <Float64 name="impedance.K.amplitude" valueReference="10" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: amplitude" causality="parameter" variability="fixed" initial="exact" declaredType="RotationalStiffness" min="-1000000000000000.0" max="1000000000000000.0" start="10.0"/>
     <Float64 name="impedance.K.omega" valueReference="11" description="K_d(t) = constant + amplitude sin(omega t), every diagonal entry: angular frequency" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="-1000000000000000.0" max="1000000000000000.0" start="1.0"/>
     <Enumeration name="force.kind" valueReference="12" description="External force profile: none, step or random" causality="parameter" variability="fixed" initial="exact" declaredType="ForceKind" start="2"/>
     <Float64 name="force.magnitude" valueReference="13" description="Step height, or RMS of the random force" causality="parameter" variability="fixed" initial="exact" declaredType="Torque" min="0.0" max="1000000000000000.0" start="5.0"/>

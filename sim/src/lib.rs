@@ -4,8 +4,8 @@
 //! * [`scenario`]: the TOML scenario (serde), the presets `free`, `step` and
 //!   `random`, the trajectory, the schedules of eq. (22), the external force.
 //! * [`runner`]: the loop exactly as a co-simulation runs it (a force held over
-//!   each step, the plant integrated exactly under it), its JSON summary and
-//!   CSV rows.
+//!   each step, the plant integrated exactly under it) and its summary;
+//!   [`csv_sink`]: its CSV rows (feature `files`, with the scenario files).
 //! * [`studies`]: the named studies docs/results.md publishes.
 //! * [`arm_plant`], [`contact`]: an arm as a plant (RK4 over a held step,
 //!   its energy books) and the table under its flange.
@@ -17,6 +17,8 @@
 
 pub mod arm_plant;
 pub mod contact;
+#[cfg(feature = "files")]
+pub mod csv_sink;
 pub mod panda;
 pub mod panda_cartesian;
 pub mod robot_model;
@@ -26,9 +28,11 @@ pub mod studies;
 
 pub use arm_plant::{ArmPlant, ArmState, StepTooLong, MAX_STEP, MAX_SUBSTEP};
 pub use contact::Table;
+#[cfg(feature = "files")]
+pub use csv_sink::CsvSink;
 pub use robot_model::RobotModelSource;
 pub use runner::{
-    check, run, step_count, step_length, CsvSink, RunResult, RunSpec, Summary, DIVERGENCE_LIMIT,
+    check, run, step_count, step_length, RunResult, RunSpec, Summary, DIVERGENCE_LIMIT,
 };
 pub use scenario::{Preset, Scenario};
 

@@ -5,7 +5,7 @@
 //! goal_change`). sim/tests/integration/published_results.rs checks both tables against
 //! docs/results.md.
 
-use crate::scenario::{ForceKind, Model, Preset, Scenario, Schedule, WallSpec};
+use crate::scenario::{ForceKind, ModelSpec, Preset, Scenario, Schedule, WallSpec};
 
 /// One named case: a change to the `step` preset.
 pub struct Case {
@@ -154,7 +154,7 @@ pub fn cases() -> Vec<Case> {
 
 /// The plant's inertia (and damping) change; the controller's model stays the paper's.
 fn set_plant(s: &mut Scenario, lambda: f64, mu: Option<f64>) {
-    s.model = Some(Model {
+    s.model = Some(ModelSpec {
         lambda: s.plant.lambda,
         mu: s.plant.mu,
     });

@@ -23,7 +23,7 @@
 use proptest::prelude::*;
 use tank_impedance_core::Choice;
 use tank_impedance_core::{ControllerConfig, ControllerKind, ForceSensing, Vector};
-use tank_impedance_sim::scenario::{Model, Preset, Scenario, WallSpec};
+use tank_impedance_sim::scenario::{ModelSpec, Preset, Scenario, WallSpec};
 use tank_impedance_sim::{self as sim, RunSpec};
 
 #[derive(Debug, Clone)]
@@ -60,7 +60,7 @@ fn case() -> impl Strategy<Value = Case> {
             } else {
                 s.dt = dt;
             }
-            s.model = Some(Model {
+            s.model = Some(ModelSpec {
                 lambda: s.plant.lambda,
                 mu: s.plant.mu,
             });
@@ -207,7 +207,7 @@ fn the_issues_table_before_and_after() {
         (10.0, 3.0, -0.19),
     ] {
         let mut s = Preset::Step.scenario();
-        s.model = Some(Model {
+        s.model = Some(ModelSpec {
             lambda: 10.0,
             mu: 0.05,
         });

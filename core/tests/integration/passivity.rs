@@ -22,7 +22,7 @@ use tank_impedance_core::{
     ControllerConfig, ControllerKind, Matrix, PlantParams, TankParams, Vector,
 };
 use tank_impedance_sim::scenario::{
-    Force, ForceKind, Impedance, Plant, Scenario, Schedule, Tank, Trajectory,
+    ForceKind, ForceSpec, ImpedanceSpec, PlantSpec, Scenario, Schedule, TankSpec, Trajectory,
 };
 use tank_impedance_sim::{self as sim, RunSpec};
 
@@ -79,7 +79,7 @@ fn case() -> impl Strategy<Value = Case> {
                     goal_offset: goal.map_or(0.0, |g| g.0),
                     goal_time: goal.map_or(0.0, |g| g.1 * t_end),
                 },
-                impedance: Impedance {
+                impedance: ImpedanceSpec {
                     lambda: Schedule {
                         constant: lc,
                         amplitude: la * lc,
@@ -97,7 +97,7 @@ fn case() -> impl Strategy<Value = Case> {
                     },
                     inertia_floor: 0.1,
                 },
-                plant: Plant {
+                plant: PlantSpec {
                     lambda: lc * 0.8,
                     mu: 0.05,
                     f_g: 1.0,
@@ -106,7 +106,7 @@ fn case() -> impl Strategy<Value = Case> {
                     f_c: 0.0,
                     v_s: 1e-3,
                 },
-                force: Force {
+                force: ForceSpec {
                     kind: [ForceKind::None, ForceKind::Step, ForceKind::Random][fk as usize],
                     magnitude: fm,
                     time: ft,
@@ -114,7 +114,7 @@ fn case() -> impl Strategy<Value = Case> {
                     seed,
                     components: 16,
                 },
-                tank: Tank {
+                tank: TankSpec {
                     t_max,
                     t_min: tmin,
                     t_0: tmin + t0_f * (t_max - tmin),
