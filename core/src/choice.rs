@@ -1,12 +1,12 @@
-//! A closed set of named choices, declared once. The scenario file's strings,
-//! the CLI's values, the FMUs' enumeration items and integer codes (1, 2, ...
-//! in declaration order) all come from one [`Choice`] implementation, and an
+//! A closed set of named choices, declared once. The names users write
+//! (in files, on command lines) and the integer codes (1, 2, ... in
+//! declaration order) all come from one [`Choice`] implementation, and an
 //! unknown name or code is an error everywhere, never a default.
 
 /// Implemented by `ControllerKind`, `TankUpdate`, `ForceSensing`, and by the
 /// simulation tools' `ForceKind`.
 pub trait Choice: Copy + PartialEq + Sized + 'static {
-    /// The set's name (an FMU's enumeration type is called this).
+    /// The set's name (an enumeration type of the choices is called this).
     const SET_NAME: &'static str;
     /// What the set chooses.
     const SET_DESCRIPTION: &'static str;
@@ -18,7 +18,7 @@ pub trait Choice: Copy + PartialEq + Sized + 'static {
     /// One line on what this choice does.
     fn description(self) -> &'static str;
 
-    /// The integer code, 1-based in declaration order (FMI enumerations).
+    /// The integer code, 1-based in declaration order.
     fn code(self) -> i32 {
         Self::CHOICES
             .iter()

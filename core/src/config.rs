@@ -1,5 +1,5 @@
 //! Controller parameters and their validation. Parameter names in messages are
-//! the names users see (scenario keys and FMU variables).
+//! the names users see (`T_min`, `K_c`, ...).
 
 use crate::impedance::{min_eigenvalue, ConstantImpedance};
 use crate::message;
@@ -207,7 +207,7 @@ impl<const N: usize> ControllerConfig<N> {
                 message!("must be > T_min = {} J, got {}", Human(t_min), Human(t_max)),
             ));
         }
-        // One rule for every entry point (CLI, scenario file, FMU). A tank may
+        // One rule for every entry point (CLI, scenario file, co-simulation). A tank may
         // start below T_min, even empty: the valve then stays closed until the
         // damper has refilled it to T_min, which is passive.
         if !(0.0..=t_max).contains(&t_0) {

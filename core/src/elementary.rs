@@ -3,7 +3,8 @@
 //! and `f64::exp` call the C library, and glibc, Windows' CRT and Apple's libm
 //! round some results differently in the last bit (measured: the scenario's
 //! `D_v` differed by one ulp under Wine at t = 0.151 s). With these, every
-//! platform's FMU gives the same bits (fmu-harness/tests/integration/platforms.rs).
+//! platform computes the same bits (the workspace's platform tests check the
+//! shipped libraries).
 
 pub fn exp(x: f64) -> f64 {
     libm::exp(x)

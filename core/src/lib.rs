@@ -88,7 +88,7 @@ pub use config::{
 };
 pub use controller::{
     build_controller, AnyController, Controller, ControllerKind, ControllerState, Conventional,
-    ExactBookkeeping, Memory, PaperOde, StateError, Step, TankController, TankLaw, TankLow,
+    ExactUpdate, Memory, PaperUpdate, StateError, Step, TankController, TankLaw, TankLow,
 };
 pub use error::{ControlError, ModelProblem, TankFailure};
 #[cfg(feature = "std")]

@@ -59,9 +59,9 @@ pub struct Wall {
 pub const MAX_SUBSTEP: f64 = 1e-4;
 
 /// Most RK4 sub-steps one [`Plant::step`] takes with an [`Environment`]: a
-/// step of 100 s. A longer one leaves the state NaN (an importer's step of
-/// 1e300 s would otherwise loop for ever); the FMU then reports the state
-/// non-finite.
+/// step of 100 s. A longer one leaves the state NaN (a caller's step of
+/// 1e300 s would otherwise loop for ever), which the caller sees as a
+/// non-finite state.
 pub const MAX_SUBSTEPS: f64 = 1e6;
 
 /// The largest one-norm of `h [[-A, I, 0], [0, 0, I], [0, 0, 0]]` whose
@@ -295,7 +295,7 @@ impl<const N: usize> Plant<N> {
         &self.params
     }
 
-    /// Changes the gravity force `F_g` (an input of the plant FMU).
+    /// Changes the gravity force `F_g` (an input that may vary from step to step).
     pub fn set_gravity(&mut self, f_g: Vector<N>) {
         self.params.f_g = f_g;
     }

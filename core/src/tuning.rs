@@ -37,7 +37,7 @@ pub const JUMP_FACTOR: f64 = 3.0;
 /// The most recovery damping one step injects, as `b = beta h / 2`. With the
 /// force applied as computed, the damped midpoint law multiplies `e'` by
 /// `(1 - b)/(1 + b)` per step; a master that applies each force one step late
-/// (a Jacobi master: fmpy's SSP loop, libcosim) gives
+/// (a Jacobi co-simulation master) gives
 /// `e'_{k+1} = e'_k - 2b/(1 + b) e'_{k-1}`, which oscillates without decay
 /// at `b = 1` and decays by `sqrt(2b/(1 + b))` per step below it: 0.82 at
 /// 1/2 (docs/controller.md §13).

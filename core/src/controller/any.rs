@@ -3,7 +3,7 @@
 
 use super::conventional::Conventional;
 use super::interface::{Controller, ControllerKind};
-use super::law::{ExactBookkeeping, PaperOde};
+use super::law::{ExactUpdate, PaperUpdate};
 use super::step::{ControllerState, StateError, Step};
 use super::with_tank::TankController;
 use crate::config::{ConfigError, ControllerConfig};
@@ -33,9 +33,9 @@ pub enum AnyController<const N: usize> {
     /// The desired impedance (18) applied directly.
     Conventional(Conventional<N>),
     /// A tank controller with the exact bookkeeping (the default).
-    Exact(TankController<N, ExactBookkeeping>),
+    Exact(TankController<N, ExactUpdate>),
     /// A tank controller with the paper's ODE update.
-    Paper(TankController<N, PaperOde>),
+    Paper(TankController<N, PaperUpdate>),
 }
 
 macro_rules! each {
@@ -118,7 +118,7 @@ mod tests {
     fn controllers_are_send_and_sync() {
         assert_send_sync::<AnyController<1>>();
         assert_send_sync::<AnyController<7>>();
-        assert_send_sync::<TankController<3, PaperOde>>();
+        assert_send_sync::<TankController<3, PaperUpdate>>();
         assert_send_sync::<Step<7>>();
     }
 }

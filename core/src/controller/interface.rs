@@ -1,7 +1,7 @@
 //! Which controller, and the one interface the three share: a pure
 //! [`Controller::evaluate`] (the force and every output for the inputs at
 //! t_k) and [`Controller::commit`] (the force is now held over the next
-//! step). An importer may evaluate many times for the same t_k; only a commit
+//! step). A caller may evaluate many times for the same t_k; only a commit
 //! changes the controller.
 
 use super::step::{ControllerState, StateError, Step};

@@ -24,23 +24,26 @@ pub(crate) trait Parts<const N: usize> {
     fn choose_valve(&self, p: &Plan<N>, need: f64) -> (f64, f64);
 }
 
-/// How a [`TankController`](crate::TankController) books its tank and opens its valve: the exact
-/// bookkeeping ([`ExactBookkeeping`]) or the paper's ODE ([`PaperOde`]).
-/// Sealed: the two laws are the crate's.
+/// How a [`TankController`](crate::TankController) books its tank and opens
+/// its valve: one type per [`TankUpdate`](crate::TankUpdate), [`ExactUpdate`]
+/// or [`PaperUpdate`] (and [`AnyController::Exact`](crate::AnyController::Exact)
+/// or `::Paper` holds it). Sealed: the two laws are the crate's.
 pub trait TankLaw: sealed::Law {}
 
-/// Discrete-time energy bookkeeping (docs/controller.md §5) and the
-/// predictive valve (§6): passive at any step size.
+/// [`TankUpdate::Exact`](crate::TankUpdate::Exact): discrete-time energy
+/// bookkeeping (docs/controller.md §5) and the predictive valve (§6),
+/// passive at any step size.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct ExactBookkeeping;
+pub struct ExactUpdate;
 
-/// The paper's ODE (25)/(36), forward Euler from the samples, with the on/off
-/// gates (8) and (26) (docs/controller.md §10): kept to test its claims.
+/// [`TankUpdate::Paper`](crate::TankUpdate::Paper): the paper's ODE
+/// (25)/(36), forward Euler from the samples, with the on/off gates (8) and
+/// (26) (docs/controller.md §10), kept to test its claims.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct PaperOde;
+pub struct PaperUpdate;
 
-impl TankLaw for ExactBookkeeping {}
-impl TankLaw for PaperOde {}
+impl TankLaw for ExactUpdate {}
+impl TankLaw for PaperUpdate {}
 
 /// The tank at a sample, as booked for the step that ended there.
 #[derive(Clone, Copy, Debug)]
@@ -99,7 +102,7 @@ pub(crate) mod sealed {
 // (the sealed trait cannot be named outside the crate, so neither can the
 // crate's types in its items)
 #[allow(private_interfaces, private_bounds)]
-impl sealed::Law for ExactBookkeeping {
+impl sealed::Law for ExactUpdate {
     const KEEPER: Keeper = Keeper::Exact;
 
     fn book<const N: usize>(
@@ -169,7 +172,7 @@ impl sealed::Law for ExactBookkeeping {
 // (the sealed trait cannot be named outside the crate, so neither can the
 // crate's types in its items)
 #[allow(private_interfaces, private_bounds)]
-impl sealed::Law for PaperOde {
+impl sealed::Law for PaperUpdate {
     const KEEPER: Keeper = Keeper::Paper;
 
     fn book<const N: usize>(

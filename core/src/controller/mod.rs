@@ -29,6 +29,6 @@ mod with_tank;
 pub use any::{build_controller, AnyController};
 pub use conventional::Conventional;
 pub use interface::{Controller, ControllerKind};
-pub use law::{ExactBookkeeping, PaperOde, TankLaw};
+pub use law::{ExactUpdate, PaperUpdate, TankLaw};
 pub use step::{ControllerState, Memory, StateError, Step, TankLow};
 pub use with_tank::TankController;

@@ -12,7 +12,7 @@ use crate::Vector;
 use core::fmt;
 
 /// What a controller remembers of a sample, for the step from it.
-/// Serializable (feature `serde`), so that an importer can save and restore
+/// Serializable (feature `serde`), so that a caller can save and restore
 /// it; opaque otherwise.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -307,7 +307,7 @@ impl<const N: usize> Step<N> {
     }
 
     /// `T` fell below `T_min` at this sample, after being at or above it (or
-    /// starts below it): a new episode the importer is warned of once, and
+    /// starts below it): a new episode to warn of once, and
     /// why.
     pub fn tank_low_started(&self) -> Option<TankLow> {
         self.tank_low_started
@@ -332,7 +332,7 @@ impl<const N: usize> Step<N> {
     }
 
     /// The reference jumped at this sample and had not at the previous one:
-    /// a new discontinuity the importer is told of once.
+    /// a new discontinuity to tell of once.
     pub fn reference_jump_started(&self) -> bool {
         self.reference_jump_started
     }

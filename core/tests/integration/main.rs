@@ -6,6 +6,7 @@
 mod common;
 mod controllers;
 mod late_forces;
+mod layout;
 mod model_error;
 mod no_alloc;
 mod passivity;
