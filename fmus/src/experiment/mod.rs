@@ -4,6 +4,7 @@
 //! `tank-impedance plan` prints it (with every run of a study) for the study client, and an FMU
 //! master that follows it reproduces the native runner (`sim::run`).
 
+pub mod packages;
 mod panda;
 mod setting;
 
