@@ -199,7 +199,7 @@ proptest! {
 /// mu = 0.05 N s/m): the controller as it was reproduces the issue's numbers,
 /// and the controller as it is keeps `T >= 0.65 T_min`.
 #[test]
-fn the_issues_table_before_and_after() {
+fn the_model_error_table_with_and_without_cancellation() {
     for (lambda, mu, issue) in [
         (12.0, 0.05, -0.53),
         (8.0, 0.05, -0.49),
