@@ -280,6 +280,25 @@ pub fn chunks<'v, T>(targets: &[Target], mut values: &'v mut [T]) -> Vec<&'v mut
         .collect()
 }
 
+/// The scalars an integer get or set names, in order; `time` is refused
+/// with `why` (it is a Float64).
+fn integer_scalars(
+    i: &Instance,
+    function: &str,
+    vrs: &[fmi3ValueReference],
+    n_values: usize,
+    why: &str,
+) -> Outcome<Vec<u32>> {
+    let mut scalars = Vec::with_capacity(n_values);
+    for t in targets(i, function, vrs, n_values)? {
+        match t {
+            Target::Time => return Err(i.fail(function, why)),
+            Target::Scalars(r) => scalars.extend(r),
+        }
+    }
+    Ok(scalars)
+}
+
 /// `fmi3GetInt32` (Int32 variables) and `fmi3GetInt64` (Enumerations).
 #[doc(hidden)]
 pub unsafe fn get_ints<T: From<i32>>(
@@ -303,16 +322,13 @@ pub unsafe fn get_ints<T: From<i32>>(
                 nValues,
             )
         }?;
-        let targets = targets(i, function, vrs, nValues)?;
-        let mut scalars = Vec::with_capacity(nValues);
-        for t in &targets {
-            match t {
-                Target::Time => {
-                    return Err(i.fail(function, "time (value reference 0) is a Float64"))
-                }
-                Target::Scalars(r) => scalars.extend(r.clone()),
-            }
-        }
+        let scalars = integer_scalars(
+            i,
+            function,
+            vrs,
+            nValues,
+            "time (value reference 0) is a Float64",
+        )?;
         i.get_ints(function, scalars.into_iter(), which, out)
     })
 }
@@ -340,19 +356,13 @@ pub unsafe fn set_ints<T: Copy + Into<i64>>(
                 nValues,
             )
         }?;
-        let targets = targets(i, function, vrs, nValues)?;
-        let mut scalars = Vec::with_capacity(nValues);
-        for t in &targets {
-            match t {
-                Target::Time => {
-                    return Err(i.fail(
-                        function,
-                        "time is the independent variable and cannot be set",
-                    ))
-                }
-                Target::Scalars(r) => scalars.extend(r.clone()),
-            }
-        }
+        let scalars = integer_scalars(
+            i,
+            function,
+            vrs,
+            nValues,
+            "time is the independent variable and cannot be set",
+        )?;
         i.set_ints(function, scalars.into_iter(), which, vals)
     })
 }

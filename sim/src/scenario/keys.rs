@@ -6,7 +6,7 @@
 //! parameter for each of [`source_keys`], with this meaning, unit and
 //! lower bound.
 
-use super::{Axes, Scenario, WallSpec};
+use super::{Axes, Scenario};
 use crate::ConfigError;
 use tank_impedance_core::numbers::Human;
 
@@ -193,120 +193,49 @@ pub fn source_keys() -> impl Iterator<Item = &'static Key> {
         .chain(GOAL_KEYS)
 }
 
-/// The run's, the plant's and the tank's keys, and the optional tables'.
-const OTHER_KEYS: &[Key] = &[
-    Key {
-        name: "t_end",
-        quantity: Quantity::Time,
-        range: Range::Above(0.0),
-        description: "Length of the run",
-        get: |s| Some(s.t_end),
-        set: |s, v| s.t_end = v,
-    },
-    Key {
-        name: "dt",
-        quantity: Quantity::Time,
-        range: Range::Above(0.0),
-        description: "Communication step (the shortest, with dt_max)",
-        get: |s| Some(s.dt),
-        set: |s, v| s.dt = v,
-    },
-    Key {
-        name: "dt_max",
-        quantity: Quantity::Time,
-        range: Range::Above(0.0),
-        description: "Optional: steps uniform in [dt, dt_max]",
-        get: |s| s.dt_max,
-        set: |s, v| s.dt_max = Some(v),
-    },
-    Key {
-        name: "impedance.inertia_floor",
-        quantity: Quantity::Ratio,
-        range: Range::Fraction,
-        description:
-            "Smallest realised desired inertia, as a fraction of impedance.Lambda.constant",
-        get: |s| Some(s.impedance.inertia_floor),
-        set: |s, v| s.impedance.inertia_floor = v,
-    },
-    Key {
-        name: "model.Lambda",
-        quantity: Quantity::Inertia,
-        range: Range::Above(0.0),
-        description: "Optional: the controller's robot inertia, when it is not the plant's",
-        get: |s| s.model.map(|m| m.lambda),
-        set: |s, v| {
-            if let Some(m) = &mut s.model {
-                m.lambda = v
-            }
-        },
-    },
-    Key {
-        name: "model.mu",
-        quantity: Quantity::Damping,
-        range: Range::Finite,
-        description: "Optional: the controller's robot damping, when it is not the plant's",
-        get: |s| s.model.map(|m| m.mu),
-        set: |s, v| {
-            if let Some(m) = &mut s.model {
-                m.mu = v
-            }
-        },
-    },
-    Key {
-        name: "wall.x",
-        quantity: Quantity::Position,
-        range: Range::Finite,
-        description: "Optional: a one-sided wall, in contact while x > wall.x",
-        get: |s| s.wall.map(|w| w.x),
-        set: |s, v| set_wall(s, |w| w.x = v),
-    },
-    Key {
-        name: "wall.K",
-        quantity: Quantity::Stiffness,
-        range: Range::Above(0.0),
-        description: "The wall's stiffness",
-        get: |s| s.wall.map(|w| w.k),
-        set: |s, v| set_wall(s, |w| w.k = v),
-    },
-    Key {
-        name: "wall.D",
-        quantity: Quantity::Damping,
-        range: Range::AtLeast(0.0),
-        description: "The wall's damping",
-        get: |s| s.wall.map(|w| w.d),
-        set: |s, v| set_wall(s, |w| w.d = v),
-    },
-    Key {
-        name: "tank.T_max",
-        quantity: Quantity::Energy,
-        range: Range::Finite,
-        description: "Tank capacity (above tank.T_min)",
-        get: |s| Some(s.tank.t_max),
-        set: |s, v| s.tank.t_max = v,
-    },
-    Key {
-        name: "tank.T_min",
-        quantity: Quantity::Energy,
-        range: Range::Above(0.0),
-        description: "Tank reserve",
-        get: |s| Some(s.tank.t_min),
-        set: |s, v| s.tank.t_min = v,
-    },
-    Key {
-        name: "tank.T_0",
-        quantity: Quantity::Energy,
-        range: Range::Finite,
-        description: "Initial tank energy, in [0, tank.T_max]",
-        get: |s| Some(s.tank.t_0),
-        set: |s, v| s.tank.t_0 = v,
-    },
-];
-
-fn set_wall(s: &mut Scenario, f: impl FnOnce(&mut WallSpec)) {
-    if let Some(w) = &mut s.wall {
-        f(w)
-    }
+/// Keys of an optional table: `None` without it, and setting one without
+/// it does nothing.
+macro_rules! optional_keys {
+    ($($name:expr, $q:ident, $range:expr, $desc:expr, |$s:ident| $table:ident, |$m:ident| $place:expr;)*) => {
+        &[$(Key {
+            name: $name,
+            quantity: Quantity::$q,
+            range: $range,
+            description: $desc,
+            get: |$s| $s.$table.as_ref().map(|$m| $place),
+            set: |$s, v| {
+                if let Some($m) = $s.$table.as_mut() {
+                    $place = v
+                }
+            },
+        },)*]
+    };
 }
+
+/// The run's and the tank's keys.
+const RUN_KEYS: &[Key] = keys! {
+    "t_end", Time, Range::Above(0.0), "Length of the run", |s| s.t_end;
+    "dt", Time, Range::Above(0.0), "Communication step (the shortest, with dt_max)", |s| s.dt;
+    "impedance.inertia_floor", Ratio, Range::Fraction,
+        "Smallest realised desired inertia, as a fraction of impedance.Lambda.constant",
+        |s| s.impedance.inertia_floor;
+    "tank.T_max", Energy, Range::Finite, "Tank capacity (above tank.T_min)", |s| s.tank.t_max;
+    "tank.T_min", Energy, Range::Above(0.0), "Tank reserve", |s| s.tank.t_min;
+    "tank.T_0", Energy, Range::Finite, "Initial tank energy, in [0, tank.T_max]", |s| s.tank.t_0;
+};
+
+/// The optional tables' keys.
+const OPTIONAL_KEYS: &[Key] = optional_keys! {
+    "dt_max", Time, Range::Above(0.0), "Optional: steps uniform in [dt, dt_max]", |s| dt_max, |m| *m;
+    "model.Lambda", Inertia, Range::Above(0.0),
+        "Optional: the controller's robot inertia, when it is not the plant's", |s| model, |m| m.lambda;
+    "model.mu", Damping, Range::Finite,
+        "Optional: the controller's robot damping, when it is not the plant's", |s| model, |m| m.mu;
+    "wall.x", Position, Range::Finite, "Optional: a one-sided wall, in contact while x > wall.x",
+        |s| wall, |m| m.x;
+    "wall.K", Stiffness, Range::Above(0.0), "The wall's stiffness", |s| wall, |m| m.k;
+    "wall.D", Damping, Range::AtLeast(0.0), "The wall's damping", |s| wall, |m| m.d;
+};
 
 /// The plant's keys.
 const PLANT_KEYS: &[Key] = keys! {
@@ -324,7 +253,8 @@ const PLANT_KEYS: &[Key] = keys! {
 pub static KEYS: std::sync::LazyLock<Vec<Key>> = std::sync::LazyLock::new(|| {
     source_keys()
         .chain(PLANT_KEYS)
-        .chain(OTHER_KEYS)
+        .chain(RUN_KEYS)
+        .chain(OPTIONAL_KEYS)
         .copied()
         .collect()
 });
