@@ -76,6 +76,7 @@ mod model_error;
 pub mod numbers;
 #[cfg(feature = "std")]
 mod plant;
+pub mod pose;
 mod reference;
 mod robot;
 mod sample;

@@ -10,5 +10,6 @@ mod layout;
 mod model_error;
 mod no_alloc;
 mod passivity;
+mod pose_spring;
 mod reference_jumps;
 mod robot_model_inputs;
