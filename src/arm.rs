@@ -36,6 +36,13 @@ struct Answer {
     ddq: Vec<f64>,
     /// (J M^-1 J^T)^-1 of the flange's translation.
     lambda_p: Vec<Vec<f64>>,
+    /// The flange's orientation (w, x, y, z), `J' q'` (its twist rate at
+    /// q'' = 0), the pose's `(J M^-1 J^T)^-1` (6 x 6) and the null-space
+    /// projector `I - J^T J_bar^T`.
+    quaternion: [f64; 4],
+    jacobian_rate_dq: Vec<f64>,
+    lambda: Vec<Vec<f64>>,
+    null_space: Vec<Vec<f64>>,
     kinetic_energy: f64,
     potential_energy: f64,
 }
@@ -75,6 +82,10 @@ pub fn run() -> Result<(), String> {
         let lambda_p = (lin * m_inv * lin.transpose())
             .try_inverse()
             .ok_or("J M^-1 J^T is singular")?;
+        let pose = arm
+            .pose_space(&k, &dq)
+            .ok_or("the flange's Jacobian is singular")?;
+        let quaternion = pose.orientation.into_inner();
         let answer = Answer {
             m: rows(&m),
             c: rows(&arm.coriolis_matrix(&k, &dq)),
@@ -92,6 +103,10 @@ pub fn run() -> Result<(), String> {
                 .copied()
                 .collect(),
             lambda_p: rows(&lambda_p),
+            quaternion: [quaternion.w, quaternion.i, quaternion.j, quaternion.k],
+            jacobian_rate_dq: pose.jacobian_rate_dq.iter().copied().collect(),
+            lambda: rows(&pose.lambda),
+            null_space: rows(&pose.null_space),
             kinetic_energy: arm.kinetic_energy(&k, &dq),
             potential_energy: arm.potential_energy(&k),
         };

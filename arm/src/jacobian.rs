@@ -1,5 +1,4 @@
-//! The flange's Jacobian in the base frame's axes, and the rate of its
-//! translational part.
+//! The flange's Jacobian in the base frame's axes, and its rate.
 
 use crate::data::Kinematics;
 use crate::model::{Chain, JointVector};
@@ -20,11 +19,13 @@ impl<const N: usize> Chain<N> {
         jac
     }
 
-    /// `J'`, the rate of the tip's translational Jacobian at `(q, q')`:
-    /// column `i` is `z_i' x (p - o_i) + z_i x (p' - o_i')`.
-    pub fn tip_jacobian_rate(&self, k: &Kinematics<N>, dq: &JointVector<N>) -> SMatrix<f64, 3, N> {
+    /// `J'`, the rate of the tip's Jacobian at `(q, q')`: column `i` is
+    /// `z_i' x (p - o_i) + z_i x (p' - o_i')` (linear) over `z_i'`
+    /// (angular), `z_i' = omega_i x z_i`. `J' q'` is the tip's classical
+    /// acceleration at `q'' = 0` (Pinocchio's, in `LOCAL_WORLD_ALIGNED`).
+    pub fn tip_jacobian_rate(&self, k: &Kinematics<N>, dq: &JointVector<N>) -> SMatrix<f64, 6, N> {
         let z: [Vector3<f64>; N] = core::array::from_fn(|i| k.rotation[i].column(2).into_owned());
-        let mut rate = SMatrix::<f64, 3, N>::zeros();
+        let mut rate = SMatrix::<f64, 6, N>::zeros();
         let mut omega = Vector3::zeros();
         // the tip's and each origin's velocity
         let p_dot: Vector3<f64> = (0..N)
@@ -37,7 +38,8 @@ impl<const N: usize> Chain<N> {
                 .map(|j| z[j].cross(&(k.origin[i] - k.origin[j])) * dq[j])
                 .sum();
             let column = z_dot.cross(&(k.tip_origin - k.origin[i])) + z[i].cross(&(p_dot - o_dot));
-            rate.set_column(i, &column);
+            rate.fixed_view_mut::<3, 1>(0, i).copy_from(&column);
+            rate.fixed_view_mut::<3, 1>(3, i).copy_from(&z_dot);
         }
         rate
     }

@@ -61,7 +61,10 @@ impl<const N: usize> Chain<N> {
         let lambda = (lambda + lambda.transpose()) * 0.5;
         let j_bar = m_inv * jacobian.transpose() * lambda;
         let c = self.coriolis_matrix(k, dq);
-        let j_dot = self.tip_jacobian_rate(k, dq);
+        let j_dot: SMatrix<f64, 3, N> = self
+            .tip_jacobian_rate(k, dq)
+            .fixed_rows::<3>(0)
+            .into_owned();
         let mu = j_bar.transpose() * c * j_bar - lambda * j_dot * j_bar;
         let gravity = j_bar.transpose() * self.gravity_torque(k);
         let bias = lambda * (jacobian * m_inv * (c * dq) - j_dot * dq);

@@ -122,7 +122,7 @@ fn the_operational_space_model_accelerates_the_flange_as_asked() {
                 .into_owned()
         };
         let fd = (jac(q + dq * eps) - jac(q - dq * eps)) / (2.0 * eps);
-        assert!((fd - arm.tip_jacobian_rate(&k, &dq)).amax() < 1e-6);
+        assert!((fd - arm.tip_jacobian_rate(&k, &dq).fixed_rows::<3>(0)).amax() < 1e-6);
         let m = arm.mass_matrix(&k);
         let lam_check =
             os.lambda * os.jacobian * m.cholesky().unwrap().inverse() * os.jacobian.transpose();
@@ -136,7 +136,7 @@ fn the_operational_space_model_accelerates_the_flange_as_asked() {
         let f = os.lambda * a + os.mu * x_dot + os.gravity;
         let torque = os.jacobian.transpose() * f + os.null_space * arm.gravity_torque(&k);
         let ddq = arm.forward_dynamics(&k, &q_dot, &torque);
-        let x_dd = os.jacobian * ddq + arm.tip_jacobian_rate(&k, &q_dot) * q_dot;
+        let x_dd = os.jacobian * ddq + arm.tip_jacobian_rate(&k, &q_dot).fixed_rows::<3>(0) * q_dot;
         assert!((x_dd - a).amax() < 1e-7 * (1.0 + a.amax()), "{x_dd} {a}");
         assert!((os.mu * x_dot - os.bias).amax() < 1e-9 * (1.0 + os.bias.amax()));
         // with null-space motion (the state's own q'), mu_p x' is not the
@@ -145,7 +145,47 @@ fn the_operational_space_model_accelerates_the_flange_as_asked() {
         let f = os.lambda * a + os.bias + os.gravity;
         let torque = os.jacobian.transpose() * f + os.null_space * arm.gravity_torque(&k);
         let ddq = arm.forward_dynamics(&k, &dq, &torque);
-        let x_dd = os.jacobian * ddq + arm.tip_jacobian_rate(&k, &dq) * dq;
+        let x_dd = os.jacobian * ddq + arm.tip_jacobian_rate(&k, &dq).fixed_rows::<3>(0) * dq;
         assert!((x_dd - a).amax() < 1e-7 * (1.0 + a.amax()), "{x_dd} {a}");
     }
+}
+
+/// The pose space: `J'` is the rate of the whole 6 x N `J`; `Lambda` inverts
+/// `J M^-1 J^T`; a wrench `F = Lambda a + bias + F_g` (with gravity
+/// compensated in the null space) accelerates the flange's twist at exactly
+/// `a`; and torques through the null-space projector move no flange.
+#[test]
+fn the_pose_space_accelerates_the_flange_s_twist_as_asked() {
+    let arm = arm();
+    let eps = 1e-6;
+    let mut tested = 0;
+    for (q, dq, tau) in states(100) {
+        let k = arm.kinematics(&q);
+        let Some(ps) = arm.pose_space(&k, &dq) else {
+            continue;
+        };
+        tested += 1;
+        let jac = |q: JointVector<7>| arm.tip_jacobian(&arm.kinematics(&q));
+        let fd = (jac(q + dq * eps) - jac(q - dq * eps)) / (2.0 * eps);
+        assert!((fd * dq - ps.jacobian_rate_dq).amax() < 1e-6);
+        let m = arm.mass_matrix(&k);
+        let m_inv = m.cholesky().unwrap().inverse();
+        let check = ps.lambda * ps.jacobian * m_inv * ps.jacobian.transpose();
+        assert!((check - nalgebra::Matrix6::identity()).amax() < 1e-8);
+        let a = nalgebra::Vector6::from_fn(|i, _| tau[i] * 0.1);
+        let f = ps.lambda * a + ps.bias + ps.gravity;
+        let torque = ps.jacobian.transpose() * f + ps.null_space * arm.gravity_torque(&k);
+        let ddq = arm.forward_dynamics(&k, &dq, &torque);
+        let x_dd = ps.jacobian * ddq + ps.jacobian_rate_dq;
+        assert!((x_dd - a).amax() < 1e-6 * (1.0 + a.amax()), "{x_dd} {a}");
+        // a null-space torque changes no flange acceleration
+        let extra = ps.null_space * tau;
+        let moved = arm.forward_dynamics(&k, &dq, &(torque + extra));
+        let x_dd2 = ps.jacobian * moved + ps.jacobian_rate_dq;
+        assert!((x_dd2 - x_dd).amax() < 1e-8 * (1.0 + tau.amax()));
+        // the orientation is the tip's rotation
+        let r = ps.orientation.to_rotation_matrix().into_inner();
+        assert!((r - k.tip_rotation).amax() < 1e-14);
+    }
+    assert!(tested > 90, "{tested} regular configurations");
 }

@@ -1,5 +1,6 @@
 """The arm crate's Panda (`tank-impedance arm`) against Pinocchio, from the
-same committed URDF: M, C q', g, the flange's Jacobian and Lambda_p to a
+same committed URDF: M, C q', g, the flange's pose, its Jacobian and J' q',
+Lambda_p, the pose's 6 x 6 Lambda and the null-space projector to a
 relative 1e-9 over 200 random configurations and velocities; M' - 2C
 skew-symmetric to 1e-7 (M' by central differences along q'); one
 forward-dynamics step against Pinocchio's ABA."""
@@ -72,6 +73,21 @@ def test_rigid_body_quantities_equal_pinocchio(pinocchio_panda, random_states):
         lin = jac[:3]
         lambda_p = np.linalg.inv(lin @ np.linalg.inv(m) @ lin.T)
         ddq = pin.aba(model, data, q[k], dq[k], tau[k])
+        # the pose: orientation, J' q' (the classical acceleration at q'' = 0),
+        # the 6 x 6 operational-space inertia and the null-space projector
+        rot = data.oMf[flange].rotation
+        pin.forwardKinematics(model, data, q[k], dq[k], np.zeros(7))
+        pin.updateFramePlacements(model, data)
+        jdot_dq = pin.getFrameClassicalAcceleration(model, data, flange, pin.LOCAL_WORLD_ALIGNED).vector
+        lam6 = np.linalg.inv(jac @ np.linalg.inv(m) @ jac.T)
+        null = np.eye(7) - jac.T @ (np.linalg.inv(m) @ jac.T @ lam6).T
+        quat = np.array(a["quaternion"])
+        w, x, y, z = quat
+        rot_ours = np.array([
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ])
         for name, ours, theirs in [
             ("M", a["m"], m),
             ("C dq", a["c_dq"], c_dq),
@@ -80,6 +96,10 @@ def test_rigid_body_quantities_equal_pinocchio(pinocchio_panda, random_states):
             ("Jacobian", a["jacobian"], jac),
             ("p", a["p"], data.oMf[flange].translation),
             ("Lambda_p", a["lambda_p"], lambda_p),
+            ("flange rotation", rot_ours, rot),
+            ("J' q'", a["jacobian_rate_dq"], jdot_dq),
+            ("Lambda (6x6)", a["lambda"], lam6),
+            ("null-space projector", a["null_space"], null),
             ("ABA", a["ddq"], ddq),
             ("kinetic energy", a["kinetic_energy"], 0.5 * dq[k] @ m @ dq[k]),
             ("potential energy", a["potential_energy"], pin.computePotentialEnergy(model, data, q[k])),
