@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PandaJoints" guid="{3cce3950-860c-5d07-a26b-513800dc1299}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PandaJoints" guid="{b8a23cf1-e5bf-55a2-a7e3-fcb9381f94a9}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PandaJoints" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -544,6 +544,159 @@
     <ScalarVariable name="energy_residual" valueReference="167" description="E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)" causality="output" variability="continuous">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="R[1,1]" valueReference="168" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 1, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[1,2]" valueReference="169" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 1, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[1,3]" valueReference="170" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 1, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[2,1]" valueReference="171" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 2, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[2,2]" valueReference="172" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 2, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[2,3]" valueReference="173" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 2, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[3,1]" valueReference="174" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 3, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[3,2]" valueReference="175" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 3, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="R[3,3]" valueReference="176" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose) (row 3, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1,1]" valueReference="177" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 1, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1,2]" valueReference="178" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 1, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1,3]" valueReference="179" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 1, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1,4]" valueReference="180" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 1, column 4)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1,5]" valueReference="181" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 1, column 5)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1,6]" valueReference="182" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 1, column 6)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[1,7]" valueReference="183" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 1, column 7)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2,1]" valueReference="184" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 2, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2,2]" valueReference="185" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 2, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2,3]" valueReference="186" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 2, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2,4]" valueReference="187" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 2, column 4)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2,5]" valueReference="188" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 2, column 5)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2,6]" valueReference="189" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 2, column 6)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[2,7]" valueReference="190" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 2, column 7)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3,1]" valueReference="191" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 3, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3,2]" valueReference="192" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 3, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3,3]" valueReference="193" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 3, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3,4]" valueReference="194" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 3, column 4)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3,5]" valueReference="195" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 3, column 5)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3,6]" valueReference="196" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 3, column 6)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[3,7]" valueReference="197" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 3, column 7)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[4,1]" valueReference="198" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 4, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[4,2]" valueReference="199" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 4, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[4,3]" valueReference="200" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 4, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[4,4]" valueReference="201" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 4, column 4)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[4,5]" valueReference="202" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 4, column 5)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[4,6]" valueReference="203" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 4, column 6)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[4,7]" valueReference="204" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 4, column 7)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[5,1]" valueReference="205" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 5, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[5,2]" valueReference="206" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 5, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[5,3]" valueReference="207" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 5, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[5,4]" valueReference="208" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 5, column 4)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[5,5]" valueReference="209" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 5, column 5)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[5,6]" valueReference="210" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 5, column 6)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[5,7]" valueReference="211" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 5, column 7)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[6,1]" valueReference="212" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 6, column 1)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[6,2]" valueReference="213" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 6, column 2)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[6,3]" valueReference="214" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 6, column 3)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[6,4]" valueReference="215" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 6, column 4)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[6,5]" valueReference="216" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 6, column 5)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[6,6]" valueReference="217" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 6, column 6)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="J[6,7]" valueReference="218" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED) (row 6, column 7)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -676,6 +829,57 @@
       <Unknown index="166" dependencies=""/>
       <Unknown index="167" dependencies=""/>
       <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
@@ -807,6 +1011,57 @@
       <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
       <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
       <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="205" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="209" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
+      <Unknown index="219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -11,7 +11,7 @@
 //! such output from the model's result. Nothing else has to list it again.
 
 use crate::model::Values;
-use crate::table::{MatVar, Var, VecVar};
+use crate::table::{MatVar, RectVar, Var, VecVar};
 use nalgebra::{SMatrix, SVector};
 
 /// A handle that an output value can be written through: a scalar takes an
@@ -29,6 +29,12 @@ impl Output<f64> for Var {
 impl<const N: usize> Output<&SVector<f64, N>> for VecVar<N> {
     fn write(self, values: &mut Values, value: &SVector<f64, N>) {
         values.set_vector(self, value);
+    }
+}
+
+impl<const R: usize, const C: usize> Output<&SMatrix<f64, R, C>> for RectVar<R, C> {
+    fn write(self, values: &mut Values, value: &SMatrix<f64, R, C>) {
+        values.set_rect(self, value);
     }
 }
 

@@ -45,7 +45,7 @@ pub use instance::{Call, Instance, Integers, Interface, Phase};
 pub use model::{Described, Model, ModelError, ModelFactory, Notice, Values};
 pub use status::{Failure, Logger, Outcome, Status};
 pub use table::{
-    axis, entry, Causality, EnumType, Group, Kind, MatVar, Product, Table, Var, VarSpec,
+    axis, entry, Causality, EnumType, Group, Kind, MatVar, Product, RectVar, Table, Var, VarSpec,
     Variability, VecVar, MAGNITUDE_LIMIT, TIME_REFERENCE,
 };
 

@@ -1,6 +1,6 @@
 //! What the FMI layer asks of a model.
 
-use crate::table::{Kind, MatVar, Table, Var, VecVar};
+use crate::table::{Kind, MatVar, RectVar, Table, Var, VecVar};
 use nalgebra::{SMatrix, SVector};
 
 /// The current value of every variable, indexed by value reference (reals
@@ -45,6 +45,20 @@ impl Values {
     }
     pub fn matrix<const N: usize>(&self, m: MatVar<N>) -> SMatrix<f64, N, N> {
         SMatrix::from_fn(|i, j| self.reals[m.0 as usize + i * N + j])
+    }
+    pub fn rect<const R: usize, const C: usize>(&self, m: RectVar<R, C>) -> SMatrix<f64, R, C> {
+        SMatrix::from_fn(|i, j| self.reals[m.0 as usize + i * C + j])
+    }
+    pub fn set_rect<const R: usize, const C: usize>(
+        &mut self,
+        m: RectVar<R, C>,
+        x: &SMatrix<f64, R, C>,
+    ) {
+        for i in 0..R {
+            for j in 0..C {
+                self.reals[m.0 as usize + i * C + j] = x[(i, j)];
+            }
+        }
     }
     pub fn set_matrix<const N: usize>(&mut self, m: MatVar<N>, x: &SMatrix<f64, N, N>) {
         for i in 0..N {

@@ -89,6 +89,17 @@ pub struct VecVar<const N: usize>(pub u32);
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct MatVar<const N: usize>(pub u32);
 
+/// An R x C matrix `name[i,j]`, row-major consecutive value references
+/// (a Jacobian: 6 x 7).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RectVar<const R: usize, const C: usize>(pub u32);
+
+impl<const R: usize, const C: usize> RectVar<R, C> {
+    pub fn vrs(self) -> impl Iterator<Item = u32> {
+        self.0..self.0 + (R * C) as u32
+    }
+}
+
 impl<const N: usize> VecVar<N> {
     pub fn vrs(self) -> impl Iterator<Item = u32> {
         self.0..self.0 + N as u32
@@ -359,6 +370,26 @@ impl Table {
             s.description = entry(&spec.description, N, i, j);
             s
         })
+    }
+
+    /// `name[i,j]`, row-major, every entry `spec` with its row and column in
+    /// the description.
+    pub fn rect_of<const R: usize, const C: usize>(
+        &mut self,
+        name: &str,
+        spec: VarSpec,
+    ) -> RectVar<R, C> {
+        let first = self.variables.len() as u32;
+        for i in 0..R {
+            for j in 0..C {
+                let mut s = spec.clone();
+                s.name = format!("{name}[{},{}]", i + 1, j + 1);
+                s.description = format!("{} (row {}, column {})", spec.description, i + 1, j + 1);
+                self.push(s);
+            }
+        }
+        self.group(name, first, vec![R, C], " (row 1, column 1)");
+        RectVar(first)
     }
 
     pub fn get(&self, vr: u32) -> Option<&VarSpec> {

@@ -4,7 +4,7 @@
 
 use crate::adapter::{input, output, Adapter};
 use crate::arm::{self, Arm, ArmParams, Books, Ledger, N};
-use fmi_layer::{MatVar, Model, ModelError, Table, Values, VecVar};
+use fmi_layer::{MatVar, Model, ModelError, RectVar, Table, Values, VecVar};
 use tank_impedance_arm::{JointVector, Kinematics};
 
 /// The arm and its kinematics at a communication point.
@@ -49,6 +49,15 @@ fmi_layer::variables! {
         dp: VecVar<3> = t.vector_of("dp", output(Some("m/s"), "Flange velocity in the base frame"))
             => &(o.arm.model.tip_jacobian(&o.k).fixed_rows::<3>(0) * o.arm.plant.state.dq);
         books: Books = Books::declare(t, "Work of tau + tau_ext on the joints since the start");
+        // appended, so that the value references above stay what they were:
+        // what a pose controller reads of a torque-controlled arm (libfranka's
+        // O_T_EE and zero Jacobian)
+        r: MatVar<3> = t.matrix_of("R", output(None,
+            "Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose)"))
+            => &o.k.tip_rotation;
+        jacobian: RectVar<6, N> = t.rect_of("J", output(None,
+            "The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED)"))
+            => &o.arm.model.tip_jacobian(&o.k);
     }
 }
 

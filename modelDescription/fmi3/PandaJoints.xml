@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{020c211c-2535-5c9c-beef-9c9325d39811}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{3d122fb5-6cdd-5b1c-8da1-fba802f15cd6}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PandaJoints" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -103,6 +103,14 @@
     <Float64 name="W_port" valueReference="16" description="Work of tau + tau_ext on the joints since the start" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="E_friction" valueReference="17" description="Energy the joint friction took since the start" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="energy_residual" valueReference="18" description="E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)" causality="output" variability="continuous" declaredType="Energy"/>
+    <Float64 name="R" valueReference="19" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose)" causality="output" variability="continuous">
+      <Dimension start="3"/>
+      <Dimension start="3"/>
+    </Float64>
+    <Float64 name="J" valueReference="20" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED)" causality="output" variability="continuous">
+      <Dimension start="6"/>
+      <Dimension start="7"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies=""/>
@@ -116,6 +124,8 @@
     <Output valueReference="16" dependencies=""/>
     <Output valueReference="17" dependencies=""/>
     <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
+    <Output valueReference="20" dependencies=""/>
     <InitialUnknown valueReference="8" dependencies="1 2 3 4 5"/>
     <InitialUnknown valueReference="9" dependencies="1 2 3 4 5"/>
     <InitialUnknown valueReference="10" dependencies="1 2 3 4 5"/>
@@ -127,5 +137,7 @@
     <InitialUnknown valueReference="16" dependencies="1 2 3 4 5"/>
     <InitialUnknown valueReference="17" dependencies="1 2 3 4 5"/>
     <InitialUnknown valueReference="18" dependencies="1 2 3 4 5"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5"/>
   </ModelStructure>
 </fmiModelDescription>

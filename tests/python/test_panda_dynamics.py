@@ -143,3 +143,41 @@ def test_one_forward_dynamics_step_equals_pinocchio(pinocchio_panda):
     q_ours = pin.integrate(model, q, h * dq_ours)
     q_theirs = pin.integrate(model, q, h * dq_theirs)
     assert np.abs(q_ours - q_theirs).max() < 1e-14
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_joint_fmu_gives_the_flange_pose_and_jacobian_pinocchio_does(pinocchio_panda, fmi):
+    """PandaJoints' outputs R (the flange's rotation) and J (6 x 7), what a
+    pose controller reads of a torque-controlled arm, along a short run from a
+    configuration away from the ready pose: Pinocchio's at the FMU's own q."""
+    from tank_impedance_study.master import Fmu, fmu_path
+
+    model, data = pinocchio_panda
+    flange = model.getFrameId("panda_link8")
+    arm = Fmu("PandaJoints", f"pose-outputs-{fmi}", n=7, fmi=fmi, path=fmu_path("PandaJoints", fmi))
+    q0 = [0.3, -0.6, 0.2, -2.0, 0.4, 1.4, -0.5]
+    if fmi == 2:
+        arm.initialize({f"q0[{i + 1}]": v for i, v in enumerate(q0)})
+    else:
+        arm.initialize({"q0": q0})
+    q_vr, p_vr, r_vr, j_vr = arm.vrs("q"), arm.vrs("p"), arm.vrs("R"), arm.vrs("J")
+    assert (len(r_vr), len(j_vr)) == ((9, 42) if fmi == 2 else (1, 1))
+    worst = {"p": 0.0, "R": 0.0, "J": 0.0}
+    for k in range(50):
+        q = np.array(arm.get(q_vr))
+        pin.forwardKinematics(model, data, q)
+        pin.updateFramePlacements(model, data)
+        jac = pin.computeFrameJacobian(model, data, q, flange, pin.LOCAL_WORLD_ALIGNED)
+        for name, vr, theirs in [
+            ("p", p_vr, data.oMf[flange].translation),
+            ("R", r_vr, data.oMf[flange].rotation),
+            ("J", j_vr, jac),
+        ]:
+            ours = np.array(arm.get(vr)).reshape(np.shape(theirs))
+            worst[name] = max(worst[name], rel(ours, theirs))
+        # no torque: the arm falls, through 50 configurations
+        arm.slave.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    arm.free()
+    print(fmi, {k: f"{v:.1e}" for k, v in worst.items()})
+    for name, err in worst.items():
+        assert err < 1e-9, f"{name}: relative error {err:.2e}"
