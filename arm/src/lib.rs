@@ -43,4 +43,4 @@ pub use model::{Chain, JointMatrix, JointVector};
 pub use nalgebra;
 pub use operational_space::OperationalSpace;
 pub use pose_space::PoseSpace;
-pub use urdf::UrdfError;
+pub use urdf::{JointLimit, UrdfError};

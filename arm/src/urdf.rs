@@ -155,3 +155,43 @@ pub fn chain<const N: usize>(
         gravity,
     ))
 }
+
+/// A joint's limits, as its URDF `<limit>` states them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointLimit {
+    /// Position range, rad.
+    pub lower: f64,
+    pub upper: f64,
+    /// Largest torque, N m.
+    pub effort: f64,
+    /// Largest speed, rad/s.
+    pub velocity: f64,
+}
+
+/// The limits of the named joints, in their order, from the URDF `text`.
+pub fn joint_limits<const N: usize>(
+    text: &str,
+    joints: &[String; N],
+) -> Result<[JointLimit; N], UrdfError> {
+    let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError(e.to_string()))?;
+    let mut out = [JointLimit {
+        lower: 0.0,
+        upper: 0.0,
+        effort: 0.0,
+        velocity: 0.0,
+    }; N];
+    for (limit, name) in out.iter_mut().zip(joints) {
+        let j = robot
+            .joints
+            .iter()
+            .find(|j| &j.name == name)
+            .ok_or_else(|| UrdfError(format!("no joint {name}")))?;
+        *limit = JointLimit {
+            lower: j.limit.lower,
+            upper: j.limit.upper,
+            effort: j.limit.effort,
+            velocity: j.limit.velocity,
+        };
+    }
+    Ok(out)
+}

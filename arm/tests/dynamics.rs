@@ -7,6 +7,7 @@ use tank_impedance_arm::{nalgebra, panda, Chain, JointVector};
 
 /// Deterministic pseudo-random states within the joint limits.
 fn states(count: usize) -> Vec<(JointVector<7>, JointVector<7>, JointVector<7>)> {
+    let limits = panda::limits();
     let mut s: u64 = 0x2026_1217;
     let mut next = move || {
         s = s
@@ -17,7 +18,7 @@ fn states(count: usize) -> Vec<(JointVector<7>, JointVector<7>, JointVector<7>)>
     (0..count)
         .map(|_| {
             let q = JointVector::<7>::from_fn(|i, _| {
-                let (lo, hi) = panda::LIMITS[i];
+                let (lo, hi) = (limits[i].lower, limits[i].upper);
                 lo + (hi - lo) * next()
             });
             let dq = JointVector::<7>::from_fn(|_, _| 4.0 * next() - 2.0);

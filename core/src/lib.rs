@@ -72,6 +72,7 @@ mod controller;
 pub mod elementary;
 mod error;
 mod impedance;
+pub mod limits;
 mod model_error;
 pub mod numbers;
 #[cfg(feature = "std")]
