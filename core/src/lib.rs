@@ -78,6 +78,7 @@ pub mod numbers;
 #[cfg(feature = "std")]
 mod plant;
 pub mod pose;
+pub mod pose_control;
 mod reference;
 mod robot;
 mod sample;

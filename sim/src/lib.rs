@@ -14,6 +14,8 @@
 //!   [`robot_model`]: where they take the robot model from.
 //! * [`panda_cartesian`]: the task-space experiment (`--scenario
 //!   panda-cartesian`): a circle, a table, a new goal.
+//! * [`panda_pose`]: the pose impedance on the Panda (position and
+//!   orientation, joint torques out, the arm's limits).
 
 pub mod arm_plant;
 pub mod contact;
@@ -21,6 +23,7 @@ pub mod contact;
 pub mod csv_sink;
 pub mod panda;
 pub mod panda_cartesian;
+pub mod panda_pose;
 pub mod robot_model;
 pub mod runner;
 pub mod scenario;

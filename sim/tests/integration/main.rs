@@ -6,4 +6,5 @@ mod arm_plant;
 mod delays;
 mod panda_cartesian;
 mod panda_joints;
+mod panda_pose;
 mod published_results;

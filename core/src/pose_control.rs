@@ -1,0 +1,525 @@
+//! A pose impedance with the tank, joint torques out (docs/controller.md
+//! §19): the flange's pose follows `Lambda_d(t) dv' + D_d(t) dv + g(xi;
+//! K_d(t)) = F_ext` on SE(3) ([`crate::pose`]), from what a
+//! torque-controlled arm gives a 1 kHz loop (`q`, `q'`, the flange's pose
+//! and Jacobian, `M`, `C q'`, `g`, a sensed wrench). The controller
+//! computes the operational space itself; the redundant joints get a
+//! posture spring-damper and a joint-limit spring through the dynamically
+//! consistent null-space projector; the torque is clamped to the arm's
+//! bounds and rate.
+//!
+//! The tank books `V_c = 1/2 dv^T Lambda_c dv + 1/2 xi^T K_c xi` from the
+//! measured states (§5), and the valve lets through as much of the
+//! time-varying part as the tank can pay (§6). Without a tank (the
+//! conventional controller) the desired impedance is applied as it is, and
+//! its storage `1/2 dv^T Lambda_d dv + 1/2 xi^T K_d xi` is what the margin
+//! measures.
+
+use crate::config::{ConfigError, TankParams};
+use crate::limits::{JointLimitSpring, TorqueLimits};
+use crate::message;
+use crate::pose::{Pose, PoseError};
+use crate::{Matrix, Vector};
+use nalgebra::{Cholesky, Matrix6, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6};
+
+/// What the controller is told at one sample: the arm's state and model,
+/// the sensed wrench, and the reference with its impedance.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseSample<const J: usize> {
+    pub t: f64,
+    pub q: Vector<J>,
+    pub dq: Vector<J>,
+    /// The flange's pose in the base frame.
+    pub pose: Pose,
+    /// The flange's Jacobian (6 x J): linear rows, then angular.
+    pub jacobian: SMatrix<f64, 6, J>,
+    /// `M(q)`, `C(q, q') q'`, `g(q)`.
+    pub mass: Matrix<J>,
+    pub coriolis: Vector<J>,
+    pub gravity: Vector<J>,
+    /// The external wrench on the flange, `[force; torque]`, base frame.
+    pub wrench: Vector6<f64>,
+    /// The goal pose, its twist and twist rate (base frame).
+    pub goal: Pose,
+    pub goal_twist: Vector6<f64>,
+    pub goal_accel: Vector6<f64>,
+    /// The whole desired impedance at `t`: `Lambda_d`, `D_d`, `K_d` (6 x 6).
+    pub lambda_d: Matrix6<f64>,
+    pub d_d: Matrix6<f64>,
+    pub k_d: Matrix6<f64>,
+    /// The null space's posture.
+    pub posture: Vector<J>,
+    /// `J' q'`, where the arm's model gives it (libfranka does not): else
+    /// it is estimated from the Jacobian's change since the last sample.
+    pub jacobian_rate_dq: Option<Vector6<f64>>,
+}
+
+/// The controller's parameters.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseConfig<const J: usize> {
+    /// The constant impedance the tank books (eq. 22): `Lambda_c`, `D_c`, `K_c`.
+    pub lambda_c: Matrix6<f64>,
+    pub d_c: Matrix6<f64>,
+    pub k_c: Matrix6<f64>,
+    /// `None`: the conventional controller, no tank.
+    pub tank: Option<TankParams>,
+    /// The posture's joint stiffness and damping in the null space.
+    pub k_ns: f64,
+    pub d_ns: f64,
+    /// The smallest realised eigenvalue of `Lambda_d`, as a fraction of
+    /// `Lambda_c`'s smallest.
+    pub inertia_floor: f64,
+    pub torque: Option<TorqueLimits<J>>,
+    pub joint_limits: Option<JointLimitSpring<J>>,
+}
+
+/// Why a sample gets no torque.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum PoseFailure {
+    /// `M` is not positive definite, or `J M^-1 J^T` is singular.
+    Singular { t: f64 },
+    /// An input is not finite.
+    NotFinite { t: f64 },
+}
+
+/// What a commit keeps for the next sample's books.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseMemory<const J: usize> {
+    t: f64,
+    e_p: Vector3<f64>,
+    dv: Vector6<f64>,
+    wrench: Vector6<f64>,
+    storage: f64,
+    tank: f64,
+    jacobian: SMatrix<f64, 6, J>,
+    tau: Vector<J>,
+    port_work: f64,
+    w0: f64,
+}
+
+/// One evaluation: the torque, the wrench it applies, and the books.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseStep<const J: usize> {
+    pub tau: Vector<J>,
+    /// The task wrench `F` before the null space and the clamps.
+    pub wrench: Vector6<f64>,
+    /// The spring's coordinates `xi = [e_p; 2 eps]`.
+    pub error: Vector6<f64>,
+    /// `T` (0 without a tank), the valve (1 without), the recovery damping.
+    pub tank: f64,
+    pub valve: f64,
+    pub recovery: f64,
+    /// The tank the plan predicts for the next sample (0 without a tank).
+    pub predicted: f64,
+    /// The port's work less the storage's increase since the start.
+    pub passivity_margin: f64,
+    /// Whether a torque bound or the rate clamped the torque.
+    pub clamped: bool,
+    memory: PoseMemory<J>,
+}
+
+/// A pose impedance controller, with a tank or without.
+#[derive(Clone, Debug)]
+pub struct PoseController<const J: usize> {
+    cfg: PoseConfig<J>,
+    lambda_c: Cholesky<f64, nalgebra::Const<6>>,
+    floor: f64,
+    memory: Option<PoseMemory<J>>,
+}
+
+/// The largest recovery damping, as a fraction of the error velocity taken
+/// out per step (`1/2`: half of it).
+const RECOVERY_MAX: f64 = 0.5;
+
+/// `exp(w)`: the rotation by `|w|` about `w`.
+fn rotation(w: &Vector3<f64>) -> UnitQuaternion<f64> {
+    UnitQuaternion::from_scaled_axis(*w)
+}
+
+/// Where the arm and the goal are predicted a step `h` on: each twist rate
+/// held (the arm's `a`, the goal's `a_d`), rotations by their mean angular
+/// velocity.
+fn ahead(pose: &Pose, twist: &Vector6<f64>, accel: &Vector6<f64>, h: f64) -> Pose {
+    let lin = |v: &Vector6<f64>| Vector3::new(v[0], v[1], v[2]);
+    let ang = |v: &Vector6<f64>| Vector3::new(v[3], v[4], v[5]);
+    Pose {
+        position: pose.position + lin(twist) * h + lin(accel) * (0.5 * h * h),
+        orientation: rotation(&(ang(twist) * h + ang(accel) * (0.5 * h * h))) * pose.orientation,
+    }
+}
+
+impl<const J: usize> PoseController<J> {
+    pub fn new(cfg: PoseConfig<J>) -> Result<Self, ConfigError> {
+        let lambda_c = Cholesky::new(cfg.lambda_c).ok_or_else(|| {
+            ConfigError::new("Lambda_c", message!("must be symmetric positive definite"))
+        })?;
+        for (name, m) in [("D_c", &cfg.d_c), ("K_c", &cfg.k_c)] {
+            if SymmetricEigen::new((m + m.transpose()) * 0.5)
+                .eigenvalues
+                .min()
+                < -1e-12
+            {
+                return Err(ConfigError::new(
+                    name,
+                    message!("must be positive semi-definite"),
+                ));
+            }
+        }
+        if let Some(t) = cfg.tank {
+            if !(t.t_min > 0.0 && t.t_max > t.t_min && (0.0..=t.t_max).contains(&t.t_0)) {
+                return Err(ConfigError::new(
+                    "T_min",
+                    message!("needs 0 < T_min < T_max and T_0 in [0, T_max]"),
+                ));
+            }
+        }
+        let floor = cfg.inertia_floor * SymmetricEigen::new(cfg.lambda_c).eigenvalues.min();
+        Ok(Self {
+            cfg,
+            lambda_c,
+            floor,
+            memory: None,
+        })
+    }
+
+    /// `Lambda_d` with no eigenvalue below the floor (§4).
+    fn floored(&self, lambda_d: &Matrix6<f64>) -> Matrix6<f64> {
+        let mut eig = SymmetricEigen::new((lambda_d + lambda_d.transpose()) * 0.5);
+        eig.eigenvalues.apply(|l| *l = l.max(self.floor));
+        eig.recompose()
+    }
+
+    /// The storage of a pose error and twist error under `(lambda, k)`.
+    fn storage(
+        lambda: &Matrix6<f64>,
+        k: &Matrix6<f64>,
+        error: &PoseError,
+        dv: &Vector6<f64>,
+    ) -> f64 {
+        0.5 * dv.dot(&(lambda * dv)) + error.potential(k)
+    }
+
+    /// The port's work over a step from `(e_p, dv)` to `(e_p1, dv1)` under a
+    /// held `wrench`: exact for the translation, the trapezoid for the
+    /// rotation (§18).
+    fn port(
+        wrench: &Vector6<f64>,
+        e_p: &Vector3<f64>,
+        dv: &Vector6<f64>,
+        e_p1: &Vector3<f64>,
+        dv1: &Vector6<f64>,
+        h: f64,
+    ) -> f64 {
+        let de = e_p1 - e_p;
+        let rotated = (dv.fixed_rows::<3>(3) + dv1.fixed_rows::<3>(3)) * (0.5 * h);
+        wrench.fixed_rows::<3>(0).dot(&de) + wrench.fixed_rows::<3>(3).dot(&rotated)
+    }
+
+    /// The torque for the next step of (at most) `h`, and the books of the
+    /// step that ended at `s`.
+    pub fn evaluate(&self, s: &PoseSample<J>, h: f64) -> Result<PoseStep<J>, PoseFailure> {
+        let finite =
+            s.q.iter()
+                .chain(s.dq.iter())
+                .chain(s.jacobian.iter())
+                .chain(s.mass.iter())
+                .chain(s.coriolis.iter())
+                .chain(s.gravity.iter())
+                .chain(s.wrench.iter())
+                .chain(s.goal_twist.iter())
+                .chain(s.goal_accel.iter())
+                .chain(s.lambda_d.iter())
+                .chain(s.d_d.iter())
+                .chain(s.k_d.iter())
+                .chain(s.posture.iter())
+                .chain(s.pose.position.iter())
+                .chain(s.goal.position.iter())
+                .all(|x| x.is_finite());
+        if !(finite && h >= 0.0 && h.is_finite()) {
+            return Err(PoseFailure::NotFinite { t: s.t });
+        }
+        let singular = PoseFailure::Singular { t: s.t };
+        // the operational space, from the arm's model
+        let m_inv = Cholesky::new(s.mass).ok_or(singular)?.inverse();
+        let lambda = Cholesky::new(s.jacobian * m_inv * s.jacobian.transpose())
+            .ok_or(singular)?
+            .inverse();
+        let j_bar = m_inv * s.jacobian.transpose() * lambda;
+        let prev = self.memory.as_ref();
+        let dt = prev.map_or(0.0, |m| s.t - m.t);
+        let jdot_dq = match (s.jacobian_rate_dq, prev) {
+            (Some(given), _) => given,
+            (None, Some(m)) if dt > 0.0 => (s.jacobian - m.jacobian) * s.dq / dt,
+            _ => Vector6::zeros(),
+        };
+        let bias = lambda * (s.jacobian * m_inv * s.coriolis - jdot_dq);
+        let task_gravity = j_bar.transpose() * s.gravity;
+        let null_space = Matrix::<J>::identity() - s.jacobian.transpose() * j_bar.transpose();
+
+        // the error and the storage
+        let twist = s.jacobian * s.dq;
+        let dv = twist - s.goal_twist;
+        let error = PoseError::new(&s.pose, &s.goal);
+        let e_p = error.position;
+        let tank_on = self.cfg.tank.is_some();
+        let (lam, k) = if tank_on {
+            (self.cfg.lambda_c, self.cfg.k_c)
+        } else {
+            (self.floored(&s.lambda_d), s.k_d)
+        };
+        let storage = Self::storage(&lam, &k, &error, &dv);
+
+        // 1. the books of the step that ended here
+        let (tank, port_work, w0) = match (prev, self.cfg.tank) {
+            (None, t) => {
+                let t0 = t.map_or(0.0, |t| t.t_0);
+                (t0, 0.0, storage + t0)
+            }
+            (Some(m), t) => {
+                let port = Self::port(&m.wrench, &m.e_p, &m.dv, &e_p, &dv, dt);
+                let tank = t.map_or(0.0, |t| {
+                    (m.tank + port - (storage - m.storage)).min(t.t_max)
+                });
+                (tank, m.port_work + port, m.w0)
+            }
+        };
+
+        // 2. the error accelerations of the constant and the desired impedance
+        let closed = self
+            .lambda_c
+            .solve(&(s.wrench - self.cfg.d_c * dv - error.gradient(&self.cfg.k_c)));
+        let lambda_d = self.floored(&s.lambda_d);
+        let open = Cholesky::new(lambda_d)
+            .ok_or(singular)?
+            .solve(&(s.wrench - s.d_d * dv - error.gradient(&s.k_d)));
+        // what the arm is told besides the error acceleration: the null
+        // space's torque (gravity, posture, joint limits)
+        let mut null_torque = s.gravity - (s.q - s.posture) * self.cfg.k_ns - s.dq * self.cfg.d_ns;
+        if let Some(spring) = &self.cfg.joint_limits {
+            null_torque -= spring.gradient(&s.q);
+        }
+        let null_part = null_space * null_torque;
+        let wrench_for =
+            |e_dd: &Vector6<f64>| lambda * (s.goal_accel + e_dd) + bias + task_gravity - s.wrench;
+        let clamp = |commanded: Vector<J>| match &self.cfg.torque {
+            None => commanded,
+            Some(l) => l.clamp(prev.map(|m| &m.tau), &commanded, dt),
+        };
+        // the error acceleration the arm will have under the clamped torque
+        // (with the model as told): the valve plans for what is applied
+        let realised = |e_dd: &Vector6<f64>| {
+            let tau = clamp(s.jacobian.transpose() * wrench_for(e_dd) + null_part);
+            if self.cfg.torque.is_none() {
+                return *e_dd;
+            }
+            s.jacobian * m_inv * (tau + s.jacobian.transpose() * s.wrench - s.coriolis - s.gravity)
+                + jdot_dq
+                - s.goal_accel
+        };
+        let predict = |commanded: &Vector6<f64>| {
+            let e_dd = realised(commanded);
+            let accel = s.goal_accel + e_dd;
+            let pose1 = ahead(&s.pose, &twist, &accel, h);
+            let goal1 = ahead(&s.goal, &s.goal_twist, &s.goal_accel, h);
+            let dv1 = dv + e_dd * h;
+            let error1 = PoseError::new(&pose1, &goal1);
+            let storage1 = Self::storage(&self.cfg.lambda_c, &self.cfg.k_c, &error1, &dv1);
+            tank + Self::port(&s.wrench, &e_p, &dv, &error1.position, &dv1, h)
+                - (storage1 - storage)
+        };
+        let blend = |v: f64| closed * (1.0 - v) + open * v;
+        let (valve, recovery, e_dd) = match self.cfg.tank {
+            None => (1.0, 0.0, open),
+            Some(t) => {
+                // with a rate limit the torque cannot leave the open valve's
+                // at once: keep what the tank force may draw meanwhile
+                // (its power times the slew's duration)
+                let reserve = match &self.cfg.torque {
+                    Some(l) if l.rate > 0.0 => {
+                        let f_w = self.cfg.lambda_c * (open - closed);
+                        let slew =
+                            (s.jacobian.transpose() * (lambda * (open - closed))).amax() / l.rate;
+                        f_w.dot(&dv).max(0.0) * slew
+                    }
+                    _ => 0.0,
+                };
+                let need = t.t_min + reserve;
+                if predict(&open) >= need || h == 0.0 {
+                    (1.0, 0.0, open)
+                } else if predict(&closed) >= need {
+                    let (mut lo, mut hi) = (0.0, 1.0);
+                    for _ in 0..40 {
+                        let mid = 0.5 * (lo + hi);
+                        if predict(&blend(mid)) >= need {
+                            lo = mid;
+                        } else {
+                            hi = mid;
+                        }
+                    }
+                    (lo, 0.0, blend(lo))
+                } else {
+                    // even a closed valve overdraws: damp the error's motion
+                    // until it does not (§13), at most by RECOVERY_MAX
+                    let damped = |b: f64| closed - dv * (2.0 * b / h);
+                    let (mut lo, mut hi) = (0.0, RECOVERY_MAX);
+                    if predict(&damped(hi)) < need {
+                        lo = hi;
+                    } else {
+                        for _ in 0..40 {
+                            let mid = 0.5 * (lo + hi);
+                            if predict(&damped(mid)) >= need {
+                                hi = mid;
+                            } else {
+                                lo = mid;
+                            }
+                        }
+                        lo = hi;
+                    }
+                    (0.0, lo, damped(lo))
+                }
+            }
+        };
+
+        // 3. the wrench, the joint torques with the null space, the clamps
+        let wrench = wrench_for(&e_dd);
+        let commanded = s.jacobian.transpose() * wrench + null_part;
+        let tau = clamp(commanded);
+        if tau.iter().any(|x| !x.is_finite()) {
+            return Err(PoseFailure::NotFinite { t: s.t });
+        }
+        let clamped = tau != commanded;
+        let predicted = if self.cfg.tank.is_some() {
+            predict(&e_dd)
+        } else {
+            0.0
+        };
+        let w = storage + tank;
+        Ok(PoseStep {
+            tau,
+            wrench,
+            error: error.coordinates(),
+            tank,
+            valve,
+            recovery,
+            predicted,
+            passivity_margin: port_work - (w - w0),
+            clamped,
+            memory: PoseMemory {
+                t: s.t,
+                e_p,
+                dv,
+                wrench: s.wrench,
+                storage,
+                tank,
+                jacobian: s.jacobian,
+                tau,
+                port_work,
+                w0,
+            },
+        })
+    }
+
+    /// Accept an evaluation: its torque is now held.
+    pub fn commit(&mut self, step: &PoseStep<J>) {
+        self.memory = Some(step.memory);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Unit;
+
+    const J: usize = 7;
+
+    fn config(tank: bool) -> PoseConfig<J> {
+        let lambda_c = Matrix6::from_diagonal(&Vector6::new(2.0, 2.0, 2.0, 0.05, 0.05, 0.05));
+        PoseConfig {
+            lambda_c,
+            d_c: lambda_c * 10.0,
+            k_c: lambda_c * 300.0,
+            tank: tank.then_some(TankParams {
+                t_max: 20.0,
+                t_min: 0.1,
+                t_0: 1.0,
+            }),
+            k_ns: 10.0,
+            d_ns: 2.0,
+            inertia_floor: 0.1,
+            torque: None,
+            joint_limits: None,
+        }
+    }
+
+    fn sample(cfg: &PoseConfig<J>, offset: f64) -> PoseSample<J> {
+        let jacobian = SMatrix::<f64, 6, J>::from_fn(|i, j| {
+            ((i * 3 + j * 5) % 7) as f64 * 0.1 - 0.2 + if i == j { 1.0 } else { 0.0 }
+        });
+        let a = Matrix::<J>::from_fn(|i, j| ((i + 2 * j) % 5) as f64 * 0.05);
+        let pose = Pose {
+            position: Vector3::new(0.4, 0.1, 0.5),
+            orientation: UnitQuaternion::from_axis_angle(
+                &Unit::new_normalize(Vector3::new(0.2, 1.0, 0.1)),
+                0.8,
+            ),
+        };
+        let mut goal = pose;
+        goal.position.x += offset;
+        PoseSample {
+            t: 0.0,
+            q: Vector::<J>::from_fn(|i, _| 0.1 * i as f64),
+            dq: Vector::<J>::zeros(),
+            pose,
+            jacobian,
+            mass: a * a.transpose() + Matrix::<J>::identity(),
+            coriolis: Vector::<J>::zeros(),
+            gravity: Vector::<J>::from_fn(|i, _| 3.0 - i as f64),
+            wrench: Vector6::zeros(),
+            goal,
+            goal_twist: Vector6::zeros(),
+            goal_accel: Vector6::zeros(),
+            lambda_d: cfg.lambda_c,
+            d_d: cfg.d_c,
+            k_d: cfg.k_c,
+            posture: Vector::<J>::from_fn(|i, _| 0.1 * i as f64),
+            jacobian_rate_dq: None,
+        }
+    }
+
+    /// At rest at its goal, in its posture, the arm is held against gravity
+    /// and nothing else; the tank keeps `T_0`.
+    #[test]
+    fn at_rest_at_the_goal_it_holds_gravity() {
+        let cfg = config(true);
+        let c = PoseController::new(cfg).unwrap();
+        let s = sample(&cfg, 0.0);
+        let step = c.evaluate(&s, 1e-3).unwrap();
+        assert!(
+            (step.tau - s.gravity).amax() < 1e-9,
+            "{}",
+            step.tau - s.gravity
+        );
+        assert_eq!((step.tank, step.valve), (1.0, 1.0));
+    }
+
+    /// With the desired impedance constant and equal to the constant one,
+    /// the tank controller applies what the conventional one does, and the
+    /// valve is open.
+    #[test]
+    fn with_a_constant_impedance_the_tank_changes_nothing() {
+        let (with, without) = (config(true), config(false));
+        let s = sample(&with, 0.03);
+        let a = PoseController::new(with)
+            .unwrap()
+            .evaluate(&s, 1e-3)
+            .unwrap();
+        let b = PoseController::new(without)
+            .unwrap()
+            .evaluate(&s, 1e-3)
+            .unwrap();
+        assert_eq!(a.valve, 1.0);
+        assert!((a.tau - b.tau).amax() < 1e-12);
+        // the spring pulls the flange toward the goal (+x)
+        assert!(a.wrench[0] > 0.0);
+    }
+}

@@ -1,0 +1,340 @@
+//! The Panda under the pose impedance (docs/controller.md §19), natively:
+//! the flange follows a circle while its orientation swings about a tilted
+//! vertical axis, the translational and rotational stiffness rise and fall
+//! while it moves (the conventional controller then generates energy), a
+//! sensed wrench pushes it, and the null space's posture moves joint 1.
+//! The controller is told what a torque-controlled arm gives (`q`, `q'`,
+//! the flange's pose and Jacobian, `M`, `C q'`, `g`, the wrench) and outputs
+//! joint torques within the Panda's bounds and rate.
+
+use crate::arm_plant::ArmPlant;
+use crate::scenario::Schedule;
+use nalgebra::{Matrix6, Rotation3, UnitQuaternion, Vector3, Vector6};
+use tank_impedance_arm::{panda, JointVector};
+use tank_impedance_core::limits::{JointLimitSpring, TorqueLimits};
+use tank_impedance_core::pose::Pose;
+use tank_impedance_core::pose_control::{PoseConfig, PoseController, PoseFailure, PoseSample};
+use tank_impedance_core::TankParams;
+
+const N: usize = panda::DOF;
+
+/// The experiment's parameters.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseExperiment {
+    pub t_end: f64,
+    pub dt: f64,
+    /// The circle's radius (m) and angular frequency (rad/s), reached over
+    /// `ramp` s from rest.
+    pub radius: f64,
+    pub omega: f64,
+    pub ramp: f64,
+    /// The orientation's swing: amplitude (rad), angular frequency (rad/s).
+    pub swing: f64,
+    pub swing_omega: f64,
+    /// Translational (N/m) and rotational (N m/rad) stiffness, every
+    /// diagonal entry: constant + amplitude sin(omega t).
+    pub stiffness: Schedule,
+    pub rotational_stiffness: Schedule,
+    /// The inertias the tank books: kg and kg m^2; the desired ones are
+    /// these times `1 + inertia_swing sin(inertia_omega t)`.
+    pub mass: f64,
+    pub rotational_inertia: f64,
+    pub inertia_swing: f64,
+    pub inertia_omega: f64,
+    /// Damping ratio of the constant impedance.
+    pub damping_ratio: f64,
+    /// A push: this force along x from `push_time` for `push_duration` s.
+    pub push: f64,
+    pub push_time: f64,
+    pub push_duration: f64,
+    /// Joint 1's posture moves by this (rad), smoothly over 1 s from `posture_time`.
+    pub posture_shift: f64,
+    pub posture_time: f64,
+    pub tank: TankParams,
+    pub payload: f64,
+    /// Whether the controller is given `J' q'` from the model (else it
+    /// estimates it, as from a real arm).
+    pub exact_jacobian_rate: bool,
+    /// The null space's posture stiffness, N m/rad.
+    pub posture_stiffness: f64,
+    /// The Panda's torque bounds and rate on the output (off: unlimited).
+    pub torque_limits: bool,
+}
+
+impl Default for PoseExperiment {
+    fn default() -> Self {
+        Self {
+            t_end: 10.0,
+            dt: 1e-3,
+            radius: 0.1,
+            omega: 2.0,
+            ramp: 1.0,
+            swing: 0.3,
+            swing_omega: 1.5,
+            stiffness: Schedule {
+                constant: 600.0,
+                amplitude: 500.0,
+                omega: 5.0,
+            },
+            rotational_stiffness: Schedule {
+                constant: 30.0,
+                amplitude: 25.0,
+                omega: 5.0,
+            },
+            mass: 2.0,
+            rotational_inertia: 0.05,
+            inertia_swing: 0.5,
+            inertia_omega: 0.5,
+            damping_ratio: 0.3,
+            push: 10.0,
+            // from the stiffness' lowest to its highest: a constant force on a
+            // stiffening spring (the conventional controller's storage grows
+            // by F^2/2 (1/K_0 - 1/K) more than the port supplies)
+            push_time: 4.7,
+            push_duration: 3.2,
+            posture_shift: 0.3,
+            posture_time: 5.0,
+            tank: TankParams {
+                t_max: 20.0,
+                t_min: 0.1,
+                t_0: 1.0,
+            },
+            payload: 0.0,
+            exact_jacobian_rate: false,
+            posture_stiffness: 10.0,
+            torque_limits: true,
+        }
+    }
+}
+
+/// `(b, b', b'')` of the quintic blend from 0 to 1 over `[start, start + d]`.
+fn blend(t: f64, start: f64, d: f64) -> (f64, f64, f64) {
+    if t <= start {
+        return (0.0, 0.0, 0.0);
+    }
+    if t >= start + d {
+        return (1.0, 0.0, 0.0);
+    }
+    let u = (t - start) / d;
+    let u2 = u * u;
+    (
+        u2 * u * (10.0 - 15.0 * u + 6.0 * u2),
+        30.0 * u2 * (1.0 - 2.0 * u + u2) / d,
+        60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (d * d),
+    )
+}
+
+/// One row of a run.
+#[derive(Clone, Copy, Debug)]
+pub struct PoseRow {
+    pub t: f64,
+    pub tau: JointVector<N>,
+    /// `xi = [e_p; 2 eps]`.
+    pub error: Vector6<f64>,
+    pub tank: f64,
+    pub valve: f64,
+    pub recovery: f64,
+    pub predicted: f64,
+    pub passivity_margin: f64,
+    pub clamped: bool,
+}
+
+impl PoseExperiment {
+    /// The goal at t: pose, twist, twist rate, from the flange's start pose.
+    fn goal(&self, start: &Pose, t: f64) -> (Pose, Vector6<f64>, Vector6<f64>) {
+        let (b, b1, b2) = blend(t, 0.0, self.ramp);
+        let (s, c) = (self.omega * t).sin_cos();
+        let w = self.omega;
+        // r b(t) [sin wt, 1 - cos wt, 0] and its derivatives
+        let g = Vector3::new(s, 1.0 - c, 0.0);
+        let g1 = Vector3::new(w * c, w * s, 0.0);
+        let g2 = Vector3::new(-w * w * s, w * w * c, 0.0);
+        let r = self.radius;
+        let p = start.position + (g * b) * r;
+        let v = (g1 * b + g * b1) * r;
+        let a = (g2 * b + g1 * (2.0 * b1) + g * b2) * r;
+        // theta(t) = swing b(t) sin(w_s t) about a tilted vertical axis
+        let axis = Vector3::new(0.3, 0.0, 1.0).normalize();
+        let ws = self.swing_omega;
+        let (ss, cs) = (ws * t).sin_cos();
+        let theta = self.swing * b * ss;
+        let theta1 = self.swing * (b1 * ss + b * ws * cs);
+        let theta2 = self.swing * (b2 * ss + 2.0 * b1 * ws * cs - b * ws * ws * ss);
+        let orientation = UnitQuaternion::from_scaled_axis(axis * theta) * start.orientation;
+        let twist = Vector6::new(
+            v.x,
+            v.y,
+            v.z,
+            axis.x * theta1,
+            axis.y * theta1,
+            axis.z * theta1,
+        );
+        let accel = Vector6::new(
+            a.x,
+            a.y,
+            a.z,
+            axis.x * theta2,
+            axis.y * theta2,
+            axis.z * theta2,
+        );
+        (
+            Pose {
+                position: p,
+                orientation,
+            },
+            twist,
+            accel,
+        )
+    }
+
+    /// The desired impedance at t: `Lambda_d` swinging about `Lambda_c`,
+    /// `K_d` the schedules, `D_d = D_c` (the constant impedance's damping).
+    fn impedance(&self, t: f64) -> (Matrix6<f64>, Matrix6<f64>, Matrix6<f64>) {
+        let lambda = self.lambda_c() * (1.0 + self.inertia_swing * (self.inertia_omega * t).sin());
+        let k = Matrix6::from_diagonal(&Vector6::new(
+            self.stiffness.at(t),
+            self.stiffness.at(t),
+            self.stiffness.at(t),
+            self.rotational_stiffness.at(t),
+            self.rotational_stiffness.at(t),
+            self.rotational_stiffness.at(t),
+        ));
+        (lambda, self.d_c(), k)
+    }
+
+    fn lambda_c(&self) -> Matrix6<f64> {
+        let (m, i) = (self.mass, self.rotational_inertia);
+        Matrix6::from_diagonal(&Vector6::new(m, m, m, i, i, i))
+    }
+
+    fn k_c(&self) -> Matrix6<f64> {
+        let (k, r) = (self.stiffness.constant, self.rotational_stiffness.constant);
+        Matrix6::from_diagonal(&Vector6::new(k, k, k, r, r, r))
+    }
+
+    /// `2 zeta sqrt(k m)` on each axis, for the constant parts.
+    fn d_c(&self) -> Matrix6<f64> {
+        let d = |k: f64, m: f64| 2.0 * self.damping_ratio * (k * m).sqrt();
+        let (t, r) = (
+            d(self.stiffness.constant, self.mass),
+            d(self.rotational_stiffness.constant, self.rotational_inertia),
+        );
+        Matrix6::from_diagonal(&Vector6::new(t, t, t, r, r, r))
+    }
+
+    /// The controller: with the tank, or conventional (`tank = false`), with
+    /// the Panda's torque bounds and rate and a joint-limit spring.
+    pub fn controller(&self, tank: bool) -> PoseController<N> {
+        let limits = panda::limits();
+        PoseController::new(PoseConfig {
+            lambda_c: self.lambda_c(),
+            d_c: self.d_c(),
+            k_c: self.k_c(),
+            tank: tank.then_some(self.tank),
+            k_ns: self.posture_stiffness,
+            d_ns: 2.0,
+            inertia_floor: 0.1,
+            torque: self.torque_limits.then_some(TorqueLimits {
+                max: JointVector::<N>::from_fn(|i, _| limits[i].effort),
+                rate: panda::MAX_TORQUE_RATE,
+            }),
+            joint_limits: Some(JointLimitSpring {
+                lower: JointVector::<N>::from_fn(|i, _| limits[i].lower),
+                upper: JointVector::<N>::from_fn(|i, _| limits[i].upper),
+                margin: 0.1,
+                stiffness: 20.0,
+            }),
+        })
+        .expect("the experiment's parameters are valid")
+    }
+
+    /// Runs the experiment with the tank or conventionally.
+    pub fn run(&self, tank: bool) -> Result<Vec<PoseRow>, PoseFailure> {
+        let model = panda::panda(panda::GRAVITY.into()).expect("the Panda");
+        let q0 = panda::ready();
+        let mut plant = ArmPlant::new(
+            model.with_tip_mass(self.payload),
+            JointVector::<N>::zeros(),
+            q0,
+            JointVector::<N>::zeros(),
+        );
+        let mut controller = self.controller(tank);
+        let flange = |q: &JointVector<N>| {
+            let k = model.kinematics(q);
+            let orientation = UnitQuaternion::from_rotation_matrix(
+                &Rotation3::from_matrix_unchecked(k.tip_rotation),
+            );
+            (
+                Pose {
+                    position: k.tip_origin,
+                    orientation,
+                },
+                k,
+            )
+        };
+        let start = flange(&q0).0;
+        let steps = (self.t_end / self.dt).round() as usize;
+        let mut rows = Vec::with_capacity(steps + 1);
+        for k in 0..=steps {
+            let t = k as f64 * self.dt;
+            let state = plant.state;
+            let (pose, kin) = flange(&state.q);
+            let jacobian = model.tip_jacobian(&kin);
+            let (goal, goal_twist, goal_accel) = self.goal(&start, t);
+            let (lambda_d, d_d, k_d) = self.impedance(t);
+            let pushing = t >= self.push_time && t < self.push_time + self.push_duration;
+            let wrench = Vector6::new(
+                if pushing { self.push } else { 0.0 },
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            );
+            let mut posture = q0;
+            posture[0] += self.posture_shift * blend(t, self.posture_time, 1.0).0;
+            let sample = PoseSample {
+                t,
+                q: state.q,
+                dq: state.dq,
+                pose,
+                jacobian,
+                mass: model.mass_matrix(&kin),
+                coriolis: model.coriolis_matrix(&kin, &state.dq) * state.dq,
+                gravity: model.gravity_torque(&kin),
+                wrench,
+                goal,
+                goal_twist,
+                goal_accel,
+                lambda_d,
+                d_d,
+                k_d,
+                posture,
+                jacobian_rate_dq: self
+                    .exact_jacobian_rate
+                    .then(|| model.tip_jacobian_rate(&kin, &state.dq) * state.dq),
+            };
+            let step = controller.evaluate(&sample, self.dt)?;
+            controller.commit(&step);
+            rows.push(PoseRow {
+                t,
+                tau: step.tau,
+                error: step.error,
+                tank: step.tank,
+                valve: step.valve,
+                recovery: step.recovery,
+                predicted: step.predicted,
+                passivity_margin: step.passivity_margin,
+                clamped: step.clamped,
+            });
+            if k == steps {
+                break;
+            }
+            let applied = step.tau + jacobian.transpose() * wrench;
+            plant
+                .step(&applied, self.dt)
+                .map_err(|_| PoseFailure::NotFinite { t })?;
+        }
+        Ok(rows)
+    }
+}
