@@ -82,8 +82,10 @@ pub enum PoseFailure {
     NotFinite { t: f64 },
 }
 
-/// What a commit keeps for the next sample's books.
-#[derive(Clone, Copy, Debug)]
+/// What a commit keeps for the next sample's books (serializable with the
+/// feature `serde`, to save and restore a controller).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PoseMemory<const J: usize> {
     t: f64,
     e_p: Vector3<f64>,
@@ -422,6 +424,16 @@ impl<const J: usize> PoseController<J> {
     /// Accept an evaluation: its torque is now held.
     pub fn commit(&mut self, step: &PoseStep<J>) {
         self.memory = Some(step.memory);
+    }
+
+    /// What the controller remembers (`None` before its first commit).
+    pub fn state(&self) -> Option<PoseMemory<J>> {
+        self.memory
+    }
+
+    /// Restores what [`Self::state`] returned.
+    pub fn set_state(&mut self, state: Option<PoseMemory<J>>) {
+        self.memory = state;
     }
 }
 

@@ -9,6 +9,7 @@
 //! | `TankImpedanceController7`, `ImpedanceScenario7` | the same, N = 7 | joint-space control of a 7-joint arm |
 //! | `PandaJoints` | [`PandaJointsFmu`] | the Franka Emika Panda in joint space (`tank-impedance-arm`) |
 //! | `PandaCartesian` | [`PandaCartesianFmu`] | the Panda seen from its flange, with Khatib's operational-space quantities |
+//! | `TankImpedancePose` | [`PoseFmu`] | the pose impedance with the tank, joint torques out (7 joints) |
 //! | `NullModel` | [`NullFmu`] | does nothing: a master's own cost |
 //!
 //! Each adapter maps a core type onto its variable table (the one source of
@@ -24,6 +25,7 @@ mod null;
 mod panda_cartesian;
 mod panda_joints;
 mod plant;
+mod pose;
 mod scenario;
 mod units;
 pub mod variables;
@@ -35,6 +37,7 @@ pub use null::NullFmu;
 pub use panda_cartesian::PandaCartesianFmu;
 pub use panda_joints::PandaJointsFmu;
 pub use plant::PlantFmu;
+pub use pose::PoseFmu;
 pub use scenario::ScenarioFmu;
 
 /// Every model in the shared library; `fmi2Instantiate` picks one by GUID,
@@ -51,6 +54,7 @@ pub const FACTORIES: &[ModelFactory] = &[
     factory::<ScenarioFmu<7>>(),
     factory::<PandaJointsFmu>(),
     factory::<PandaCartesianFmu>(),
+    factory::<PoseFmu>(),
 ];
 
 fmi_layer::models!(FACTORIES);

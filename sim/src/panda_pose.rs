@@ -18,6 +18,9 @@ use tank_impedance_core::TankParams;
 
 const N: usize = panda::DOF;
 
+/// The null space's joint damping, N m s/rad.
+pub const POSTURE_DAMPING: f64 = 2.0;
+
 /// The experiment's parameters.
 #[derive(Clone, Copy, Debug)]
 pub struct PoseExperiment {
@@ -202,18 +205,20 @@ impl PoseExperiment {
         (lambda, self.d_c(), k)
     }
 
-    fn lambda_c(&self) -> Matrix6<f64> {
+    /// `Lambda_c`: `mass` on the translation, `rotational_inertia` on the rotation.
+    pub fn lambda_c(&self) -> Matrix6<f64> {
         let (m, i) = (self.mass, self.rotational_inertia);
         Matrix6::from_diagonal(&Vector6::new(m, m, m, i, i, i))
     }
 
-    fn k_c(&self) -> Matrix6<f64> {
+    /// `K_c`: the stiffness schedules' constant parts.
+    pub fn k_c(&self) -> Matrix6<f64> {
         let (k, r) = (self.stiffness.constant, self.rotational_stiffness.constant);
         Matrix6::from_diagonal(&Vector6::new(k, k, k, r, r, r))
     }
 
-    /// `2 zeta sqrt(k m)` on each axis, for the constant parts.
-    fn d_c(&self) -> Matrix6<f64> {
+    /// `D_c`: `2 zeta sqrt(k m)` on each axis, for the constant parts.
+    pub fn d_c(&self) -> Matrix6<f64> {
         let d = |k: f64, m: f64| 2.0 * self.damping_ratio * (k * m).sqrt();
         let (t, r) = (
             d(self.stiffness.constant, self.mass),
@@ -222,17 +227,19 @@ impl PoseExperiment {
         Matrix6::from_diagonal(&Vector6::new(t, t, t, r, r, r))
     }
 
-    /// The controller: with the tank, or conventional (`tank = false`), with
-    /// the Panda's torque bounds and rate and a joint-limit spring.
-    pub fn controller(&self, tank: bool) -> PoseController<N> {
+    /// The controller's parameters: with the tank, or conventional (`tank =
+    /// false`), with the Panda's torque bounds and rate (unless
+    /// `torque_limits` is off) and a joint-limit spring 0.1 rad inside the
+    /// URDF's limits.
+    pub fn config(&self, tank: bool) -> PoseConfig<N> {
         let limits = panda::limits();
-        PoseController::new(PoseConfig {
+        PoseConfig {
             lambda_c: self.lambda_c(),
             d_c: self.d_c(),
             k_c: self.k_c(),
             tank: tank.then_some(self.tank),
             k_ns: self.posture_stiffness,
-            d_ns: 2.0,
+            d_ns: POSTURE_DAMPING,
             inertia_floor: 0.1,
             torque: self.torque_limits.then_some(TorqueLimits {
                 max: JointVector::<N>::from_fn(|i, _| limits[i].effort),
@@ -244,8 +251,11 @@ impl PoseExperiment {
                 margin: 0.1,
                 stiffness: 20.0,
             }),
-        })
-        .expect("the experiment's parameters are valid")
+        }
+    }
+
+    pub fn controller(&self, tank: bool) -> PoseController<N> {
+        PoseController::new(self.config(tank)).expect("the experiment's parameters are valid")
     }
 
     /// Runs the experiment with the tank or conventionally.

@@ -29,6 +29,7 @@ const UNITS: &[(&str, i32, i32, i32)] = &[
     ("kg.m2", 1, 2, 0),
     ("N.m.s/rad", 1, 2, -1),
     ("N.m/rad", 1, 2, -2),
+    ("N.m/s", 1, 2, -3),
 ];
 
 /// A unit's SI base-unit exponents `(kg, m, s)`, for other formats that
@@ -61,6 +62,7 @@ const UNIT_TYPES: &[(&str, &str)] = &[
     ("kg.m2", "Inertia"),
     ("N.m.s/rad", "RotationalDamping"),
     ("N.m/rad", "RotationalStiffness"),
+    ("N.m/s", "TorqueRate"),
 ];
 
 /// The name of the type that carries `unit`.

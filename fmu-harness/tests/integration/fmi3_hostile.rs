@@ -3,7 +3,7 @@
 //! FMI 3.0 co-simulation state machine written here from the standard
 //! (section 4.2, with no event mode, configuration mode or clocks, as the
 //! XML declares); FMU-state round trips that must continue bit for bit; every
-//! error logged; all eleven FMUs at once, one thread each.
+//! error logged; all twelve FMUs at once, one thread each.
 
 use fmi_sys::fmi3::*;
 use fmu_harness::fmi3::{all_ids, fmu3, Fmu3, Instance3, Type, Var};
@@ -33,7 +33,17 @@ struct Subject {
     name: String,
     /// This call is one the standard allows now, with good arguments.
     polite: bool,
+    /// The model's inputs must be a real arm's (a positive definite `M`, a
+    /// rotation matrix): it may refuse arbitrary values when it computes.
+    constrained: bool,
+    /// Arbitrary values were set on an input since the last reset.
+    arbitrary_inputs: bool,
 }
+
+/// Models whose inputs have to describe a real arm and pose, so that a step
+/// on arbitrary input values is refused (fmi3Error, with a message naming
+/// the input) rather than computed.
+const CONSTRAINED_INPUTS: &[&str] = &["TankImpedancePose"];
 
 fn by(fmu: &Fmu3, causality: &str, ty: Type) -> Vec<Var> {
     fmu.vars
@@ -47,7 +57,10 @@ impl Subject {
     fn new(id: &str, seed: u64) -> Self {
         let fmu = fmu3(id);
         let name = format!("hostile3-{id}-{seed}");
+        let constrained = CONSTRAINED_INPUTS.contains(&id);
         Self {
+            constrained,
+            arbitrary_inputs: false,
             fmu,
             i: Instance3::new(fmu, &name),
             state: State::Instantiated,
@@ -128,6 +141,15 @@ impl Subject {
         }
     }
 
+    /// As [`Self::expect`], but a constrained model may refuse to compute
+    /// on the arbitrary inputs it was given (cleanly: a logged message).
+    fn expect_computed(&mut self, what: &str, status: fmi3Status, next: Option<State>) {
+        if next.is_some() && status == ERROR && self.constrained && self.arbitrary_inputs {
+            return self.expect(what, status, None);
+        }
+        self.expect(what, status, next)
+    }
+
     fn outputs(&self) -> Vec<Var> {
         by(self.fmu, "output", Type::Float64)
     }
@@ -182,7 +204,7 @@ impl Subject {
             }
             1 => {
                 let st = unsafe { lib.fmi3ExitInitializationMode(c) };
-                self.expect(
+                self.expect_computed(
                     "ExitInitializationMode",
                     st,
                     (s == Initialization).then_some(Step),
@@ -201,7 +223,7 @@ impl Subject {
                 };
                 let st = self.step(t, h);
                 let ok = s == Step && t == self.time && h > 0.0;
-                self.expect("DoStep", st, ok.then_some(Step));
+                self.expect_computed("DoStep", st, ok.then_some(Step));
                 if ok {
                     self.time += h;
                 }
@@ -216,6 +238,7 @@ impl Subject {
                     let st = unsafe { lib.fmi3Reset(c) };
                     self.expect("Reset", st, Some(Instantiated));
                     self.time = 0.0;
+                    self.arbitrary_inputs = false;
                 }
             }
             7 | 8 => {
@@ -234,7 +257,7 @@ impl Subject {
                     self.read_outputs()
                 };
                 let ok = matches!(s, Initialization | Step | Terminated | Error) && !bad;
-                self.expect("GetFloat64", st, ok.then_some(s));
+                self.expect_computed("GetFloat64", st, ok.then_some(s));
             }
             9 | 10 => {
                 let inputs = by(self.fmu, "input", Type::Float64);
@@ -263,6 +286,7 @@ impl Subject {
                 let st = self.set_floats(&v, &values);
                 let ok = matches!(s, Instantiated | Initialization | Step) && !bad;
                 self.expect("SetFloat64 input", st, ok.then_some(s));
+                self.arbitrary_inputs |= ok;
             }
             11 => {
                 // a fixed parameter: its start values are valid before initialization ends
@@ -343,7 +367,12 @@ impl Subject {
             let mut out = Vec::new();
             for k in 0..5 {
                 for v in &inputs {
-                    let vals: Vec<f64> = (0..v.len.max(1)).map(|j| 0.01 * (k + j) as f64).collect();
+                    // a constrained model continues from its start values
+                    // (an arm's model and pose), the others from any
+                    let vals: Vec<f64> = match me.constrained {
+                        true => v.start.clone(),
+                        false => (0..v.len.max(1)).map(|j| 0.01 * (k + j) as f64).collect(),
+                    };
                     assert_eq!(me.set_floats(v, &vals), OK);
                 }
                 assert_eq!(me.step(me.time, 1e-3), OK, "{}", me.i.last_message());
@@ -386,7 +415,7 @@ fn calls_per_fmu() -> usize {
 #[test]
 fn random_calls_in_every_state_on_every_fmi3_fmu_in_parallel() {
     let ids = all_ids();
-    assert_eq!(ids.len(), 11, "{ids:?}");
+    assert_eq!(ids.len(), 12, "{ids:?}");
     let threads: Vec<_> = ids
         .into_iter()
         .enumerate()
