@@ -1,5 +1,6 @@
 //! One controller step (evaluate + commit) and one plant step, N = 1, 3, 7,
-//! and one 1 ms step of the Panda as a plant (10 RK4 sub-steps).
+//! one 1 ms step of the Panda as a plant (10 RK4 sub-steps), and one step of
+//! the pose controller on the Panda.
 //! `cargo bench --bench step`; docs/performance.md quotes the medians.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
@@ -86,6 +87,78 @@ fn panda_plant_step(c: &mut Criterion) {
     });
 }
 
+/// One step (evaluate + commit) of the pose controller on the Panda at a
+/// moving state, with the null space, the joint-limit spring and the
+/// clamps, and a desired stiffness the tank pays for (docs/controller.md §19).
+fn pose_controller_step(c: &mut Criterion) {
+    use tank_impedance_arm::nalgebra::{Rotation3, UnitQuaternion, Vector6};
+    use tank_impedance_arm::{panda, JointVector};
+    use tank_impedance_core::pose::Pose;
+    use tank_impedance_core::pose_control::PoseSample;
+    use tank_impedance_sim::panda_pose::PoseExperiment;
+    let ex = PoseExperiment::default();
+    let model = panda::panda(panda::GRAVITY.into()).unwrap();
+    let q = panda::ready() + JointVector::<7>::repeat(0.1);
+    let dq = JointVector::<7>::from_fn(|i, _| 0.3 - 0.1 * i as f64);
+    let k = model.kinematics(&q);
+    let pose = Pose {
+        position: k.tip_origin,
+        orientation: UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
+            k.tip_rotation,
+        )),
+    };
+    let mut goal = pose;
+    goal.position.x += 0.01;
+    let mut sample = PoseSample {
+        t: 0.0,
+        q,
+        dq,
+        pose,
+        jacobian: model.tip_jacobian(&k),
+        mass: model.mass_matrix(&k),
+        coriolis: model.coriolis_matrix(&k, &dq) * dq,
+        gravity: model.gravity_torque(&k),
+        wrench: Vector6::new(20.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        goal,
+        goal_twist: Vector6::zeros(),
+        goal_accel: Vector6::zeros(),
+        // less inertia and damping than the constant impedance, more
+        // stiffness: the time-varying part the tank pays for
+        lambda_d: ex.lambda_c() * 0.3,
+        d_d: ex.d_c() * 0.0,
+        k_d: ex.k_c() * 3.0,
+        posture: panda::ready(),
+        jacobian_rate_dq: None,
+    };
+    // the valve open, and searched (a tank at T_min that the stiffness
+    // would overdraw)
+    for (name, t_0) in [
+        ("valve open", ex.tank.t_0),
+        ("valve searched", ex.tank.t_min),
+    ] {
+        let mut controller = PoseExperiment {
+            tank: tank_impedance_core::TankParams { t_0, ..ex.tank },
+            ..ex
+        }
+        .controller(true);
+        let start = sample;
+        let first = controller.evaluate(&sample, 1e-3).unwrap();
+        controller.commit(&first);
+        let valve = first.valve;
+        c.bench_function(
+            &format!("pose controller step (7 joints, {name}: {valve:.2})"),
+            |b| {
+                b.iter(|| {
+                    sample.t += 1e-3;
+                    let step = controller.evaluate(black_box(&sample), 1e-3).unwrap();
+                    black_box(step.valve);
+                })
+            },
+        );
+        sample = start;
+    }
+}
+
 fn all(c: &mut Criterion) {
     controller_step::<1>(c);
     controller_step::<3>(c);
@@ -95,6 +168,7 @@ fn all(c: &mut Criterion) {
     plant_step::<3>(c);
     plant_step::<7>(c);
     panda_plant_step(c);
+    pose_controller_step(c);
 }
 
 criterion_group! {
