@@ -13,7 +13,9 @@ use nalgebra::{Matrix6, Rotation3, UnitQuaternion, Vector3, Vector6};
 use tank_impedance_arm::{panda, JointVector};
 use tank_impedance_core::limits::{JointLimitSpring, TorqueLimits};
 use tank_impedance_core::pose::Pose;
-use tank_impedance_core::pose_control::{PoseConfig, PoseController, PoseFailure, PoseSample};
+use tank_impedance_core::pose_control::{
+    PoseConfig, PoseController, PoseFailure, PoseSample, PoseStep,
+};
 use tank_impedance_core::TankParams;
 
 const N: usize = panda::DOF;
@@ -127,19 +129,11 @@ fn blend(t: f64, start: f64, d: f64) -> (f64, f64, f64) {
     )
 }
 
-/// One row of a run.
+/// One row of a run: the sample's time and what the controller gave.
 #[derive(Clone, Copy, Debug)]
 pub struct PoseRow {
     pub t: f64,
-    pub tau: JointVector<N>,
-    /// `xi = [e_p; 2 eps]`.
-    pub error: Vector6<f64>,
-    pub tank: f64,
-    pub valve: f64,
-    pub recovery: f64,
-    pub predicted: f64,
-    pub passivity_margin: f64,
-    pub clamped: bool,
+    pub step: PoseStep<N>,
 }
 
 impl PoseExperiment {
@@ -326,17 +320,7 @@ impl PoseExperiment {
             };
             let step = controller.evaluate(&sample, self.dt)?;
             controller.commit(&step);
-            rows.push(PoseRow {
-                t,
-                tau: step.tau,
-                error: step.error,
-                tank: step.tank,
-                valve: step.valve,
-                recovery: step.recovery,
-                predicted: step.predicted,
-                passivity_margin: step.passivity_margin,
-                clamped: step.clamped,
-            });
+            rows.push(PoseRow { t, step });
             if k == steps {
                 break;
             }

@@ -58,7 +58,7 @@ fn aarch64_in_linux64_puts_the_aarch64_library_where_old_importers_look() {
         }
         count += 1;
     }
-    assert_eq!(count, 11);
+    assert_eq!(count, tank_impedance_fmus::FACTORIES.len());
     // FMI 3.0 names platforms by tuple: the aarch64 library is aarch64-linux only
     for entry in std::fs::read_dir(out.join("fmi3")).unwrap() {
         let path = entry.unwrap().path();
@@ -71,7 +71,7 @@ fn aarch64_in_linux64_puts_the_aarch64_library_where_old_importers_look() {
         assert_eq!(binaries, [format!("binaries/aarch64-linux/{id}.so")]);
         count += 1;
     }
-    assert_eq!(count, 22);
+    assert_eq!(count, 2 * tank_impedance_fmus::FACTORIES.len());
     let _ = std::fs::remove_dir_all(&out);
 }
 

@@ -34,19 +34,19 @@ fn summary(rows: &[PoseRow], dt: f64) -> Summary {
     let mut last_change = 0.0f64;
     for (k, r) in rows.iter().enumerate() {
         if r.t >= 0.01 {
-            s.min_tank_after_10ms = s.min_tank_after_10ms.min(r.tank);
+            s.min_tank_after_10ms = s.min_tank_after_10ms.min(r.step.tank);
         }
-        s.min_margin = s.min_margin.min(r.passivity_margin);
-        let e = r.error.fixed_rows::<3>(0).norm();
+        s.min_margin = s.min_margin.min(r.step.passivity_margin);
+        let e = r.step.error.fixed_rows::<3>(0).norm();
         s.rms_position += e * e;
         s.max_position = s.max_position.max(e);
-        s.max_rotation = s.max_rotation.max(r.error.fixed_rows::<3>(3).norm());
-        s.over_bound |= (0..7).any(|i| r.tau[i].abs() > limits[i].effort);
-        s.clamped += usize::from(r.clamped);
+        s.max_rotation = s.max_rotation.max(r.step.error.fixed_rows::<3>(3).norm());
+        s.over_bound |= (0..7).any(|i| r.step.tau[i].abs() > limits[i].effort);
+        s.clamped += usize::from(r.step.clamped);
         if k > 0 {
             let p = &rows[k - 1];
-            s.max_rate = s.max_rate.max((r.tau - p.tau).amax() / dt);
-            let change = r.valve - p.valve;
+            s.max_rate = s.max_rate.max((r.step.tau - p.step.tau).amax() / dt);
+            let change = r.step.valve - p.step.valve;
             if change.abs() > 1e-9 {
                 if change * last_change < 0.0 {
                     s.valve_reversals += 1;
@@ -102,9 +102,12 @@ fn the_tank_keeps_the_pose_loop_passive_where_the_conventional_one_is_not() {
             "{}",
             tank.max_rate
         );
-        assert!(rows
+        assert!(rows.iter().all(|r| r
+            .step
+            .tau
             .iter()
-            .all(|r| r.tau.iter().zip(&limits).all(|(t, l)| t.abs() <= l.effort)));
+            .zip(&limits)
+            .all(|(t, l)| t.abs() <= l.effort)));
     }
 }
 
@@ -127,12 +130,12 @@ fn the_posture_moves_no_flange() {
     let moved = soft
         .iter()
         .zip(&stiff)
-        .map(|(a, b)| (a.error.fixed_rows::<3>(0) - b.error.fixed_rows::<3>(0)).norm())
+        .map(|(a, b)| (a.step.error.fixed_rows::<3>(0) - b.step.error.fixed_rows::<3>(0)).norm())
         .fold(0.0, f64::max);
     let torques = soft
         .iter()
         .zip(&stiff)
-        .map(|(a, b)| (a.tau - b.tau).amax())
+        .map(|(a, b)| (a.step.tau - b.step.tau).amax())
         .fold(0.0, f64::max);
     eprintln!("posture stiffness 10 -> 40 N m/rad: the flange moved {moved:.2e} m, torques by up to {torques:.3} N m");
     assert!(torques > 0.1, "the posture did change the torques");
