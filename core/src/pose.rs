@@ -35,6 +35,7 @@ use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
 
 /// A pose in the base frame: a position and an orientation.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Pose {
     pub position: Vector3<f64>,
     pub orientation: UnitQuaternion<f64>,

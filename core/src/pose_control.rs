@@ -97,7 +97,16 @@ pub struct PoseMemory<const J: usize> {
     tau: Vector<J>,
     port_work: f64,
     w0: f64,
+    /// The goal, to tell a jump of it from its motion.
+    goal: Pose,
+    goal_twist: Vector6<f64>,
+    goal_accel: Vector6<f64>,
+    reference_energy: f64,
 }
+
+/// A goal farther than this (m, or rad) from where its twist and twist rate
+/// took it since the last sample has jumped (§19): a new goal at runtime.
+const GOAL_JUMP: f64 = 1e-6;
 
 /// One evaluation: the torque, the wrench it applies, and the books.
 #[derive(Clone, Copy, Debug)]
@@ -113,8 +122,13 @@ pub struct PoseStep<const J: usize> {
     pub recovery: f64,
     /// The tank the plan predicts for the next sample (0 without a tank).
     pub predicted: f64,
-    /// The port's work less the storage's increase since the start.
+    /// The port's work and the goal's jumps less the storage's increase
+    /// since the start.
     pub passivity_margin: f64,
+    /// What the goal's jumps added to the storage since the start (< 0:
+    /// took), and whether it jumped at this sample.
+    pub reference_energy: f64,
+    pub goal_jumped: bool,
     /// Whether a torque bound or the rate clamped the torque.
     pub clamped: bool,
     memory: PoseMemory<J>,
@@ -271,18 +285,38 @@ impl<const J: usize> PoseController<J> {
         };
         let storage = Self::storage(&lam, &k, &error, &dv);
 
-        // 1. the books of the step that ended here
-        let (tank, port_work, w0) = match (prev, self.cfg.tank) {
+        // 1. the books of the step that ended here, as if the goal had moved
+        // as its twist said: a jump of it (a new goal) changes the storage
+        // at once, which is booked as reference_energy, not charged to the
+        // tank (§14 on SE(3))
+        let (tank, port_work, w0, reference_energy, goal_jumped) = match (prev, self.cfg.tank) {
             (None, t) => {
                 let t0 = t.map_or(0.0, |t| t.t_0);
-                (t0, 0.0, storage + t0)
+                (t0, 0.0, storage + t0, 0.0, false)
             }
             (Some(m), t) => {
-                let port = Self::port(&m.wrench, &m.e_p, &m.dv, &e_p, &dv, dt);
+                let assumed = ahead(&m.goal, &m.goal_twist, &m.goal_accel, dt);
+                let jumped = (assumed.position - s.goal.position).norm() > GOAL_JUMP
+                    || assumed.orientation.angle_to(&s.goal.orientation) > GOAL_JUMP;
+                let (e_p_booked, dv_booked, storage_booked) = if jumped {
+                    let error = PoseError::new(&s.pose, &assumed);
+                    let dv = twist - (m.goal_twist + m.goal_accel * dt);
+                    (error.position, dv, Self::storage(&lam, &k, &error, &dv))
+                } else {
+                    (e_p, dv, storage)
+                };
+                let port = Self::port(&m.wrench, &m.e_p, &m.dv, &e_p_booked, &dv_booked, dt);
                 let tank = t.map_or(0.0, |t| {
-                    (m.tank + port - (storage - m.storage)).min(t.t_max)
+                    (m.tank + port - (storage_booked - m.storage)).min(t.t_max)
                 });
-                (tank, m.port_work + port, m.w0)
+                let jump = storage - storage_booked;
+                (
+                    tank,
+                    m.port_work + port,
+                    m.w0,
+                    m.reference_energy + jump,
+                    jumped,
+                )
             }
         };
 
@@ -404,7 +438,9 @@ impl<const J: usize> PoseController<J> {
             valve,
             recovery,
             predicted,
-            passivity_margin: port_work - (w - w0),
+            passivity_margin: port_work + reference_energy - (w - w0),
+            reference_energy,
+            goal_jumped,
             clamped,
             memory: PoseMemory {
                 t: s.t,
@@ -417,6 +453,10 @@ impl<const J: usize> PoseController<J> {
                 tau,
                 port_work,
                 w0,
+                goal: s.goal,
+                goal_twist: s.goal_twist,
+                goal_accel: s.goal_accel,
+                reference_energy,
             },
         })
     }

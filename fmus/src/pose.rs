@@ -120,7 +120,10 @@ fmi_layer::variables! {
             "The port's work less the storage's increase since the start; >= 0 while passive").depends_on(inputs.clone()))
             => o.passivity_margin;
         clamped: Var = t.scalar("clamped", output(None, "1 if a torque bound or the rate limit clamped tau")
-            .depends_on(inputs)) => if o.clamped { 1.0 } else { 0.0 };
+            .depends_on(inputs.clone())) => if o.clamped { 1.0 } else { 0.0 };
+        reference_energy: Var = t.scalar("reference_energy", output(Some("J"),
+            "Energy the goal's jumps added to the storage (< 0: took), summed since the start: booked here, not charged to the tank; passivity_margin counts it as supplied")
+            .depends_on(inputs)) => o.reference_energy;
     }
 }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TankImpedancePose" instantiationToken="{deb85cc7-68fe-5d57-ba10-de7a5f9354cf}" description="Pose (position and orientation) impedance with an energy tank for a 7-joint torque-controlled arm: from q, dq, the flange's pose p, R and Jacobian J, and M, C, g (PandaJoints' outputs), the joint torques tau that make the flange behave like Lambda_d(t) dv' + D_d(t) dv + g(xi; K_d(t)) = F_ext on SE(3) while the tank keeps the loop passive; the redundant joints follow a posture in the null space; tau within the arm's bounds and rate" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TankImpedancePose" instantiationToken="{e9c5603f-db49-51ce-a3c5-d70f321b52b3}" description="Pose (position and orientation) impedance with an energy tank for a 7-joint torque-controlled arm: from q, dq, the flange's pose p, R and Jacobian J, and M, C, g (PandaJoints' outputs), the joint torques tau that make the flange behave like Lambda_d(t) dv' + D_d(t) dv + g(xi; K_d(t)) = F_ext on SE(3) while the tank keeps the loop passive; the redundant joints follow a posture in the null space; tau within the arm's bounds and rate" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TankImpedancePose" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -163,6 +163,7 @@
     <Float64 name="valve" valueReference="40" description="Fraction of the time-varying impedance the tank lets through" causality="output" variability="continuous"/>
     <Float64 name="passivity_margin" valueReference="41" description="The port's work less the storage's increase since the start; &gt;= 0 while passive" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="clamped" valueReference="42" description="1 if a torque bound or the rate limit clamped tau" causality="output" variability="continuous"/>
+    <Float64 name="reference_energy" valueReference="43" description="Energy the goal's jumps added to the storage (&lt; 0: took), summed since the start: booked here, not charged to the tank; passivity_margin counts it as supplied" causality="output" variability="continuous" declaredType="Energy"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="36" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
@@ -172,6 +173,7 @@
     <Output valueReference="40" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <Output valueReference="41" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <Output valueReference="42" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <Output valueReference="43" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
@@ -179,5 +181,6 @@
     <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,8 @@
 //! the flange follows a circle while its orientation swings about a tilted
 //! vertical axis, the translational and rotational stiffness rise and fall
 //! while it moves (the conventional controller then generates energy), a
-//! sensed wrench pushes it, and the null space's posture moves joint 1.
+//! sensed wrench pushes it, the null space's posture moves joint 1, and
+//! the goal jumps up at runtime.
 //! The controller is told what a torque-controlled arm gives (`q`, `q'`,
 //! the flange's pose and Jacobian, `M`, `C q'`, `g`, the wrench) and outputs
 //! joint torques within the Panda's bounds and rate.
@@ -52,6 +53,10 @@ pub struct PoseExperiment {
     pub push: f64,
     pub push_time: f64,
     pub push_duration: f64,
+    /// A new goal at runtime: from `goal_time` on, the goal is `goal_offset`
+    /// (m) higher (a jump of the reference).
+    pub goal_offset: f64,
+    pub goal_time: f64,
     /// Joint 1's posture moves by this (rad), smoothly over 1 s from `posture_time`.
     pub posture_shift: f64,
     pub posture_time: f64,
@@ -97,6 +102,8 @@ impl Default for PoseExperiment {
             // by F^2/2 (1/K_0 - 1/K) more than the port supplies)
             push_time: 4.7,
             push_duration: 3.2,
+            goal_offset: 0.05,
+            goal_time: 8.5,
             posture_shift: 0.3,
             posture_time: 5.0,
             tank: TankParams {
@@ -147,7 +154,10 @@ impl PoseExperiment {
         let g1 = Vector3::new(w * c, w * s, 0.0);
         let g2 = Vector3::new(-w * w * s, w * w * c, 0.0);
         let r = self.radius;
-        let p = start.position + (g * b) * r;
+        let mut p = start.position + (g * b) * r;
+        if t >= self.goal_time {
+            p.z += self.goal_offset;
+        }
         let v = (g1 * b + g * b1) * r;
         let a = (g2 * b + g1 * (2.0 * b1) + g * b2) * r;
         // theta(t) = swing b(t) sin(w_s t) about a tilted vertical axis

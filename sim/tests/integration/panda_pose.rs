@@ -16,6 +16,7 @@ struct Summary {
     over_bound: bool,
     clamped: usize,
     valve_reversals: usize,
+    reference_energy: f64,
 }
 
 fn summary(rows: &[PoseRow], dt: f64) -> Summary {
@@ -30,6 +31,7 @@ fn summary(rows: &[PoseRow], dt: f64) -> Summary {
         over_bound: false,
         clamped: 0,
         valve_reversals: 0,
+        reference_energy: rows.last().map_or(0.0, |r| r.step.reference_energy),
     };
     let mut last_change = 0.0f64;
     for (k, r) in rows.iter().enumerate() {
@@ -73,9 +75,9 @@ fn the_tank_keeps_the_pose_loop_passive_where_the_conventional_one_is_not() {
         for (name, s) in [("conventional", &conventional), ("tank", &tank)] {
             eprintln!(
                 "payload {payload} kg, {name}: T min {:.4} J, margin min {:.3e} J, |e_p| rms {:.4} max {:.4} m, \
-                 |2 eps| max {:.4}, torque rate max {:.0} N m/s, clamped {} steps, valve reversals {}",
+                 |2 eps| max {:.4}, torque rate max {:.0} N m/s, clamped {} steps, valve reversals {}, reference energy {:.4} J",
                 s.min_tank_after_10ms, s.min_margin, s.rms_position, s.max_position, s.max_rotation,
-                s.max_rate, s.clamped, s.valve_reversals
+                s.max_rate, s.clamped, s.valve_reversals, s.reference_energy
             );
         }
         // the stiffness rising under a push generates energy without a tank
