@@ -91,7 +91,7 @@ fn panda_plant_step(c: &mut Criterion) {
 /// moving state, with the null space, the joint-limit spring and the
 /// clamps, and a desired stiffness the tank pays for (docs/controller.md §19).
 fn pose_controller_step(c: &mut Criterion) {
-    use tank_impedance_arm::nalgebra::{Rotation3, UnitQuaternion, Vector6};
+    use tank_impedance_arm::nalgebra::Vector6;
     use tank_impedance_arm::{panda, JointVector};
     use tank_impedance_core::pose::Pose;
     use tank_impedance_core::pose_control::PoseSample;
@@ -103,9 +103,7 @@ fn pose_controller_step(c: &mut Criterion) {
     let k = model.kinematics(&q);
     let pose = Pose {
         position: k.tip_origin,
-        orientation: UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
-            k.tip_rotation,
-        )),
+        orientation: k.tip_orientation(),
     };
     let mut goal = pose;
     goal.position.x += 0.01;

@@ -4,7 +4,7 @@
 
 use crate::model::{Chain, JointVector};
 use crate::spatial::Transform;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 
 /// The joint transforms of one configuration, `^iX_{i-1}` (from the base
 /// for `i = 0`): all that the dynamics algorithms need.
@@ -23,6 +23,13 @@ pub struct Kinematics<const N: usize> {
     /// The tip frame's orientation and origin in the base frame.
     pub tip_rotation: Matrix3<f64>,
     pub tip_origin: Vector3<f64>,
+}
+
+impl<const N: usize> Kinematics<N> {
+    /// The tip frame's orientation as a unit quaternion.
+    pub fn tip_orientation(&self) -> UnitQuaternion<f64> {
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(self.tip_rotation))
+    }
 }
 
 /// The algorithms that need only the joint transforms take either.

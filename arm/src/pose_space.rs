@@ -6,7 +6,7 @@
 
 use crate::data::Kinematics;
 use crate::model::{Chain, JointMatrix, JointVector};
-use nalgebra::{Matrix6, Rotation3, SMatrix, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix6, SMatrix, UnitQuaternion, Vector3, Vector6};
 
 /// The flange's pose and its operational-space quantities at `(q, q')`.
 #[derive(Clone, Copy, Debug)]
@@ -44,9 +44,7 @@ impl<const N: usize> Chain<N> {
         let bias = lambda * (jacobian * m_inv * c_dq - jacobian_rate_dq);
         Some(PoseSpace {
             position: k.tip_origin,
-            orientation: UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(
-                k.tip_rotation,
-            )),
+            orientation: k.tip_orientation(),
             jacobian,
             jacobian_rate_dq,
             lambda,

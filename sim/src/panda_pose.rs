@@ -9,8 +9,9 @@
 //! joint torques within the Panda's bounds and rate.
 
 use crate::arm_plant::ArmPlant;
+use crate::scenario::signals::quintic_blend as blend;
 use crate::scenario::Schedule;
-use nalgebra::{Matrix6, Rotation3, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix6, UnitQuaternion, Vector3, Vector6};
 use tank_impedance_arm::{panda, JointVector};
 use tank_impedance_core::limits::{JointLimitSpring, TorqueLimits};
 use tank_impedance_core::pose::Pose;
@@ -117,23 +118,6 @@ impl Default for PoseExperiment {
             torque_limits: true,
         }
     }
-}
-
-/// `(b, b', b'')` of the quintic blend from 0 to 1 over `[start, start + d]`.
-fn blend(t: f64, start: f64, d: f64) -> (f64, f64, f64) {
-    if t <= start {
-        return (0.0, 0.0, 0.0);
-    }
-    if t >= start + d {
-        return (1.0, 0.0, 0.0);
-    }
-    let u = (t - start) / d;
-    let u2 = u * u;
-    (
-        u2 * u * (10.0 - 15.0 * u + 6.0 * u2),
-        30.0 * u2 * (1.0 - 2.0 * u + u2) / d,
-        60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (d * d),
-    )
 }
 
 /// One row of a run: the sample's time and what the controller gave.
@@ -275,9 +259,7 @@ impl PoseExperiment {
         let mut controller = self.controller(tank);
         let flange = |q: &JointVector<N>| {
             let k = model.kinematics(q);
-            let orientation = UnitQuaternion::from_rotation_matrix(
-                &Rotation3::from_matrix_unchecked(k.tip_rotation),
-            );
+            let orientation = k.tip_orientation();
             (
                 Pose {
                     position: k.tip_origin,

@@ -69,20 +69,25 @@ impl<const N: usize> Default for Axes<N> {
 impl<const N: usize> Axes<N> {
     /// `(b, b', b'')` of the quintic blend at `t`.
     fn blend(&self, t: f64) -> (f64, f64, f64) {
-        let d = self.shift_duration;
-        if t < self.shift_time {
-            (0.0, 0.0, 0.0)
-        } else if t >= self.shift_time + d {
-            (1.0, 0.0, 0.0)
-        } else {
-            let u = (t - self.shift_time) / d;
-            let u2 = u * u;
-            (
-                u2 * u * (10.0 - 15.0 * u + 6.0 * u2),
-                30.0 * u2 * (1.0 - 2.0 * u + u2) / d,
-                60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (d * d),
-            )
-        }
+        quintic_blend(t, self.shift_time, self.shift_duration)
+    }
+}
+
+/// `(b, b', b'')` of the quintic blend from 0 to 1 over `[start, start + d]`:
+/// zero velocity and acceleration at both ends (a smooth move, no jump).
+pub fn quintic_blend(t: f64, start: f64, d: f64) -> (f64, f64, f64) {
+    if t < start {
+        (0.0, 0.0, 0.0)
+    } else if t >= start + d {
+        (1.0, 0.0, 0.0)
+    } else {
+        let u = (t - start) / d;
+        let u2 = u * u;
+        (
+            u2 * u * (10.0 - 15.0 * u + 6.0 * u2),
+            30.0 * u2 * (1.0 - 2.0 * u + u2) / d,
+            60.0 * u * (1.0 - 3.0 * u + 2.0 * u2) / (d * d),
+        )
     }
 }
 
