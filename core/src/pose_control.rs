@@ -364,8 +364,10 @@ impl<const J: usize> PoseController<J> {
                 - (storage1 - storage)
         };
         let blend = |v: f64| closed * (1.0 - v) + open * v;
-        let (valve, recovery, e_dd) = match self.cfg.tank {
-            None => (1.0, 0.0, open),
+        // the valve, the recovery damping, the error acceleration they
+        // command and the tank predicted for it (the search's last value)
+        let (valve, recovery, e_dd, predicted) = match self.cfg.tank {
+            None => (1.0, 0.0, open, 0.0),
             Some(t) => {
                 // with a rate limit the torque cannot leave the open valve's
                 // at once: keep what the tank force may draw meanwhile
@@ -380,38 +382,40 @@ impl<const J: usize> PoseController<J> {
                     _ => 0.0,
                 };
                 let need = t.t_min + reserve;
-                if predict(&open) >= need || h == 0.0 {
-                    (1.0, 0.0, open)
+                let at_open = predict(&open);
+                if at_open >= need || h == 0.0 {
+                    (1.0, 0.0, open, at_open)
                 } else if predict(&closed) >= need {
-                    let (mut lo, mut hi) = (0.0, 1.0);
+                    let (mut lo, mut hi, mut at_lo) = (0.0, 1.0, None);
                     for _ in 0..40 {
                         let mid = 0.5 * (lo + hi);
-                        if predict(&blend(mid)) >= need {
-                            lo = mid;
+                        let at = predict(&blend(mid));
+                        if at >= need {
+                            (lo, at_lo) = (mid, Some(at));
                         } else {
                             hi = mid;
                         }
                     }
-                    (lo, 0.0, blend(lo))
+                    let e_dd = blend(lo);
+                    (lo, 0.0, e_dd, at_lo.unwrap_or_else(|| predict(&e_dd)))
                 } else {
                     // even a closed valve overdraws: damp the error's motion
                     // until it does not (§13), at most by RECOVERY_MAX
                     let damped = |b: f64| closed - dv * (2.0 * b / h);
                     let (mut lo, mut hi) = (0.0, RECOVERY_MAX);
-                    if predict(&damped(hi)) < need {
-                        lo = hi;
-                    } else {
+                    let mut at_hi = predict(&damped(hi));
+                    if at_hi >= need {
                         for _ in 0..40 {
                             let mid = 0.5 * (lo + hi);
-                            if predict(&damped(mid)) >= need {
-                                hi = mid;
+                            let at = predict(&damped(mid));
+                            if at >= need {
+                                (hi, at_hi) = (mid, at);
                             } else {
                                 lo = mid;
                             }
                         }
-                        lo = hi;
                     }
-                    (0.0, lo, damped(lo))
+                    (0.0, hi, damped(hi), at_hi)
                 }
             }
         };
@@ -424,11 +428,6 @@ impl<const J: usize> PoseController<J> {
             return Err(PoseFailure::NotFinite { t: s.t });
         }
         let clamped = tau != commanded;
-        let predicted = if self.cfg.tank.is_some() {
-            predict(&e_dd)
-        } else {
-            0.0
-        };
         let w = storage + tank;
         Ok(PoseStep {
             tau,
