@@ -102,6 +102,10 @@ pub struct PoseMemory<const J: usize> {
     goal_twist: Vector6<f64>,
     goal_accel: Vector6<f64>,
     reference_energy: f64,
+    /// The posture the null space pulled toward (its anchor), and what its
+    /// moves cost since the start.
+    anchor: Vector<J>,
+    posture_energy: f64,
 }
 
 /// A goal farther than this (m, or rad) from where its twist and twist rate
@@ -129,6 +133,12 @@ pub struct PoseStep<const J: usize> {
     /// took), and whether it jumped at this sample.
     pub reference_energy: f64,
     pub goal_jumped: bool,
+    /// The posture the null space pulls toward now: the requested one, or
+    /// as far toward it as the tank could pay (§19).
+    pub posture: Vector<J>,
+    /// What moving the posture put into its spring since the start (paid
+    /// by the tank; < 0: returned to it).
+    pub posture_energy: f64,
     /// Whether a torque bound or the rate clamped the torque.
     pub clamped: bool,
     memory: PoseMemory<J>,
@@ -320,6 +330,16 @@ impl<const J: usize> PoseController<J> {
             }
         };
 
+        // the posture's spring 1/2 k_ns |q - a|^2 stores what a move of its
+        // anchor a puts in at the sample: the tank pays it, and the anchor
+        // moves toward the requested posture as far as the tank can pay
+        let (anchor, posture_cost) = self.posture(s, prev.map(|m| &m.anchor), tank);
+        let tank = match self.cfg.tank {
+            Some(t) => (tank - posture_cost).min(t.t_max),
+            None => tank,
+        };
+        let posture_energy = prev.map_or(0.0, |m| m.posture_energy) + posture_cost;
+
         // 2. the error accelerations of the constant and the desired impedance
         let closed = self
             .lambda_c
@@ -330,7 +350,7 @@ impl<const J: usize> PoseController<J> {
             .solve(&(s.wrench - s.d_d * dv - error.gradient(&s.k_d)));
         // what the arm is told besides the error acceleration: the null
         // space's torque (gravity, posture, joint limits)
-        let mut null_torque = s.gravity - (s.q - s.posture) * self.cfg.k_ns - s.dq * self.cfg.d_ns;
+        let mut null_torque = s.gravity - (s.q - anchor) * self.cfg.k_ns - s.dq * self.cfg.d_ns;
         if let Some(spring) = &self.cfg.joint_limits {
             null_torque -= spring.gradient(&s.q);
         }
@@ -437,9 +457,11 @@ impl<const J: usize> PoseController<J> {
             valve,
             recovery,
             predicted,
-            passivity_margin: port_work + reference_energy - (w - w0),
+            passivity_margin: port_work + reference_energy - (w - w0) - posture_energy,
             reference_energy,
             goal_jumped,
+            posture: anchor,
+            posture_energy,
             clamped,
             memory: PoseMemory {
                 t: s.t,
@@ -456,8 +478,41 @@ impl<const J: usize> PoseController<J> {
                 goal_twist: s.goal_twist,
                 goal_accel: s.goal_accel,
                 reference_energy,
+                anchor,
+                posture_energy,
             },
         })
+    }
+
+    /// The posture's anchor for this sample and what moving it there costs:
+    /// `1/2 k_ns (|q - a'|^2 - |q - a|^2)` at the measured `q`. With a tank,
+    /// `a' = a + beta (q_ns - a)` with the largest `beta` in [0, 1] that
+    /// leaves the tank at `T_min` or above (or takes nothing from it, when it
+    /// is below); without one, the requested posture.
+    fn posture(
+        &self,
+        s: &PoseSample<J>,
+        anchor: Option<&Vector<J>>,
+        tank: f64,
+    ) -> (Vector<J>, f64) {
+        let Some(a) = anchor else {
+            return (s.posture, 0.0);
+        };
+        let k = self.cfg.k_ns;
+        let d = s.posture - a;
+        let (dd, pull) = (d.norm_squared(), (s.q - a).dot(&d));
+        // cost(beta) = k (beta^2 |d|^2 / 2 - beta (q - a).d)
+        let cost = |beta: f64| k * (0.5 * beta * beta * dd - beta * pull);
+        let beta = match self.cfg.tank {
+            Some(t) if k > 0.0 && dd > 0.0 && cost(1.0) > (tank - t.t_min).max(0.0) => {
+                let budget = (tank - t.t_min).max(0.0);
+                // the larger root of cost(beta) = budget
+                ((k * pull + (k * k * pull * pull + 2.0 * k * dd * budget).sqrt()) / (k * dd))
+                    .clamp(0.0, 1.0)
+            }
+            _ => 1.0,
+        };
+        (a + d * beta, cost(beta))
     }
 
     /// Accept an evaluation: its torque is now held.
@@ -551,6 +606,48 @@ mod tests {
             step.tau - s.gravity
         );
         assert_eq!((step.tank, step.valve), (1.0, 1.0));
+    }
+
+    /// A move of the posture is paid by the tank: what its spring gains at
+    /// the sample leaves the tank, and with too little in the tank the
+    /// anchor moves only as far as the tank can pay, never below `T_min`.
+    #[test]
+    fn the_tank_pays_for_moving_the_posture() {
+        let mut cfg = config(true);
+        let t_min = 0.1;
+        cfg.tank = Some(TankParams {
+            t_max: 20.0,
+            t_min,
+            t_0: t_min + 0.01,
+        });
+        let mut c = PoseController::new(cfg).unwrap();
+        let mut s = sample(&cfg, 0.0);
+        let first = c.evaluate(&s, 1e-3).unwrap();
+        c.commit(&first);
+        assert_eq!((first.posture, first.posture_energy), (s.posture, 0.0));
+        // a new posture 0.1 rad away on every joint: 1/2 k 7 (0.1)^2 = 0.35 J
+        // asked, 0.01 J in the tank above T_min
+        s.t = 1e-3;
+        s.posture.add_scalar_mut(0.1);
+        let step = c.evaluate(&s, 1e-3).unwrap();
+        let beta = (step.posture[0] - first.posture[0]) / 0.1;
+        let expected = (2.0 * 0.01 / (cfg.k_ns * 7.0 * 0.01)).sqrt();
+        assert!((beta - expected).abs() < 1e-9, "{beta} {expected}");
+        assert!((step.posture_energy - 0.01).abs() < 1e-12);
+        assert!((step.tank - t_min).abs() < 1e-12, "{}", step.tank);
+        assert!(step.passivity_margin.abs() < 1e-12);
+        // without a tank the posture moves at once; its spring's gain is
+        // counted as generated
+        let mut conventional = PoseController::new(config(false)).unwrap();
+        let mut s0 = sample(&cfg, 0.0);
+        let first = conventional.evaluate(&s0, 1e-3).unwrap();
+        conventional.commit(&first);
+        s0.t = 1e-3;
+        s0.posture.add_scalar_mut(0.1);
+        let step = conventional.evaluate(&s0, 1e-3).unwrap();
+        assert_eq!(step.posture, s0.posture);
+        assert!((step.posture_energy - 0.35).abs() < 1e-12);
+        assert!((step.passivity_margin + 0.35).abs() < 1e-12);
     }
 
     /// With the desired impedance constant and equal to the constant one,

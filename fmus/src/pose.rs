@@ -100,7 +100,7 @@ fmi_layer::variables! {
             "Time-varying part of the desired inertia: Lambda_d(t) = Lambda_c + Lambda_v(t)"));
         d_v: MatVar<6> = t.matrix_of("D_v", input(None, 0.0, "Time-varying part of the desired damping"));
         k_v: MatVar<6> = t.matrix_of("K_v", input(None, 0.0, "Time-varying part of the desired stiffness"));
-        q_ns: VecVar<N> = t.vector_from("q_ns", input(Some("rad"), 0.0, "Posture the null space follows"),
+        q_ns: VecVar<N> = t.vector_from("q_ns", input(Some("rad"), 0.0, "Posture the null space follows, as fast as the tank can pay for moving it"),
             |i| Some(panda::READY[i]));
         let inputs: Vec<u32> = [q, dq, g, q_ns].iter().flat_map(|w| w.vrs())
             .chain(p.vrs()).chain(p_d.vrs()).chain(r.vrs()).chain(r_d.vrs()).chain(jacobian.vrs())
@@ -123,7 +123,13 @@ fmi_layer::variables! {
             .depends_on(inputs.clone())) => if o.clamped { 1.0 } else { 0.0 };
         reference_energy: Var = t.scalar("reference_energy", output(Some("J"),
             "Energy the goal's jumps added to the storage (< 0: took), summed since the start: booked here, not charged to the tank; passivity_margin counts it as supplied")
-            .depends_on(inputs)) => o.reference_energy;
+            .depends_on(inputs.clone())) => o.reference_energy;
+        posture_energy: Var = t.scalar("posture_energy", output(Some("J"),
+            "Energy the posture's moves put into its null-space spring (< 0: returned), summed since the start: paid by the tank, which lets q_ns move only as fast as it can pay")
+            .depends_on(inputs.clone())) => o.posture_energy;
+        posture: VecVar<N> = t.vector_of("q_ns_applied", output(Some("rad"),
+            "The posture the null space pulls toward: q_ns, or as far toward it as the tank could pay")
+            .depends_on(inputs)) => &o.posture;
     }
 }
 

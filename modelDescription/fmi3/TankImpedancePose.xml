@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TankImpedancePose" instantiationToken="{e9c5603f-db49-51ce-a3c5-d70f321b52b3}" description="Pose (position and orientation) impedance with an energy tank for a 7-joint torque-controlled arm: from q, dq, the flange's pose p, R and Jacobian J, and M, C, g (PandaJoints' outputs), the joint torques tau that make the flange behave like Lambda_d(t) dv' + D_d(t) dv + g(xi; K_d(t)) = F_ext on SE(3) while the tank keeps the loop passive; the redundant joints follow a posture in the null space; tau within the arm's bounds and rate" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TankImpedancePose" instantiationToken="{15251c25-48e2-5984-8f69-6f4cc8e06651}" description="Pose (position and orientation) impedance with an energy tank for a 7-joint torque-controlled arm: from q, dq, the flange's pose p, R and Jacobian J, and M, C, g (PandaJoints' outputs), the joint torques tau that make the flange behave like Lambda_d(t) dv' + D_d(t) dv + g(xi; K_d(t)) = F_ext on SE(3) while the tank keeps the loop passive; the redundant joints follow a posture in the null space; tau within the arm's bounds and rate" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TankImpedancePose" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -147,7 +147,7 @@
       <Dimension start="6"/>
       <Dimension start="6"/>
     </Float64>
-    <Float64 name="q_ns" valueReference="35" description="Posture the null space follows" causality="input" variability="continuous" declaredType="Angle" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 -0.7853981633974483 0.0 -2.356194490192345 0.0 1.5707963267948966 0.7853981633974483">
+    <Float64 name="q_ns" valueReference="35" description="Posture the null space follows, as fast as the tank can pay for moving it" causality="input" variability="continuous" declaredType="Angle" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 -0.7853981633974483 0.0 -2.356194490192345 0.0 1.5707963267948966 0.7853981633974483">
       <Dimension start="7"/>
     </Float64>
     <Float64 name="tau" valueReference="36" description="Joint torque, held over the next step" causality="output" variability="continuous" declaredType="Torque">
@@ -164,6 +164,10 @@
     <Float64 name="passivity_margin" valueReference="41" description="The port's work less the storage's increase since the start; &gt;= 0 while passive" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="clamped" valueReference="42" description="1 if a torque bound or the rate limit clamped tau" causality="output" variability="continuous"/>
     <Float64 name="reference_energy" valueReference="43" description="Energy the goal's jumps added to the storage (&lt; 0: took), summed since the start: booked here, not charged to the tank; passivity_margin counts it as supplied" causality="output" variability="continuous" declaredType="Energy"/>
+    <Float64 name="posture_energy" valueReference="44" description="Energy the posture's moves put into its null-space spring (&lt; 0: returned), summed since the start: paid by the tank, which lets q_ns move only as fast as it can pay" causality="output" variability="continuous" declaredType="Energy"/>
+    <Float64 name="q_ns_applied" valueReference="45" description="The posture the null space pulls toward: q_ns, or as far toward it as the tank could pay" causality="output" variability="continuous" declaredType="Angle">
+      <Dimension start="7"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="36" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
@@ -174,6 +178,8 @@
     <Output valueReference="41" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <Output valueReference="42" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <Output valueReference="43" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <Output valueReference="44" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <Output valueReference="45" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
@@ -182,5 +188,7 @@
     <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <InitialUnknown valueReference="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,13 +2,14 @@
 //! the flange follows a circle while its orientation swings about a tilted
 //! vertical axis, the translational and rotational stiffness rise and fall
 //! while it moves (the conventional controller then generates energy), a
-//! sensed wrench pushes it, the null space's posture moves joint 1, and
-//! the goal jumps up at runtime.
+//! sensed wrench pushes it, it presses on a table, the null space's
+//! posture moves joint 1, and the goal jumps up at runtime.
 //! The controller is told what a torque-controlled arm gives (`q`, `q'`,
 //! the flange's pose and Jacobian, `M`, `C q'`, `g`, the wrench) and outputs
 //! joint torques within the Panda's bounds and rate.
 
 use crate::arm_plant::ArmPlant;
+use crate::contact::Table;
 use crate::scenario::signals::quintic_blend as blend;
 use crate::scenario::Schedule;
 use nalgebra::{Matrix6, UnitQuaternion, Vector3, Vector6};
@@ -54,6 +55,18 @@ pub struct PoseExperiment {
     pub push: f64,
     pub push_time: f64,
     pub push_duration: f64,
+    /// The table: this far below the flange's start, m, with this contact
+    /// stiffness, N/m. From `press_time` the goal is lowered by `press_depth`
+    /// (m, deeper than the table, so the flange presses on it) over
+    /// `press_ramp` s, held, and raised again over `press_ramp` s from
+    /// `press_time + press_hold`. The table's force is sensed (at the
+    /// sample) with the push.
+    pub table_depth: f64,
+    pub table_stiffness: f64,
+    pub press_time: f64,
+    pub press_ramp: f64,
+    pub press_hold: f64,
+    pub press_depth: f64,
     /// A new goal at runtime: from `goal_time` on, the goal is `goal_offset`
     /// (m) higher (a jump of the reference).
     pub goal_offset: f64,
@@ -103,6 +116,15 @@ impl Default for PoseExperiment {
             // by F^2/2 (1/K_0 - 1/K) more than the port supplies)
             push_time: 4.7,
             push_duration: 3.2,
+            table_depth: 0.01,
+            table_stiffness: 5e3,
+            // pressed while the stiffness rises (its lowest at 2.2 s, its
+            // highest at 2.83 s): the stiffening spring, held stretched by
+            // the table, stores energy no port supplied
+            press_time: 1.95,
+            press_ramp: 0.5,
+            press_hold: 0.88,
+            press_depth: 0.04,
             goal_offset: 0.05,
             goal_time: 8.5,
             posture_shift: 0.3,
@@ -124,6 +146,10 @@ impl Default for PoseExperiment {
 #[derive(Clone, Copy, Debug)]
 pub struct PoseRow {
     pub t: f64,
+    /// The table's force on the flange at the sample, N (sensed).
+    pub contact: Vector3<f64>,
+    /// The posture requested at the sample.
+    pub posture: JointVector<N>,
     pub step: PoseStep<N>,
 }
 
@@ -142,8 +168,14 @@ impl PoseExperiment {
         if t >= self.goal_time {
             p.z += self.goal_offset;
         }
-        let v = (g1 * b + g * b1) * r;
-        let a = (g2 * b + g1 * (2.0 * b1) + g * b2) * r;
+        let mut v = (g1 * b + g * b1) * r;
+        let mut a = (g2 * b + g1 * (2.0 * b1) + g * b2) * r;
+        // the press: down, held, up
+        let (d0, d1, d2) = blend(t, self.press_time, self.press_ramp);
+        let (u0, u1, u2) = blend(t, self.press_time + self.press_hold, self.press_ramp);
+        p.z -= self.press_depth * (d0 - u0);
+        v.z -= self.press_depth * (d1 - u1);
+        a.z -= self.press_depth * (d2 - u2);
         // theta(t) = swing b(t) sin(w_s t) about a tilted vertical axis
         let axis = Vector3::new(0.3, 0.0, 1.0).normalize();
         let ws = self.swing_omega;
@@ -246,16 +278,18 @@ impl PoseExperiment {
         PoseController::new(self.config(tank)).expect("the experiment's parameters are valid")
     }
 
+    /// The table under the flange's start position.
+    pub fn table(&self, start: &Pose) -> Table {
+        Table {
+            height: start.position.z - self.table_depth,
+            stiffness: self.table_stiffness,
+        }
+    }
+
     /// Runs the experiment with the tank or conventionally.
     pub fn run(&self, tank: bool) -> Result<Vec<PoseRow>, PoseFailure> {
         let model = panda::panda(panda::GRAVITY.into()).expect("the Panda");
         let q0 = panda::ready();
-        let mut plant = ArmPlant::new(
-            model.with_tip_mass(self.payload),
-            JointVector::<N>::zeros(),
-            q0,
-            JointVector::<N>::zeros(),
-        );
         let mut controller = self.controller(tank);
         let flange = |q: &JointVector<N>| {
             let k = model.kinematics(q);
@@ -269,6 +303,13 @@ impl PoseExperiment {
             )
         };
         let start = flange(&q0).0;
+        let mut plant = ArmPlant::new(
+            model.with_tip_mass(self.payload),
+            JointVector::<N>::zeros(),
+            q0,
+            JointVector::<N>::zeros(),
+        )
+        .with_table(self.table(&start));
         let steps = (self.t_end / self.dt).round() as usize;
         let mut rows = Vec::with_capacity(steps + 1);
         for k in 0..=steps {
@@ -279,7 +320,7 @@ impl PoseExperiment {
             let (goal, goal_twist, goal_accel) = self.goal(&start, t);
             let (lambda_d, d_d, k_d) = self.impedance(t);
             let pushing = t >= self.push_time && t < self.push_time + self.push_duration;
-            let wrench = Vector6::new(
+            let push = Vector6::new(
                 if pushing { self.push } else { 0.0 },
                 0.0,
                 0.0,
@@ -287,6 +328,8 @@ impl PoseExperiment {
                 0.0,
                 0.0,
             );
+            let contact = plant.contact_force();
+            let wrench = push + Vector6::new(contact.x, contact.y, contact.z, 0.0, 0.0, 0.0);
             let mut posture = q0;
             posture[0] += self.posture_shift * blend(t, self.posture_time, 1.0).0;
             let sample = PoseSample {
@@ -312,11 +355,17 @@ impl PoseExperiment {
             };
             let step = controller.evaluate(&sample, self.dt)?;
             controller.commit(&step);
-            rows.push(PoseRow { t, step });
+            rows.push(PoseRow {
+                t,
+                contact,
+                posture,
+                step,
+            });
             if k == steps {
                 break;
             }
-            let applied = step.tau + jacobian.transpose() * wrench;
+            // the table acts inside the plant's integration; the push is held
+            let applied = step.tau + jacobian.transpose() * push;
             plant
                 .step(&applied, self.dt)
                 .map_err(|_| PoseFailure::NotFinite { t })?;

@@ -17,6 +17,9 @@ struct Summary {
     clamped: usize,
     valve_reversals: usize,
     reference_energy: f64,
+    posture_energy: f64,
+    /// The largest lag of the posture's anchor behind the requested one, rad.
+    posture_lag: f64,
 }
 
 fn summary(rows: &[PoseRow], dt: f64) -> Summary {
@@ -32,6 +35,8 @@ fn summary(rows: &[PoseRow], dt: f64) -> Summary {
         clamped: 0,
         valve_reversals: 0,
         reference_energy: rows.last().map_or(0.0, |r| r.step.reference_energy),
+        posture_energy: rows.last().map_or(0.0, |r| r.step.posture_energy),
+        posture_lag: 0.0,
     };
     let mut last_change = 0.0f64;
     for (k, r) in rows.iter().enumerate() {
@@ -45,6 +50,7 @@ fn summary(rows: &[PoseRow], dt: f64) -> Summary {
         s.max_rotation = s.max_rotation.max(r.step.error.fixed_rows::<3>(3).norm());
         s.over_bound |= (0..7).any(|i| r.step.tau[i].abs() > limits[i].effort);
         s.clamped += usize::from(r.step.clamped);
+        s.posture_lag = s.posture_lag.max((r.step.posture - r.posture).amax());
         if k > 0 {
             let p = &rows[k - 1];
             s.max_rate = s.max_rate.max((r.step.tau - p.step.tau).amax() / dt);
@@ -75,9 +81,9 @@ fn the_tank_keeps_the_pose_loop_passive_where_the_conventional_one_is_not() {
         for (name, s) in [("conventional", &conventional), ("tank", &tank)] {
             eprintln!(
                 "payload {payload} kg, {name}: T min {:.4} J, margin min {:.3e} J, |e_p| rms {:.4} max {:.4} m, \
-                 |2 eps| max {:.4}, torque rate max {:.0} N m/s, clamped {} steps, valve reversals {}, reference energy {:.4} J",
+                 |2 eps| max {:.4}, torque rate max {:.0} N m/s, clamped {} steps, valve reversals {}, reference energy {:.4} J, posture energy {:.4} J, posture lag {:.2e} rad",
                 s.min_tank_after_10ms, s.min_margin, s.rms_position, s.max_position, s.max_rotation,
-                s.max_rate, s.clamped, s.valve_reversals, s.reference_energy
+                s.max_rate, s.clamped, s.valve_reversals, s.reference_energy, s.posture_energy, s.posture_lag
             );
         }
         // the stiffness rising under a push generates energy without a tank
