@@ -71,6 +71,16 @@ pub struct PoseConfig<const J: usize> {
     pub inertia_floor: f64,
     pub torque: Option<TorqueLimits<J>>,
     pub joint_limits: Option<JointLimitSpring<J>>,
+    /// Reference shaping, as Mayr's and franka_ros's controllers filter
+    /// their goal and stiffness (§19); 0 turns each off.
+    /// `goal_filter` (rad/s): the goal used is a critically damped
+    /// second-order follower of the given one, with the given twist and
+    /// twist rate fed forward, so a smooth goal passes unchanged and a jump
+    /// (a new goal) is approached smoothly, without a jump of the twist.
+    pub goal_filter: f64,
+    /// `impedance_filter` (s): `K_d` and `D_d` through a first-order
+    /// filter with this time constant.
+    pub impedance_filter: f64,
 }
 
 /// Why a sample gets no torque.
@@ -106,6 +116,9 @@ pub struct PoseMemory<const J: usize> {
     /// moves cost since the start.
     anchor: Vector<J>,
     posture_energy: f64,
+    /// The stiffness and damping the impedance filter passed.
+    k_d: Matrix6<f64>,
+    d_d: Matrix6<f64>,
 }
 
 /// A goal farther than this (m, or rad) from where its twist and twist rate
@@ -141,6 +154,10 @@ pub struct PoseStep<const J: usize> {
     pub posture_energy: f64,
     /// Whether a torque bound or the rate clamped the torque.
     pub clamped: bool,
+    /// The goal and the stiffness the controller used (after the
+    /// reference shaping).
+    pub goal: Pose,
+    pub k_d: Matrix6<f64>,
     memory: PoseMemory<J>,
 }
 
@@ -199,6 +216,17 @@ impl<const J: usize> PoseController<J> {
                 ));
             }
         }
+        for (name, v) in [
+            ("goal_filter", cfg.goal_filter),
+            ("impedance_filter", cfg.impedance_filter),
+        ] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(ConfigError::new(
+                    name,
+                    message!("must be finite and >= 0 (0: off)"),
+                ));
+            }
+        }
         let floor = cfg.inertia_floor * SymmetricEigen::new(cfg.lambda_c).eigenvalues.min();
         Ok(Self {
             cfg,
@@ -241,9 +269,41 @@ impl<const J: usize> PoseController<J> {
         wrench.fixed_rows::<3>(0).dot(&de) + wrench.fixed_rows::<3>(3).dot(&rotated)
     }
 
+    /// The sample with its goal and impedance shaped (§19): the goal used
+    /// follows the given one as `a = a_g + 2 w (v_g - v) + w^2 (x_g - x)`,
+    /// held over each step as the books assume, so the goal used never
+    /// jumps; `K_d`, `D_d` move toward the given ones by `1 - exp(-dt/tau)`
+    /// of the way at each sample.
+    fn shaped(&self, s: &PoseSample<J>) -> PoseSample<J> {
+        let Some(m) = self.memory.as_ref() else {
+            return *s;
+        };
+        let dt = s.t - m.t;
+        let mut out = *s;
+        let w = self.cfg.goal_filter;
+        if w > 0.0 {
+            let goal = ahead(&m.goal, &m.goal_twist, &m.goal_accel, dt);
+            let twist = m.goal_twist + m.goal_accel * dt;
+            let off_p = s.goal.position - goal.position;
+            let off_r = (s.goal.orientation * goal.orientation.inverse()).scaled_axis();
+            let off = Vector6::new(off_p.x, off_p.y, off_p.z, off_r.x, off_r.y, off_r.z);
+            out.goal = goal;
+            out.goal_twist = twist;
+            out.goal_accel = s.goal_accel + (s.goal_twist - twist) * (2.0 * w) + off * (w * w);
+        }
+        let tau = self.cfg.impedance_filter;
+        if tau > 0.0 {
+            let a = -(-dt / tau).exp_m1();
+            out.k_d = m.k_d + (s.k_d - m.k_d) * a;
+            out.d_d = m.d_d + (s.d_d - m.d_d) * a;
+        }
+        out
+    }
+
     /// The torque for the next step of (at most) `h`, and the books of the
     /// step that ended at `s`.
-    pub fn evaluate(&self, s: &PoseSample<J>, h: f64) -> Result<PoseStep<J>, PoseFailure> {
+    pub fn evaluate(&self, given: &PoseSample<J>, h: f64) -> Result<PoseStep<J>, PoseFailure> {
+        let s = &self.shaped(given);
         let finite =
             s.q.iter()
                 .chain(s.dq.iter())
@@ -462,6 +522,8 @@ impl<const J: usize> PoseController<J> {
             goal_jumped,
             posture: anchor,
             posture_energy,
+            goal: s.goal,
+            k_d: s.k_d,
             clamped,
             memory: PoseMemory {
                 t: s.t,
@@ -480,6 +542,8 @@ impl<const J: usize> PoseController<J> {
                 reference_energy,
                 anchor,
                 posture_energy,
+                k_d: s.k_d,
+                d_d: s.d_d,
             },
         })
     }
@@ -535,6 +599,7 @@ impl<const J: usize> PoseController<J> {
 mod tests {
     use super::*;
     use nalgebra::Unit;
+    use std::vec::Vec;
 
     const J: usize = 7;
 
@@ -554,6 +619,8 @@ mod tests {
             inertia_floor: 0.1,
             torque: None,
             joint_limits: None,
+            goal_filter: 0.0,
+            impedance_filter: 0.0,
         }
     }
 
@@ -648,6 +715,120 @@ mod tests {
         assert_eq!(step.posture, s0.posture);
         assert!((step.posture_energy - 0.35).abs() < 1e-12);
         assert!((step.passivity_margin + 0.35).abs() < 1e-12);
+    }
+
+    /// Runs samples of `sample(cfg, 0)` every ms with the goal and `K_d`
+    /// `given` at each time; the arm is held where it is.
+    fn shaped_run(
+        cfg: PoseConfig<J>,
+        n: usize,
+        given: impl Fn(f64, &mut PoseSample<J>),
+    ) -> Vec<PoseStep<J>> {
+        let mut c = PoseController::new(cfg).unwrap();
+        (0..n)
+            .map(|k| {
+                let mut s = sample(&cfg, 0.0);
+                s.t = k as f64 * 1e-3;
+                given(s.t, &mut s);
+                let step = c.evaluate(&s, 1e-3).unwrap();
+                c.commit(&step);
+                step
+            })
+            .collect()
+    }
+
+    /// Without the goal filter a new goal is a jump: detected once, and the
+    /// storage it adds (`1/2 k (5 cm)^2`) is booked as reference energy.
+    #[test]
+    fn an_unfiltered_new_goal_is_booked_as_a_jump() {
+        let cfg = config(true);
+        let steps = shaped_run(cfg, 50, |t, s| {
+            if t >= 0.02 {
+                s.goal.position.x += 0.05;
+            }
+        });
+        assert_eq!(steps.iter().filter(|s| s.goal_jumped).count(), 1);
+        let expected = 0.5 * cfg.k_c[(0, 0)] * 0.05 * 0.05;
+        let booked = steps.last().unwrap().reference_energy;
+        assert!((booked - expected).abs() < 1e-12, "{booked}");
+    }
+
+    /// With it the goal used moves smoothly to the new one (no jump of its
+    /// pose or twist, nothing booked as a jump), and a goal that moves
+    /// smoothly with its twist given passes unchanged.
+    #[test]
+    fn the_goal_filter_approaches_a_new_goal_and_passes_a_smooth_one() {
+        let mut cfg = config(true);
+        cfg.goal_filter = 10.0;
+        let axis = Unit::new_normalize(Vector3::new(0.0, 0.0, 1.0));
+        let new = |s: &mut PoseSample<J>| {
+            s.goal.position.x += 0.05;
+            s.goal.orientation = UnitQuaternion::from_axis_angle(&axis, 0.4) * s.goal.orientation;
+        };
+        let steps = shaped_run(cfg, 2000, |t, s| {
+            if t >= 0.02 {
+                new(s)
+            }
+        });
+        let mut target = sample(&cfg, 0.0);
+        new(&mut target);
+        assert!(steps
+            .iter()
+            .all(|s| !s.goal_jumped && s.reference_energy == 0.0));
+        let largest_move = steps
+            .windows(2)
+            .map(|w| (w[1].goal.position - w[0].goal.position).norm())
+            .fold(0.0, f64::max);
+        // a critically damped follower at 10 rad/s: at most w/e of the way per s
+        assert!(
+            largest_move < 0.05 * 10.0 / core::f64::consts::E * 1e-3 * 1.01,
+            "{largest_move}"
+        );
+        let last = steps.last().unwrap().goal;
+        assert!((last.position - target.goal.position).norm() < 1e-5);
+        assert!(last.orientation.angle_to(&target.goal.orientation) < 1e-5);
+        // a goal moving at 0.1 m/s and 0.5 rad/s, its twist given
+        let moving = shaped_run(cfg, 300, |t, s| {
+            s.goal.position.y += 0.1 * t;
+            s.goal.orientation =
+                UnitQuaternion::from_axis_angle(&axis, 0.5 * t) * s.goal.orientation;
+            s.goal_twist = Vector6::new(0.0, 0.1, 0.0, 0.0, 0.0, 0.5);
+        });
+        for (k, step) in moving.iter().enumerate() {
+            let mut s = sample(&cfg, 0.0);
+            let t = k as f64 * 1e-3;
+            s.goal.position.y += 0.1 * t;
+            let r = UnitQuaternion::from_axis_angle(&axis, 0.5 * t) * s.goal.orientation;
+            assert!((step.goal.position - s.goal.position).norm() < 1e-12);
+            assert!(step.goal.orientation.angle_to(&r) < 1e-9);
+        }
+    }
+
+    /// The impedance filter moves `K_d` toward a new one by `1 - exp(-t/tau)`.
+    #[test]
+    fn the_impedance_filter_is_first_order() {
+        let mut cfg = config(true);
+        cfg.impedance_filter = 0.02;
+        let k0 = cfg.k_c;
+        let steps = shaped_run(cfg, 60, |t, s| {
+            if t >= 0.01 {
+                s.k_d = k0 * 2.0;
+            }
+        });
+        for (k, step) in steps.iter().enumerate() {
+            let t = k as f64 * 1e-3;
+            let passed = if t >= 0.01 {
+                1.0 - (-(t - 0.01 + 1e-3) / 0.02).exp()
+            } else {
+                0.0
+            };
+            let expected = k0 * (1.0 + passed);
+            assert!(
+                (step.k_d - expected).amax() < 1e-9,
+                "t {t}: {}",
+                step.k_d[(0, 0)]
+            );
+        }
     }
 
     /// With the desired impedance constant and equal to the constant one,

@@ -130,6 +130,13 @@ fmi_layer::variables! {
         posture: VecVar<N> = t.vector_of("q_ns_applied", output(Some("rad"),
             "The posture the null space pulls toward: q_ns, or as far toward it as the tank could pay")
             .depends_on(inputs)) => &o.posture;
+        // (appended: the value references above stay)
+        goal_filter: Var = t.scalar("goal_filter", param(Some("rad/s"), ex.goal_filter,
+            "The goal used follows p_d, R_d as a critically damped second-order filter of this frequency, with v_d and a_d \
+             fed forward: a smooth goal passes unchanged, a jump (a new goal) is approached smoothly (0: off; a jump is \
+             then booked as reference_energy)").min(0.0));
+        impedance_filter: Var = t.scalar("impedance_filter", param(Some("s"), ex.impedance_filter,
+            "Time constant of a first-order filter on K_d and D_d (0: off)").min(0.0));
     }
 }
 
@@ -205,6 +212,8 @@ impl PoseFmu {
                 margin: v.real(w.limit_margin),
                 stiffness,
             }),
+            goal_filter: v.real(w.goal_filter),
+            impedance_filter: v.real(w.impedance_filter),
         })
     }
 

@@ -71,6 +71,11 @@ pub struct PoseExperiment {
     /// (m) higher (a jump of the reference).
     pub goal_offset: f64,
     pub goal_time: f64,
+    /// The controller's reference shaping (§19): the goal follower's
+    /// frequency, rad/s, and the stiffness and damping filter's time
+    /// constant, s (0: off).
+    pub goal_filter: f64,
+    pub impedance_filter: f64,
     /// Joint 1's posture moves by this (rad), smoothly over 1 s from `posture_time`.
     pub posture_shift: f64,
     pub posture_time: f64,
@@ -127,6 +132,8 @@ impl Default for PoseExperiment {
             press_depth: 0.04,
             goal_offset: 0.05,
             goal_time: 8.5,
+            goal_filter: 10.0,
+            impedance_filter: 0.02,
             posture_shift: 0.3,
             posture_time: 5.0,
             tank: TankParams {
@@ -271,6 +278,8 @@ impl PoseExperiment {
                 margin: 0.1,
                 stiffness: 20.0,
             }),
+            goal_filter: self.goal_filter,
+            impedance_filter: self.impedance_filter,
         }
     }
 
