@@ -12,7 +12,8 @@
 #
 # Then the Panda's joint-space and task-space experiments (docs/panda.md),
 # natively, into dist/panda/ and dist/panda-cartesian/, with their plots, and
-# their SSP packages in fmpy (dist/panda-ssp/).
+# their SSP packages in fmpy (dist/panda-ssp/); and the pose experiment
+# (docs/results.md) into dist/panda-pose/.
 set -euo pipefail
 cd "$(dirname "$0")"
 every=10 t_end=100 out=dist platforms=linux64
@@ -54,6 +55,10 @@ for experiment in panda-joints panda-cartesian; do
     done
 done
 .venv/bin/python examples/panda_plots.py --csv "$out" --out "$out/plots"
+# The pose impedance (docs/results.md): 10 s, the tank and the conventional
+# controller, no payload and an unknown 1 kg one; it prints the table
+./target/release/tank-impedance pose --out "$out/panda-pose"
+.venv/bin/python examples/panda_pose_plots.py --csv "$out/panda-pose" --out "$out/plots"
 # ... and the same as SSP packages in fmpy: every parameter set of
 # PandaJointExperiment.ssp and PandaCartesianExperiment.ssp against the
 # native runs above, bit for bit (it exits 1 where not)

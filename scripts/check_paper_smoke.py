@@ -5,7 +5,8 @@
 DIR is the smoke output (dist/smoke), LOG its standard output. Every run the
 paper command makes must have its CSV (one row per step, plus the header) and
 its JSON summary; each preset's plot must be a PNG (and the Panda
-experiment's runs and plots must be there, none diverged); and the fmpy
+experiments' runs and plots must be there, none diverged, the pose
+experiment's tank within its bounds); and the fmpy
 co-simulation's table must equal the native runner's, cell for cell (the two
 masters are the same loop, bit for bit, so their printed digits agree).
 """
@@ -73,6 +74,18 @@ def main(out: Path, log: Path) -> list[str]:
         for parameter_set in ["inputs", "frozen", "inputs-payload1", "frozen-payload1"]:
             if not (out / "panda-ssp" / f"{package}-{parameter_set}.json").exists():
                 problems.append(f"{package}.ssp's {parameter_set} left no summary in fmpy")
+    for payload in [0, 1]:
+        for c in ["conventional", "tank"]:
+            base = out / "panda-pose" / f"{c}-payload{payload}"
+            summary = json.loads(base.with_suffix(".json").read_text())
+            rows = base.with_suffix(".csv").read_text().splitlines()
+            if len(rows) != 10_002:
+                problems.append(f"{base}.csv: {len(rows)} lines for 10 000 steps")
+            if c == "tank" and (summary["tank_min"] < 0.065 or summary["margin_min"] < -1e-9):
+                problems.append(f"{base}: the tank went below 0.65 T_min or the margin below -1e-9 J: {summary}")
+        png = out / "plots" / f"panda-pose-payload{payload}.png"
+        if not png.read_bytes().startswith(b"\x89PNG"):
+            problems.append(f"{png}: not a PNG")
     for tank in ["quadratic", "exponential"]:
         if not (out / "paper" / f"paper-step-{tank}-T0_1e0.json").exists():
             problems.append(f"the paper update's {tank} run left no summary")
@@ -85,4 +98,4 @@ if __name__ == "__main__":
         print(f"check_paper_smoke: {p}", file=sys.stderr)
     if found:
         sys.exit(1)
-    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs, 24 Panda runs and 8 Panda SSP runs, their CSVs, summaries and plots; fmpy equals the native runner")
+    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs, 24 Panda runs, 8 Panda SSP runs and 4 pose runs, their CSVs, summaries and plots; fmpy equals the native runner")

@@ -171,6 +171,14 @@ enum Command {
         #[arg(long, default_value_t = 100.0)]
         t_end: f64,
     },
+    /// The Panda's pose experiment (docs/results.md, "The pose impedance on
+    /// the Panda"): the tank and the conventional controller, no payload
+    /// and an unknown 1 kg one; every row as CSV and a JSON summary per run;
+    /// prints the table.
+    Pose {
+        #[arg(long, default_value = "dist/panda-pose")]
+        out: PathBuf,
+    },
     /// The Panda model's rigid-body quantities (M, C, g, the flange's
     /// Jacobian, the forward dynamics) for each JSON line of stdin
     /// (`{"q": [7], "dq": [7], "tau": [7]}`), one JSON line each on stdout.
@@ -498,6 +506,32 @@ fn plan(path: &Path, engine: EngineArg) -> Result<(), Failure> {
     Ok(())
 }
 
+fn pose(out: &Path) -> Result<(), Failure> {
+    use sim::panda_pose::{runs, table, write_rows, PoseSummary};
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut summaries = Vec::new();
+    for (payload, name, ex, tank) in runs() {
+        let rows = ex
+            .run(tank)
+            .map_err(|e| format!("the pose experiment ({name}, payload {payload} kg): {e:?}"))?;
+        let base = out.join(format!("{name}-payload{payload}"));
+        let csv = base.with_extension("csv");
+        let file = std::fs::File::create(&csv).map_err(|e| format!("{}: {e}", csv.display()))?;
+        write_rows(std::io::BufWriter::new(file), &rows)
+            .map_err(|e| format!("{}: {e}", csv.display()))?;
+        let summary = PoseSummary::of(&rows, tank);
+        let json = base.with_extension("json");
+        std::fs::write(
+            &json,
+            serde_json::to_string_pretty(&summary).expect("a summary serializes"),
+        )
+        .map_err(|e| format!("{}: {e}", json.display()))?;
+        summaries.push((payload, name, summary));
+    }
+    print!("{}", table(&summaries));
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -521,6 +555,7 @@ fn main() -> ExitCode {
             csv_every,
             t_end,
         } => paper(&out, csv_every, t_end),
+        Command::Pose { out } => pose(&out),
         Command::Arm => arm::run(),
     };
     match result {

@@ -4,119 +4,52 @@
 //! follows its pose.
 
 use tank_impedance_arm::panda;
-use tank_impedance_sim::panda_pose::{PoseExperiment, PoseRow};
+use tank_impedance_sim::panda_pose::{runs, table, PoseExperiment, PoseSummary};
 
-struct Summary {
-    min_tank_after_10ms: f64,
-    min_margin: f64,
-    rms_position: f64,
-    max_position: f64,
-    max_rotation: f64,
-    max_rate: f64,
-    over_bound: bool,
-    clamped: usize,
-    valve_reversals: usize,
-    reference_energy: f64,
-    posture_energy: f64,
-    /// The largest lag of the posture's anchor behind the requested one, rad.
-    posture_lag: f64,
-}
-
-fn summary(rows: &[PoseRow], dt: f64) -> Summary {
-    let limits = panda::limits();
-    let mut s = Summary {
-        min_tank_after_10ms: f64::INFINITY,
-        min_margin: f64::INFINITY,
-        rms_position: 0.0,
-        max_position: 0.0,
-        max_rotation: 0.0,
-        max_rate: 0.0,
-        over_bound: false,
-        clamped: 0,
-        valve_reversals: 0,
-        reference_energy: rows.last().map_or(0.0, |r| r.step.reference_energy),
-        posture_energy: rows.last().map_or(0.0, |r| r.step.posture_energy),
-        posture_lag: 0.0,
-    };
-    let mut last_change = 0.0f64;
-    for (k, r) in rows.iter().enumerate() {
-        if r.t >= 0.01 {
-            s.min_tank_after_10ms = s.min_tank_after_10ms.min(r.step.tank);
-        }
-        s.min_margin = s.min_margin.min(r.step.passivity_margin);
-        let e = r.step.error.fixed_rows::<3>(0).norm();
-        s.rms_position += e * e;
-        s.max_position = s.max_position.max(e);
-        s.max_rotation = s.max_rotation.max(r.step.error.fixed_rows::<3>(3).norm());
-        s.over_bound |= (0..7).any(|i| r.step.tau[i].abs() > limits[i].effort);
-        s.clamped += usize::from(r.step.clamped);
-        s.posture_lag = s.posture_lag.max((r.step.posture - r.posture).amax());
-        if k > 0 {
-            let p = &rows[k - 1];
-            s.max_rate = s.max_rate.max((r.step.tau - p.step.tau).amax() / dt);
-            let change = r.step.valve - p.step.valve;
-            if change.abs() > 1e-9 {
-                if change * last_change < 0.0 {
-                    s.valve_reversals += 1;
-                }
-                last_change = change;
-            }
-        }
-    }
-    s.rms_position = (s.rms_position / rows.len() as f64).sqrt();
-    s
-}
-
+/// The four published runs: the tank keeps the loop passive where the
+/// conventional controller generates energy, within the Panda's bounds and
+/// rate, and docs/results.md's table is what they measure, cell for cell.
 #[test]
 fn the_tank_keeps_the_pose_loop_passive_where_the_conventional_one_is_not() {
     let limits = panda::limits();
-    for payload in [0.0, 1.0] {
-        let ex = PoseExperiment {
-            payload,
-            ..Default::default()
-        };
-        let conventional = summary(&ex.run(false).expect("no failure"), ex.dt);
-        let rows = ex.run(true).expect("no failure");
-        let tank = summary(&rows, ex.dt);
-        for (name, s) in [("conventional", &conventional), ("tank", &tank)] {
-            eprintln!(
-                "payload {payload} kg, {name}: T min {:.4} J, margin min {:.3e} J, |e_p| rms {:.4} max {:.4} m, \
-                 |2 eps| max {:.4}, torque rate max {:.0} N m/s, clamped {} steps, valve reversals {}, reference energy {:.4} J, posture energy {:.4} J, posture lag {:.2e} rad",
-                s.min_tank_after_10ms, s.min_margin, s.rms_position, s.max_position, s.max_rotation,
-                s.max_rate, s.clamped, s.valve_reversals, s.reference_energy, s.posture_energy, s.posture_lag
-            );
-        }
-        // the stiffness rising under a push generates energy without a tank
-        assert!(
-            conventional.min_margin < -0.1,
-            "{}",
-            conventional.min_margin
-        );
-        let t_min = ex.tank.t_min;
-        assert!(
-            tank.min_tank_after_10ms >= 0.65 * t_min,
-            "T {}",
-            tank.min_tank_after_10ms
-        );
-        assert!(tank.min_margin >= -1e-9, "margin {}", tank.min_margin);
-        assert!(
-            tank.max_position < 0.15 && tank.max_rotation < 0.2,
-            "diverged"
-        );
-        // the output within the Panda's bounds and rate
-        assert!(!tank.over_bound && !conventional.over_bound);
-        assert!(
-            tank.max_rate <= panda::MAX_TORQUE_RATE * (1.0 + 1e-9),
-            "{}",
-            tank.max_rate
-        );
+    let mut summaries = Vec::new();
+    for (payload, name, ex, tank) in runs() {
+        let rows = ex.run(tank).expect("no failure");
+        let s = PoseSummary::of(&rows, tank);
+        eprintln!("payload {payload} kg, {name}: {s:?}");
+        // the output within the Panda's bounds and rate, every sample
+        assert!(!s.over_bound);
         assert!(rows.iter().all(|r| r
             .step
             .tau
             .iter()
             .zip(&limits)
             .all(|(t, l)| t.abs() <= l.effort)));
+        assert!(
+            s.torque_rate_max <= panda::MAX_TORQUE_RATE * (1.0 + 1e-9),
+            "{}",
+            s.torque_rate_max
+        );
+        assert!(s.position_max < 0.15 && s.rotation_max < 0.2, "diverged");
+        assert!(s.contact_max > 5.0, "it pressed on the table");
+        match s.tank_min {
+            Some(t) => {
+                assert!(t >= 0.65 * ex.tank.t_min, "T {t}");
+                assert!(s.margin_min >= -1e-9, "margin {}", s.margin_min);
+            }
+            // the stiffness rising under a push and a press generates energy
+            None => assert!(s.margin_min < -0.1, "{}", s.margin_min),
+        }
+        summaries.push((payload, name, s));
     }
+    let published =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/results.md"))
+            .expect("docs/results.md");
+    let measured = table(&summaries);
+    assert!(
+        published.contains(&measured),
+        "docs/results.md's pose table is not what the runs measure; they measure:\n{measured}"
+    );
 }
 
 /// Moving the posture's stiffness moves the redundant joints, not the

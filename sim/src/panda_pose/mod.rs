@@ -8,6 +8,13 @@
 //! the flange's pose and Jacobian, `M`, `C q'`, `g`, the wrench) and outputs
 //! joint torques within the Panda's bounds and rate.
 
+#[cfg(feature = "files")]
+mod rows_csv;
+mod summary;
+#[cfg(feature = "files")]
+pub use rows_csv::write_rows;
+pub use summary::{runs, table, PoseSummary};
+
 use crate::arm_plant::ArmPlant;
 use crate::contact::Table;
 use crate::scenario::signals::quintic_blend as blend;
