@@ -121,6 +121,15 @@ pub struct PoseMemory<const J: usize> {
     d_d: Matrix6<f64>,
 }
 
+/// The goal and the impedance a step uses, after the reference shaping.
+struct Shaped {
+    goal: Pose,
+    goal_twist: Vector6<f64>,
+    goal_accel: Vector6<f64>,
+    k_d: Matrix6<f64>,
+    d_d: Matrix6<f64>,
+}
+
 /// A goal farther than this (m, or rad) from where its twist and twist rate
 /// took it since the last sample has jumped (§19): a new goal at runtime.
 const GOAL_JUMP: f64 = 1e-6;
@@ -269,17 +278,23 @@ impl<const J: usize> PoseController<J> {
         wrench.fixed_rows::<3>(0).dot(&de) + wrench.fixed_rows::<3>(3).dot(&rotated)
     }
 
-    /// The sample with its goal and impedance shaped (§19): the goal used
-    /// follows the given one as `a = a_g + 2 w (v_g - v) + w^2 (x_g - x)`,
-    /// held over each step as the books assume, so the goal used never
-    /// jumps; `K_d`, `D_d` move toward the given ones by `1 - exp(-dt/tau)`
-    /// of the way at each sample.
-    fn shaped(&self, s: &PoseSample<J>) -> PoseSample<J> {
+    /// The goal and the impedance shaped (§19): the goal used follows the
+    /// given one as `a = a_g + 2 w (v_g - v) + w^2 (x_g - x)`, held over
+    /// each step as the books assume, so the goal used never jumps; `K_d`,
+    /// `D_d` move toward the given ones by `1 - exp(-dt/tau)` of the way at
+    /// each sample.
+    fn shaped(&self, s: &PoseSample<J>) -> Shaped {
+        let mut out = Shaped {
+            goal: s.goal,
+            goal_twist: s.goal_twist,
+            goal_accel: s.goal_accel,
+            k_d: s.k_d,
+            d_d: s.d_d,
+        };
         let Some(m) = self.memory.as_ref() else {
-            return *s;
+            return out;
         };
         let dt = s.t - m.t;
-        let mut out = *s;
         let w = self.cfg.goal_filter;
         if w > 0.0 {
             let goal = ahead(&m.goal, &m.goal_twist, &m.goal_accel, dt);
@@ -302,8 +317,7 @@ impl<const J: usize> PoseController<J> {
 
     /// The torque for the next step of (at most) `h`, and the books of the
     /// step that ended at `s`.
-    pub fn evaluate(&self, given: &PoseSample<J>, h: f64) -> Result<PoseStep<J>, PoseFailure> {
-        let s = &self.shaped(given);
+    pub fn evaluate(&self, s: &PoseSample<J>, h: f64) -> Result<PoseStep<J>, PoseFailure> {
         let finite =
             s.q.iter()
                 .chain(s.dq.iter())
@@ -324,6 +338,7 @@ impl<const J: usize> PoseController<J> {
         if !(finite && h >= 0.0 && h.is_finite()) {
             return Err(PoseFailure::NotFinite { t: s.t });
         }
+        let r = self.shaped(s);
         let singular = PoseFailure::Singular { t: s.t };
         // the operational space, from the arm's model
         let m_inv = Cholesky::new(s.mass).ok_or(singular)?.inverse();
@@ -344,14 +359,14 @@ impl<const J: usize> PoseController<J> {
 
         // the error and the storage
         let twist = s.jacobian * s.dq;
-        let dv = twist - s.goal_twist;
-        let error = PoseError::new(&s.pose, &s.goal);
+        let dv = twist - r.goal_twist;
+        let error = PoseError::new(&s.pose, &r.goal);
         let e_p = error.position;
         let tank_on = self.cfg.tank.is_some();
         let (lam, k) = if tank_on {
             (self.cfg.lambda_c, self.cfg.k_c)
         } else {
-            (self.floored(&s.lambda_d), s.k_d)
+            (self.floored(&s.lambda_d), r.k_d)
         };
         let storage = Self::storage(&lam, &k, &error, &dv);
 
@@ -366,8 +381,8 @@ impl<const J: usize> PoseController<J> {
             }
             (Some(m), t) => {
                 let assumed = ahead(&m.goal, &m.goal_twist, &m.goal_accel, dt);
-                let jumped = (assumed.position - s.goal.position).norm() > GOAL_JUMP
-                    || assumed.orientation.angle_to(&s.goal.orientation) > GOAL_JUMP;
+                let jumped = (assumed.position - r.goal.position).norm() > GOAL_JUMP
+                    || assumed.orientation.angle_to(&r.goal.orientation) > GOAL_JUMP;
                 let (e_p_booked, dv_booked, storage_booked) = if jumped {
                     let error = PoseError::new(&s.pose, &assumed);
                     let dv = twist - (m.goal_twist + m.goal_accel * dt);
@@ -407,7 +422,7 @@ impl<const J: usize> PoseController<J> {
         let lambda_d = self.floored(&s.lambda_d);
         let open = Cholesky::new(lambda_d)
             .ok_or(singular)?
-            .solve(&(s.wrench - s.d_d * dv - error.gradient(&s.k_d)));
+            .solve(&(s.wrench - r.d_d * dv - error.gradient(&r.k_d)));
         // what the arm is told besides the error acceleration: the null
         // space's torque (gravity, posture, joint limits)
         let mut null_torque = s.gravity - (s.q - anchor) * self.cfg.k_ns - s.dq * self.cfg.d_ns;
@@ -416,7 +431,7 @@ impl<const J: usize> PoseController<J> {
         }
         let null_part = null_space * null_torque;
         let wrench_for =
-            |e_dd: &Vector6<f64>| lambda * (s.goal_accel + e_dd) + bias + task_gravity - s.wrench;
+            |e_dd: &Vector6<f64>| lambda * (r.goal_accel + e_dd) + bias + task_gravity - s.wrench;
         let clamp = |commanded: Vector<J>| match &self.cfg.torque {
             None => commanded,
             Some(l) => l.clamp(prev.map(|m| &m.tau), &commanded, dt),
@@ -430,13 +445,13 @@ impl<const J: usize> PoseController<J> {
             }
             s.jacobian * m_inv * (tau + s.jacobian.transpose() * s.wrench - s.coriolis - s.gravity)
                 + jdot_dq
-                - s.goal_accel
+                - r.goal_accel
         };
         let predict = |commanded: &Vector6<f64>| {
             let e_dd = realised(commanded);
-            let accel = s.goal_accel + e_dd;
+            let accel = r.goal_accel + e_dd;
             let pose1 = ahead(&s.pose, &twist, &accel, h);
-            let goal1 = ahead(&s.goal, &s.goal_twist, &s.goal_accel, h);
+            let goal1 = ahead(&r.goal, &r.goal_twist, &r.goal_accel, h);
             let dv1 = dv + e_dd * h;
             let error1 = PoseError::new(&pose1, &goal1);
             let storage1 = Self::storage(&self.cfg.lambda_c, &self.cfg.k_c, &error1, &dv1);
@@ -522,8 +537,8 @@ impl<const J: usize> PoseController<J> {
             goal_jumped,
             posture: anchor,
             posture_energy,
-            goal: s.goal,
-            k_d: s.k_d,
+            goal: r.goal,
+            k_d: r.k_d,
             clamped,
             memory: PoseMemory {
                 t: s.t,
@@ -536,14 +551,14 @@ impl<const J: usize> PoseController<J> {
                 tau,
                 port_work,
                 w0,
-                goal: s.goal,
-                goal_twist: s.goal_twist,
-                goal_accel: s.goal_accel,
+                goal: r.goal,
+                goal_twist: r.goal_twist,
+                goal_accel: r.goal_accel,
                 reference_energy,
                 anchor,
                 posture_energy,
-                k_d: s.k_d,
-                d_d: s.d_d,
+                k_d: r.k_d,
+                d_d: r.d_d,
             },
         })
     }
