@@ -60,6 +60,7 @@ done
 ./target/release/tank-impedance pose --out "$out/panda-pose"
 .venv/bin/python examples/panda_pose_plots.py --csv "$out/panda-pose" --out "$out/plots"
 # ... and the same as SSP packages in fmpy: every parameter set of
-# PandaJointExperiment.ssp and PandaCartesianExperiment.ssp against the
-# native runs above, bit for bit (it exits 1 where not)
+# PandaJointExperiment.ssp, PandaCartesianExperiment.ssp and
+# PandaPoseExperiment.ssp against the native runs above, bit for bit (it
+# exits 1 where not)
 .venv/bin/python examples/panda_ssp.py --dist "$out" --out "$out/panda-ssp"

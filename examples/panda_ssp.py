@@ -4,7 +4,11 @@ the project's fmpy master (the native runner's order: the controller's
 inputs from the scenario and the arm, then the arm's from the controller,
 then every FMU steps), its JSON summary written beside the native runner's
 and compared with it: they are equal bit for bit, or this script says
-where not and exits 1.
+where not and exits 1. Then every set of dist/PandaPoseExperiment.ssp, run
+the same way, against the native pose runs' CSVs (dist/panda-pose/, from
+`tank-impedance pose`): the controller's tau, xi, T, valve and
+passivity_margin at every sample, bit for bit (quadratic and exponential
+both against the native tank run).
 
     python examples/panda_ssp.py --dist dist --out dist/panda-ssp
 """
@@ -14,7 +18,9 @@ import json
 import sys
 from pathlib import Path
 
-from tank_impedance_study.master import run
+import numpy as np
+
+from tank_impedance_study.master import run, run_in_order
 from tank_impedance_study.ssp import Package
 
 # package, its native runs' directory and scenario name
@@ -56,9 +62,44 @@ def main() -> int:
                 f"| {Path(file).stem} | {name} | {summary['rms_error']:.6f} | {summary['tank_energy_min']:.4f} "
                 f"| {summary['passivity_margin_min']:.2e} | {summary['model_error_energy']:.3e} | {'bit for bit' if same else 'NO'} |"
             )
+    differ += pose(dist, out)
     for d in differ:
         print(f"panda_ssp: {d}", file=sys.stderr)
     return 1 if differ else 0
+
+
+POSE_RECORD = [("controller", v) for v in ("tau", "xi", "T", "valve", "passivity_margin")]
+POSE_COLUMNS = [f"tau[{i}]" for i in range(1, 8)] + [f"xi[{i}]" for i in range(1, 7)] + ["T", "valve", "passivity_margin"]
+
+
+def native_pose(path: Path) -> np.ndarray:
+    names = path.read_text().split("\n", 1)[0].split(",")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1)
+    return data[:, [names.index(c) for c in POSE_COLUMNS]]
+
+
+def pose(dist: Path, out: Path) -> list[str]:
+    """Every set of PandaPoseExperiment.ssp against the native pose runs."""
+    package = Package(str(dist / "PandaPoseExperiment.ssp"))
+    fmus = package.fmus()
+    differ = []
+    print("\n| package | parameter set | T min (J) | margin min (J) | = native |")
+    print("|---|---|---|---|---|")
+    for name in package.sets:
+        kind, _, payload = name.partition("-payload")
+        native = native_pose(dist / "panda-pose" / f"{'conventional' if kind == 'conventional' else 'tank'}-payload{payload or 0}.csv")
+        rows = run_in_order(package.experiment(name), fmus, POSE_RECORD, tag=name)
+        np.save(out / f"PandaPoseExperiment-{name}.npy", rows)
+        same = rows.shape == native.shape and np.array_equal(rows, native)
+        if not same:
+            if rows.shape != native.shape:
+                differ.append(f"PandaPoseExperiment {name}: {rows.shape} rows and columns, native {native.shape}")
+            else:
+                k = int(np.argwhere(rows != native)[0][0])
+                differ.append(f"PandaPoseExperiment {name}: first differs at sample {k}: {rows[k].tolist()} vs native {native[k].tolist()}")
+        tank, margin = rows[:, 13], rows[:, 15]
+        print(f"| PandaPoseExperiment | {name} | {tank[10:].min() if kind != 'conventional' else float('nan'):.4f} | {margin.min():.3e} | {'bit for bit' if same else 'NO'} |")
+    return differ
 
 
 if __name__ == "__main__":

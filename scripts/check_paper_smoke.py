@@ -83,6 +83,10 @@ def main(out: Path, log: Path) -> list[str]:
                 problems.append(f"{base}.csv: {len(rows)} lines for 10 000 steps")
             if c == "tank" and (summary["tank_min"] < 0.065 or summary["margin_min"] < -1e-9):
                 problems.append(f"{base}: the tank went below 0.65 T_min or the margin below -1e-9 J: {summary}")
+        for kind in ["conventional", "quadratic", "exponential"]:
+            name = kind if payload == 0 else f"{kind}-payload{payload}"
+            if not (out / "panda-ssp" / f"PandaPoseExperiment-{name}.npy").exists():
+                problems.append(f"PandaPoseExperiment.ssp's {name} left no rows in fmpy")
         png = out / "plots" / f"panda-pose-payload{payload}.png"
         if not png.read_bytes().startswith(b"\x89PNG"):
             problems.append(f"{png}: not a PNG")
@@ -98,4 +102,4 @@ if __name__ == "__main__":
         print(f"check_paper_smoke: {p}", file=sys.stderr)
     if found:
         sys.exit(1)
-    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs, 24 Panda runs, 8 Panda SSP runs and 4 pose runs, their CSVs, summaries and plots; fmpy equals the native runner")
+    print(f"check_paper_smoke: {sys.argv[1]}: 9 runs, 24 Panda runs, 8 Panda SSP runs, 4 pose runs and 6 pose SSP runs, their CSVs, summaries and plots; fmpy equals the native runner")

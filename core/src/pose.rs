@@ -41,6 +41,20 @@ pub struct Pose {
     pub orientation: UnitQuaternion<f64>,
 }
 
+impl Pose {
+    /// A pose from a position and a rotation matrix (assumed a rotation: an
+    /// arm's `R`). Every path from a matrix to the controller's quaternion
+    /// goes through here, so that every caller gets the same bits.
+    pub fn from_matrix(position: Vector3<f64>, r: &Matrix3<f64>) -> Self {
+        Self {
+            position,
+            orientation: UnitQuaternion::from_rotation_matrix(
+                &nalgebra::Rotation3::from_matrix_unchecked(*r),
+            ),
+        }
+    }
+}
+
 /// The error of a pose from its goal, and what the spring needs of it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PoseError {

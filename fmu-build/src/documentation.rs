@@ -178,6 +178,9 @@ the plant's place: set the controller's <code>robot_model</code> to <code>inputs
 <code>dp</code>) to <code>x</code>, <code>v</code>, and the sensed force (<code>PandaCartesian</code>'s
 <code>F_contact</code> with a table) to <code>F_ext</code>. The repository's
 <code>PandaJointExperiment.ssp</code> and <code>PandaCartesianExperiment.ssp</code> hold that wiring.
+The pose controller <code>TankImpedancePose</code> reads <code>PandaJoints</code>' <code>q</code>, <code>dq</code>,
+<code>p</code>, <code>R</code>, <code>J</code>, <code>M</code>, <code>C</code>, <code>g</code> and gives its
+<code>tau</code>; <code>PandaPoseExperiment.ssp</code> wires the two with <code>PoseScenario</code>, the reference.
 Inputs are held over each communication step; outputs at a communication point describe that
 point (the controller's <code>F_tau</code> depends directly on its inputs, so read it after setting them).
 Variable step sizes, FMU state get/set/serialize and several instances per process are supported.</p>

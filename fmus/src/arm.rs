@@ -6,7 +6,7 @@ use fmi_layer::{ModelError, Values, Var, VecVar};
 use serde::{Deserialize, Serialize};
 use tank_impedance_arm::nalgebra::Vector3;
 use tank_impedance_arm::{panda, Chain, JointVector};
-use tank_impedance_sim::{ArmPlant, ArmState};
+use tank_impedance_sim::{contact, ArmPlant, ArmState};
 
 pub(crate) const N: usize = panda::DOF;
 
@@ -22,6 +22,36 @@ fmi_layer::variables! {
             |i| Some(panda::GRAVITY[i]));
         payload: Var = t.scalar("payload", param(Some("kg"), 0.0,
             &format!("A point mass at the flange that {model_outputs} do not know: it changes the arm, not what a controller is told")).min(0.0));
+    }
+}
+
+/// The stiffest table the 0.1 ms RK4 sub-steps integrate with a wide margin, N/m.
+pub(crate) const MAX_TABLE_STIFFNESS: f64 = 1e6;
+
+fmi_layer::variables! {
+    /// A frictionless table under the flange (the Panda FMUs' contact).
+    pub(crate) struct TableParams in t {
+        height: Var = t.scalar("table.height", param(Some("m"), 0.0,
+            "Height of a frictionless table under the flange, base frame: it pushes the flange up with table.stiffness (table.height - p[3]) while p[3] < table.height"));
+        stiffness: Var = t.scalar("table.stiffness", param(Some("N/m"), 0.0,
+            "Stiffness of the table's contact (0: no table; a table under a compliant tool is 1e3-1e4 N/m, at most 1e6). Its force acts inside every RK4 sub-step")
+            .min(0.0).max(MAX_TABLE_STIFFNESS));
+    }
+}
+
+impl TableParams {
+    /// Puts the table under `arm`'s flange (none at zero stiffness).
+    pub fn apply(&self, v: &Values, arm: &mut Arm) -> Result<(), ModelError> {
+        let (height, stiffness) = (v.real(self.height), v.real(self.stiffness));
+        if !(0.0..=MAX_TABLE_STIFFNESS).contains(&stiffness) {
+            return Err(ModelError(format!(
+                "table.stiffness = {stiffness} N/m is out of range: 0 (no table) to {MAX_TABLE_STIFFNESS} N/m"
+            )));
+        }
+        if stiffness > 0.0 {
+            arm.plant.table = Some(contact::Table { height, stiffness });
+        }
+        Ok(())
     }
 }
 

@@ -26,6 +26,7 @@ mod panda_cartesian;
 mod panda_joints;
 mod plant;
 mod pose;
+mod pose_scenario;
 mod scenario;
 mod units;
 pub mod variables;
@@ -38,6 +39,7 @@ pub use panda_cartesian::PandaCartesianFmu;
 pub use panda_joints::PandaJointsFmu;
 pub use plant::PlantFmu;
 pub use pose::PoseFmu;
+pub use pose_scenario::PoseScenarioFmu;
 pub use scenario::ScenarioFmu;
 
 /// Every model in the shared library; `fmi2Instantiate` picks one by GUID,
@@ -55,6 +57,7 @@ pub const FACTORIES: &[ModelFactory] = &[
     factory::<PandaJointsFmu>(),
     factory::<PandaCartesianFmu>(),
     factory::<PoseFmu>(),
+    factory::<PoseScenarioFmu>(),
 ];
 
 fmi_layer::models!(FACTORIES);

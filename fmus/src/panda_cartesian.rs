@@ -3,14 +3,10 @@
 //! Cartesian controller connects to it as to the point-mass robot.
 
 use crate::adapter::{input, output, param, Adapter};
-use crate::arm::{self, Arm, ArmParams, Books, Ledger, N};
+use crate::arm::{self, Arm, ArmParams, Books, Ledger, TableParams, N};
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
 use tank_impedance_arm::{Kinematics, OperationalSpace};
-use tank_impedance_sim::contact;
 use tank_impedance_sim::panda_cartesian::CartesianExperiment;
-
-/// The stiffest table the 0.1 ms RK4 sub-steps integrate with a wide margin, N/m.
-const MAX_TABLE_STIFFNESS: f64 = 1e6;
 
 /// The arm and its flange's operational space at a communication point.
 struct Now<'a> {
@@ -62,11 +58,7 @@ fmi_layer::variables! {
         books: Books = Books::declare(t,
             "Work of the joint torques (J^T (F + F_ext), the null-space damping and gravity compensation) since the start");
         // appended, so that the value references above stay what they were
-        table_height: Var = t.scalar("table.height", param(Some("m"), 0.0,
-            "Height of a frictionless table under the flange, base frame: it pushes the flange up with table.stiffness (table.height - p[3]) while p[3] < table.height"));
-        table_stiffness: Var = t.scalar("table.stiffness", param(Some("N/m"), 0.0,
-            "Stiffness of the table's contact (0: no table; a table under a compliant tool is 1e3-1e4 N/m, at most 1e6). Its force acts inside every RK4 sub-step")
-            .min(0.0).max(MAX_TABLE_STIFFNESS));
+        table: TableParams = TableParams::declare(t);
         f_contact: VecVar<3> = t.vector_of("F_contact", output(Some("N"),
             "The table's force on the flange, base frame (what a wrist sensor measures: connect it to the controller's F_ext)"))
             => &o.arm.plant.contact_force();
@@ -114,15 +106,7 @@ impl Vars {
     /// The arm with its table (none at zero stiffness).
     fn build(&self, v: &Values) -> Result<Arm, ModelError> {
         let mut arm = self.arm.build(v)?;
-        let (height, stiffness) = (v.real(self.table_height), v.real(self.table_stiffness));
-        if !(0.0..=MAX_TABLE_STIFFNESS).contains(&stiffness) {
-            return Err(ModelError(format!(
-                "table.stiffness = {stiffness} N/m is out of range: 0 (no table) to {MAX_TABLE_STIFFNESS} N/m"
-            )));
-        }
-        if stiffness > 0.0 {
-            arm.plant.table = Some(contact::Table { height, stiffness });
-        }
+        self.table.apply(v, &mut arm)?;
         Ok(arm)
     }
 }

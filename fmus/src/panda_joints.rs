@@ -3,8 +3,9 @@
 //! quantities a controller compensates with as outputs.
 
 use crate::adapter::{input, output, Adapter};
-use crate::arm::{self, Arm, ArmParams, Books, Ledger, N};
+use crate::arm::{self, Arm, ArmParams, Books, Ledger, TableParams, N};
 use fmi_layer::{MatVar, Model, ModelError, RectVar, Table, Values, VecVar};
+use tank_impedance_arm::nalgebra::Vector6;
 use tank_impedance_arm::{JointVector, Kinematics};
 
 /// The arm and its kinematics at a communication point.
@@ -21,7 +22,8 @@ fn table() -> (Table, Vars) {
          the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. \
          Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the \
          state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a \
-         controller's Lambda_m, mu_m and F_g",
+         controller's Lambda_m, mu_m and F_g; the flange's pose and Jacobian for a pose controller. Optionally a table \
+         under the flange (its force the output F_contact) and a wrench F_flange on it",
     );
     t.default_experiment = (0.0, 10.0, 1e-3);
     let vars = Vars::declare(&mut t);
@@ -48,7 +50,7 @@ fmi_layer::variables! {
             => &o.k.tip_origin;
         dp: VecVar<3> = t.vector_of("dp", output(Some("m/s"), "Flange velocity in the base frame"))
             => &(o.arm.model.tip_jacobian(&o.k).fixed_rows::<3>(0) * o.arm.plant.state.dq);
-        books: Books = Books::declare(t, "Work of tau + tau_ext on the joints since the start");
+        books: Books = Books::declare(t, "Work of tau + tau_ext, J^T F_flange and the table's force on the joints since the start");
         // appended, so that the value references above stay what they were:
         // what a pose controller reads of a torque-controlled arm (libfranka's
         // O_T_EE and zero Jacobian)
@@ -58,6 +60,13 @@ fmi_layer::variables! {
         jacobian: RectVar<6, N> = t.rect_of("J", output(None,
             "The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED)"))
             => &o.arm.model.tip_jacobian(&o.k);
+        // appended too: a table to press on, and a wrench on the flange
+        table: TableParams = TableParams::declare(t);
+        f_flange: VecVar<6> = t.vector_of("F_flange", input(None, 0.0,
+            "External wrench on the flange, base frame: force (N), then torque (N.m); it acts on the joints as J^T F_flange, J at the step's start, held over the step"));
+        f_contact: VecVar<3> = t.vector_of("F_contact", output(Some("N"),
+            "The table's force on the flange, base frame (with F_flange, what a wrist sensor measures)"))
+            => &o.arm.plant.contact_force();
     }
 }
 
@@ -82,7 +91,9 @@ fn not_initialized() -> ModelError {
 
 impl Model for PandaJointsFmu {
     fn initialize(&mut self, v: &Values, _start_time: f64) -> Result<(), ModelError> {
-        self.arm = Some(self.vars.arm.build(v)?);
+        let mut arm = self.vars.arm.build(v)?;
+        self.vars.table.apply(v, &mut arm)?;
+        self.arm = Some(arm);
         Ok(())
     }
 
@@ -97,11 +108,14 @@ impl Model for PandaJointsFmu {
 
     fn do_step(&mut self, v: &mut Values, _t: f64, h: f64) -> Result<(), ModelError> {
         let w = self.vars;
-        let applied: JointVector<N> = v.vector(w.tau) + v.vector(w.tau_ext);
-        self.arm
-            .as_mut()
-            .ok_or_else(not_initialized)?
-            .step(&applied, h)
+        let arm = self.arm.as_mut().ok_or_else(not_initialized)?;
+        let mut applied: JointVector<N> = v.vector(w.tau) + v.vector(w.tau_ext);
+        let wrench: Vector6<f64> = v.vector(w.f_flange);
+        if wrench != Vector6::zeros() {
+            let k = arm.model.kinematics(&arm.plant.state.q);
+            applied += arm.model.tip_jacobian(&k).transpose() * wrench;
+        }
+        arm.step(&applied, h)
     }
 
     fn reset(&mut self) {
@@ -118,7 +132,11 @@ impl Model for PandaJointsFmu {
         _start_time: f64,
         bytes: &[u8],
     ) -> Result<(), ModelError> {
-        self.arm = arm::restore("PandaJoints", bytes, || self.vars.arm.build(values))?;
+        self.arm = arm::restore("PandaJoints", bytes, || {
+            let mut arm = self.vars.arm.build(values)?;
+            self.vars.table.apply(values, &mut arm)?;
+            Ok(arm)
+        })?;
         Ok(())
     }
 }

@@ -9,7 +9,7 @@ use crate::adapter::{
 };
 use fmi_layer::{MatVar, Model, ModelError, Notice, RectVar, Table, Values, Var, VarSpec, VecVar};
 use std::collections::VecDeque;
-use tank_impedance_arm::nalgebra::{Matrix3, Rotation3, UnitQuaternion};
+use tank_impedance_arm::nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use tank_impedance_arm::panda;
 use tank_impedance_core::limits::{JointLimitSpring, TorqueLimits};
 use tank_impedance_core::pose::Pose;
@@ -150,9 +150,7 @@ fn rotation(name: &str, m: Matrix3<f64>) -> Result<UnitQuaternion<f64>, ModelErr
             m.determinant()
         )));
     }
-    Ok(UnitQuaternion::from_rotation_matrix(
-        &Rotation3::from_matrix_unchecked(m),
-    ))
+    Ok(Pose::from_matrix(Vector3::zeros(), &m).orientation)
 }
 
 pub struct PoseFmu {

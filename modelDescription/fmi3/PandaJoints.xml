@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{3d122fb5-6cdd-5b1c-8da1-fba802f15cd6}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{d0632b70-2f9a-5b32-95ad-ca76f49facbe}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g; the flange's pose and Jacobian for a pose controller. Optionally a table under the flange (its force the output F_contact) and a wrench F_flange on it" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PandaJoints" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -13,6 +13,12 @@
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
     </Unit>
     <Unit name="J">
       <BaseUnit kg="1" m="2" s="-2"/>
@@ -41,6 +47,8 @@
     <Float64Type name="Velocity" unit="m/s"/>
     <Float64Type name="Acceleration" unit="m/s2"/>
     <Float64Type name="Mass" unit="kg"/>
+    <Float64Type name="Force" unit="N"/>
+    <Float64Type name="Stiffness" unit="N/m"/>
     <Float64Type name="Energy" unit="J"/>
     <Float64Type name="Time" unit="s"/>
     <Float64Type name="AngularVelocity" unit="rad/s"/>
@@ -100,7 +108,7 @@
       <Dimension start="3"/>
     </Float64>
     <Float64 name="E" valueReference="15" description="Kinetic plus potential energy of the arm (with its payload)" causality="output" variability="continuous" declaredType="Energy"/>
-    <Float64 name="W_port" valueReference="16" description="Work of tau + tau_ext on the joints since the start" causality="output" variability="continuous" declaredType="Energy"/>
+    <Float64 name="W_port" valueReference="16" description="Work of tau + tau_ext, J^T F_flange and the table's force on the joints since the start" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="E_friction" valueReference="17" description="Energy the joint friction took since the start" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="energy_residual" valueReference="18" description="E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)" causality="output" variability="continuous" declaredType="Energy"/>
     <Float64 name="R" valueReference="19" description="Flange (panda_link8) orientation in the base frame, a rotation matrix (with p, the flange's pose)" causality="output" variability="continuous">
@@ -110,6 +118,14 @@
     <Float64 name="J" valueReference="20" description="The flange's Jacobian at its origin in the base frame's axes: rows 1-3 its linear velocity, rows 4-6 its angular velocity (Pinocchio's LOCAL_WORLD_ALIGNED)" causality="output" variability="continuous">
       <Dimension start="6"/>
       <Dimension start="7"/>
+    </Float64>
+    <Float64 name="table.height" valueReference="21" description="Height of a frictionless table under the flange, base frame: it pushes the flange up with table.stiffness (table.height - p[3]) while p[3] &lt; table.height" causality="parameter" variability="fixed" initial="exact" declaredType="Position" min="-1000000000000000.0" max="1000000000000000.0" start="0.0"/>
+    <Float64 name="table.stiffness" valueReference="22" description="Stiffness of the table's contact (0: no table; a table under a compliant tool is 1e3-1e4 N/m, at most 1e6). Its force acts inside every RK4 sub-step" causality="parameter" variability="fixed" initial="exact" declaredType="Stiffness" min="0.0" max="1000000.0" start="0.0"/>
+    <Float64 name="F_flange" valueReference="23" description="External wrench on the flange, base frame: force (N), then torque (N.m); it acts on the joints as J^T F_flange, J at the step's start, held over the step" causality="input" variability="continuous" min="-1000000000000000.0" max="1000000000000000.0" start="0.0 0.0 0.0 0.0 0.0 0.0">
+      <Dimension start="6"/>
+    </Float64>
+    <Float64 name="F_contact" valueReference="24" description="The table's force on the flange, base frame (with F_flange, what a wrist sensor measures)" causality="output" variability="continuous" declaredType="Force">
+      <Dimension start="3"/>
     </Float64>
   </ModelVariables>
   <ModelStructure>
@@ -126,18 +142,20 @@
     <Output valueReference="18" dependencies=""/>
     <Output valueReference="19" dependencies=""/>
     <Output valueReference="20" dependencies=""/>
-    <InitialUnknown valueReference="8" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5"/>
-    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5"/>
+    <Output valueReference="24" dependencies=""/>
+    <InitialUnknown valueReference="8" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 21 22"/>
   </ModelStructure>
 </fmiModelDescription>

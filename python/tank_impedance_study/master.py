@@ -380,6 +380,55 @@ def _component(spec: dict, n: int, path: str, unzipped: str, tag: str, messages:
     return c
 
 
+def run_in_order(experiment: dict, fmus: dict[str, tuple[str, str]], record: list[tuple[str, str]], tag: str = "run") -> np.ndarray:
+    """Runs `experiment` with `fmus` as the native runner orders a sample:
+    each component's inputs are set from their sources' current outputs, in
+    the components' order (a pose experiment's scenario reads the arm's
+    contact force, then the controller reads both, then the arm the
+    controller's torque), then every FMU steps. Returns the `record`ed
+    (component, variable) values of every sample, each variable's entries
+    in the XML's order; it stops (with the rows so far) where an FMU refuses."""
+    dt, t_end = experiment["dt"], experiment["t_end"]
+    messages: list[tuple] = []
+    comps = {}
+    try:
+        for spec in experiment["components"]:
+            path, unzipped = fmus[spec["model_identifier"]]
+            comps[spec["name"]] = _component(spec, 1, path, unzipped, tag, messages)
+        order = [spec["name"] for spec in experiment["components"]]
+        feeds = {}
+        for dest in order:
+            by_source: dict[str, tuple[list[int], list[int]]] = {}
+            for w in experiment["connections"]:
+                (a, va), (b, vb) = w["from"], w["to"]
+                if b == dest:
+                    src, dst = by_source.setdefault(a, ([], []))
+                    src.append(comps[a].vr[va])
+                    dst.append(comps[b].vr[vb])
+            feeds[dest] = [(comps[a], src, dst) for a, (src, dst) in by_source.items()]
+        recorded = [(comps[c], comps[c].vrs(v)) for c, v in record]
+        steps = step_count(t_end, dt)
+        rows, t = [], 0.0
+        for k in range(steps + 1):
+            for dest in order:
+                for source, src_vrs, dst_vrs in feeds[dest]:
+                    comps[dest].slave.setReal(dst_vrs, source.slave.getReal(src_vrs))
+            rows.append([x for c, vrs in recorded for x in c.slave.getReal(vrs)])
+            if k == steps:
+                break
+            h = step_length(k, steps, t_end, dt)
+            for name in order:
+                comps[name].slave.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+            t += h
+        return np.array(rows)
+    finally:
+        for c in comps.values():
+            try:
+                c.free()
+            except Exception:
+                pass
+
+
 def run(
     experiment: dict,
     fmus: dict[str, tuple[str, str]],

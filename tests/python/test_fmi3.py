@@ -29,7 +29,7 @@ TUPLES = {
 
 def test_every_model_has_an_fmi3_twin():
     assert [os.path.basename(f) for f in FMI3] == [os.path.basename(f) for f in FMI2]
-    assert len(FMI3) == 12
+    assert len(FMI3) == 13
     for path in FMI3:
         assert read_model_description(path).fmiVersion == "3.0"
 

@@ -3,7 +3,7 @@
 //! FMI 3.0 co-simulation state machine written here from the standard
 //! (section 4.2, with no event mode, configuration mode or clocks, as the
 //! XML declares); FMU-state round trips that must continue bit for bit; every
-//! error logged; all twelve FMUs at once, one thread each.
+//! error logged; all thirteen FMUs at once, one thread each.
 
 use fmi_sys::fmi3::*;
 use fmu_harness::fmi3::{all_ids, fmu3, Fmu3, Instance3, Type, Var};
@@ -415,7 +415,7 @@ fn calls_per_fmu() -> usize {
 #[test]
 fn random_calls_in_every_state_on_every_fmi3_fmu_in_parallel() {
     let ids = all_ids();
-    assert_eq!(ids.len(), 12, "{ids:?}");
+    assert_eq!(ids.len(), 13, "{ids:?}");
     let threads: Vec<_> = ids
         .into_iter()
         .enumerate()

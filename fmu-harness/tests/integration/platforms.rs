@@ -13,7 +13,7 @@ use fmu_harness::platform::{
 
 fn ids() -> Vec<String> {
     let ids = fmu_harness::fmu::all_ids();
-    assert_eq!(ids.len(), 12, "{ids:?}");
+    assert_eq!(ids.len(), 13, "{ids:?}");
     ids
 }
 

@@ -227,7 +227,7 @@ fn a_diverging_loop_ends_in_a_clean_error_never_nan() {
 #[test]
 fn absurd_steps_end_cleanly_on_every_model() {
     let ids = all_ids();
-    assert_eq!(ids.len(), 12, "{ids:?}");
+    assert_eq!(ids.len(), 13, "{ids:?}");
     for id in ids {
         for h in [1e300, 0.0, -1.0, f64::NAN, f64::INFINITY] {
             let name = format!("steps-{id}-{h}");

@@ -6,6 +6,7 @@
 
 pub mod packages;
 mod panda;
+mod pose;
 mod setting;
 
 use setting::{int, Values, Wiring};
@@ -110,7 +111,7 @@ impl Experiment {
         let imp = &sc.impedance;
         let model = sc.robot_model();
         use Value::{Integer, Real};
-        let mut s = Values::new(crate::adapter::table_of::<ScenarioFmu<N>>(), SCENARIO, N);
+        let mut s = Values::new(crate::adapter::table_of::<ScenarioFmu<N>>(), SCENARIO);
         // every key of the source; a new goal only when there is one
         let goal = sc.trajectory.goal_offset != 0.0;
         for key in keys::source_keys() {
@@ -128,11 +129,7 @@ impl Experiment {
             Integer(int("force.components", sc.force.components)?),
         )?;
 
-        let mut c = Values::new(
-            crate::adapter::table_of::<ControllerFmu<N>>(),
-            CONTROLLER,
-            N,
-        );
+        let mut c = Values::new(crate::adapter::table_of::<ControllerFmu<N>>(), CONTROLLER);
         c.set("controller_code", Integer(spec.kind.code()))?;
         c.set("tank_update_code", Integer(spec.update.code()))?;
         c.set("Lambda_c", Real(imp.lambda.constant))?;
@@ -154,7 +151,7 @@ impl Experiment {
         c.set("force_sensing_code", Integer(sensing.code()))?;
         c.set("F_g", Real(sc.plant.f_g))?;
 
-        let mut p = Values::new(crate::adapter::table_of::<PlantFmu<N>>(), PLANT, N);
+        let mut p = Values::new(crate::adapter::table_of::<PlantFmu<N>>(), PLANT);
         p.set("Lambda", Real(sc.plant.lambda))?;
         p.set("mu", Real(sc.plant.mu))?;
         p.set("x0", Real(sc.plant.x0))?;
@@ -166,7 +163,7 @@ impl Experiment {
         p.set("wall_D", Real(wall.d))?;
         p.set("F_g", Real(sc.plant.f_g))?;
 
-        let mut wiring = Wiring::new(N, [&s, &c, &p]);
+        let mut wiring = Wiring::new([&s, &c, &p]);
         let mut wire = |from, out: &str, to, input: &str| wiring.wire(from, out, to, input);
         for signal in REFERENCE {
             wire(SCENARIO, signal, CONTROLLER, signal);

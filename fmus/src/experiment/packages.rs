@@ -4,9 +4,10 @@
 //! ./run-paper.sh and scripts/panda_table.py.
 
 use super::Experiment;
-use tank_impedance_core::ControllerKind;
+use tank_impedance_core::{Choice, ControllerKind};
 use tank_impedance_sim::panda::{ArmRun, JointExperiment};
 use tank_impedance_sim::panda_cartesian::CartesianExperiment;
+use tank_impedance_sim::panda_pose::PoseExperiment;
 use tank_impedance_sim::scenario::Preset;
 use tank_impedance_sim::RobotModelSource;
 use tank_impedance_sim::RunSpec;
@@ -97,7 +98,41 @@ pub fn panda_cartesian() -> Package {
     }
 }
 
+/// The pose experiment (docs/results.md): the three controllers, no
+/// payload and an unknown 1 kg one; the SSD binds `exponential`.
+pub fn panda_pose() -> Package {
+    let sets = [0.0, 1.0]
+        .into_iter()
+        .flat_map(|payload| {
+            ControllerKind::ALL.into_iter().map(move |kind| {
+                let ex = PoseExperiment {
+                    payload,
+                    ..Default::default()
+                };
+                let name = if payload == 0.0 {
+                    kind.name().to_string()
+                } else {
+                    format!("{}-payload{payload}", kind.name())
+                };
+                let e = Experiment::panda_pose(&ex, kind).expect("the pose experiment is valid");
+                (name, e)
+            })
+        })
+        .collect::<Vec<_>>();
+    let default = sets
+        .iter()
+        .position(|(n, _)| n == "exponential")
+        .expect("an exponential set");
+    Package {
+        file: "PandaPoseExperiment.ssp",
+        name: "PandaPoseExperiment",
+        description: "The Panda under the pose impedance (docs/results.md): the flange circles while its orientation swings and its stiffness varies, presses on a table, is pushed, moves its null-space posture and gets a new goal; the controller reads q, dq, the flange's pose and Jacobian, M, C, g and the sensed wrench, and gives joint torques",
+        sets,
+        default,
+    }
+}
+
 /// Every package fmu-build writes.
 pub fn packages() -> Vec<Package> {
-    vec![paper(), panda_joints(), panda_cartesian()]
+    vec![paper(), panda_joints(), panda_cartesian(), panda_pose()]
 }

@@ -28,7 +28,7 @@ fn scenario<const N: usize>(
     force: f64,
     force_time: f64,
 ) -> Result<Values, ConfigError> {
-    let mut s = Values::new(table_of::<ScenarioFmu<N>>(), SCENARIO, N);
+    let mut s = Values::new(table_of::<ScenarioFmu<N>>(), SCENARIO);
     s.set("trajectory.amplitude", Real(trajectory.amplitude))?;
     s.set("trajectory.omega", Real(trajectory.omega))?;
     s.set("trajectory.goal_offset", Real(trajectory.goal_offset))?;
@@ -64,7 +64,7 @@ fn controller<const N: usize>(
     model: RobotModelSource,
     dt: f64,
 ) -> Result<Values, ConfigError> {
-    let mut c = Values::new(table_of::<ControllerFmu<N>>(), CONTROLLER, N);
+    let mut c = Values::new(table_of::<ControllerFmu<N>>(), CONTROLLER);
     let row_major = |m: &Matrix<N>| -> Vec<f64> {
         (0..N)
             .flat_map(|i| (0..N).map(move |j| m[(i, j)]))
@@ -100,7 +100,7 @@ fn assemble(
     [s, c, p]: [Values; 3],
     wires: &[Wire],
 ) -> Experiment {
-    let mut wiring = Wiring::new(n, [&s, &c, &p]);
+    let mut wiring = Wiring::new([&s, &c, &p]);
     for signal in REFERENCE {
         wiring.wire(SCENARIO, signal, CONTROLLER, signal);
     }
@@ -134,7 +134,7 @@ impl Experiment {
             ex.disturbance_time,
         )?;
         let c = controller::<N>(&cfg, run, ex.model, ex.dt)?;
-        let mut p = Values::new(table_of::<PandaJointsFmu>(), PLANT, N);
+        let mut p = Values::new(table_of::<PandaJointsFmu>(), PLANT);
         p.set("payload", Real(ex.payload))?;
         // the sensed external torque goes to both
         Ok(assemble(
@@ -167,7 +167,7 @@ impl Experiment {
         let schedules = [ex.lambda, ex.damping, ex.stiffness];
         let s = scenario::<N>(&trajectory, &axes, schedules, 0.0, 0.0)?;
         let c = controller::<N>(&cfg, run, ex.model, ex.dt)?;
-        let mut p = Values::new(table_of::<PandaCartesianFmu>(), PLANT, N);
+        let mut p = Values::new(table_of::<PandaCartesianFmu>(), PLANT);
         p.set("payload", Real(ex.payload))?;
         p.set("D_ns", Real(ex.d_ns))?;
         let table = ex.table(&p_0);

@@ -9,15 +9,13 @@ use tank_impedance_sim::ConfigError;
 /// The connections of an experiment, each entry of a vector or matrix
 /// signal wired to the same entry of the input.
 pub(super) struct Wiring<'a> {
-    n: usize,
     values: [&'a Values; 3],
     pub wires: Vec<Connection>,
 }
 
 impl<'a> Wiring<'a> {
-    pub fn new(n: usize, values: [&'a Values; 3]) -> Self {
+    pub fn new(values: [&'a Values; 3]) -> Self {
         Self {
-            n,
             values,
             wires: Vec::new(),
         }
@@ -29,8 +27,8 @@ impl<'a> Wiring<'a> {
     }
 
     pub fn wire(&mut self, from: &'static str, out: &str, to: &'static str, input: &str) {
-        let outs = names(self.table(from), out, self.n);
-        let ins = names(self.table(to), input, self.n);
+        let outs = names(self.table(from), out);
+        let ins = names(self.table(to), input);
         assert_eq!(outs.len(), ins.len(), "{from}.{out} -> {to}.{input}");
         for (a, b) in outs.into_iter().zip(ins) {
             self.wires.push(Connection {
@@ -49,20 +47,24 @@ pub(super) fn int(
         .map_err(|_| ConfigError::new(key, format!("{v} does not fit an FMU Integer")))
 }
 
-/// The scalar variables of `base` in `table`: `base` itself, or
-/// `base[1]`..`base[N]`, or `base[1,1]`..`base[N,N]` row by row.
-fn names(table: &Table, base: &str, n: usize) -> Vec<String> {
-    let has = |name: &str| table.variables.iter().any(|v| v.name == name);
-    if has(base) {
-        vec![base.to_string()]
-    } else if has(&format!("{base}[1]")) {
-        (1..=n).map(|i| format!("{base}[{i}]")).collect()
-    } else if has(&format!("{base}[1,1]")) {
-        (1..=n)
-            .flat_map(|i| (1..=n).map(move |j| format!("{base}[{i},{j}]")))
-            .collect()
-    } else {
+/// The scalar variables of `base` in `table`: `base` itself, or its
+/// entries `base[..]` in the table's order (a vector's `base[1]`..`base[N]`,
+/// a matrix's `base[1,1]`.. row by row, whatever their sizes).
+fn names(table: &Table, base: &str) -> Vec<String> {
+    if table.variables.iter().any(|v| v.name == base) {
+        return vec![base.to_string()];
+    }
+    let prefix = format!("{base}[");
+    let entries: Vec<String> = table
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with(&prefix))
+        .map(|v| v.name.clone())
+        .collect();
+    if entries.is_empty() {
         vec![base.to_string()] // not a variable: the caller's check names it
+    } else {
+        entries
     }
 }
 
@@ -70,16 +72,14 @@ fn names(table: &Table, base: &str, n: usize) -> Vec<String> {
 pub(super) struct Values {
     table: Table,
     component: &'static str,
-    n: usize,
     set: Vec<Parameter>,
 }
 
 impl Values {
-    pub fn new(table: Table, component: &'static str, n: usize) -> Self {
+    pub fn new(table: Table, component: &'static str) -> Self {
         Self {
             table,
             component,
-            n,
             set: Vec::new(),
         }
     }
@@ -87,7 +87,7 @@ impl Values {
     /// Sets `base` on every axis: a vector's every entry, a matrix's
     /// diagonal (its other entries 0).
     pub fn set(&mut self, base: &str, value: Value) -> Result<(), ConfigError> {
-        for name in names(&self.table, base, self.n) {
+        for name in names(&self.table, base) {
             let off_diagonal = name
                 .rsplit_once('[')
                 .and_then(|(_, idx)| idx.trim_end_matches(']').split_once(','))
@@ -104,7 +104,7 @@ impl Values {
     /// Sets each entry of the vector `base` (or its every scalar, row by row
     /// for a matrix) to the next of `values`.
     pub fn set_each(&mut self, base: &str, values: &[f64]) -> Result<(), ConfigError> {
-        let names = names(&self.table, base, self.n);
+        let names = names(&self.table, base);
         if names.len() != values.len() {
             return Err(ConfigError::new(
                 format!("{}.{base}", self.component),

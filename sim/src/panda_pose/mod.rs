@@ -8,18 +8,19 @@
 //! the flange's pose and Jacobian, `M`, `C q'`, `g`, the wrench) and outputs
 //! joint torques within the Panda's bounds and rate.
 
+mod reference;
 #[cfg(feature = "files")]
 mod rows_csv;
 mod summary;
+pub use reference::{sensed, PoseReference, Start};
 #[cfg(feature = "files")]
 pub use rows_csv::write_rows;
 pub use summary::{runs, table, PoseSummary};
 
 use crate::arm_plant::ArmPlant;
 use crate::contact::Table;
-use crate::scenario::signals::quintic_blend as blend;
 use crate::scenario::Schedule;
-use nalgebra::{Matrix6, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix6, Vector3, Vector6};
 use tank_impedance_arm::{panda, JointVector};
 use tank_impedance_core::limits::{JointLimitSpring, TorqueLimits};
 use tank_impedance_core::pose::Pose;
@@ -168,77 +169,6 @@ pub struct PoseRow {
 }
 
 impl PoseExperiment {
-    /// The goal at t: pose, twist, twist rate, from the flange's start pose.
-    fn goal(&self, start: &Pose, t: f64) -> (Pose, Vector6<f64>, Vector6<f64>) {
-        let (b, b1, b2) = blend(t, 0.0, self.ramp);
-        let (s, c) = (self.omega * t).sin_cos();
-        let w = self.omega;
-        // r b(t) [sin wt, 1 - cos wt, 0] and its derivatives
-        let g = Vector3::new(s, 1.0 - c, 0.0);
-        let g1 = Vector3::new(w * c, w * s, 0.0);
-        let g2 = Vector3::new(-w * w * s, w * w * c, 0.0);
-        let r = self.radius;
-        let mut p = start.position + (g * b) * r;
-        if t >= self.goal_time {
-            p.z += self.goal_offset;
-        }
-        let mut v = (g1 * b + g * b1) * r;
-        let mut a = (g2 * b + g1 * (2.0 * b1) + g * b2) * r;
-        // the press: down, held, up
-        let (d0, d1, d2) = blend(t, self.press_time, self.press_ramp);
-        let (u0, u1, u2) = blend(t, self.press_time + self.press_hold, self.press_ramp);
-        p.z -= self.press_depth * (d0 - u0);
-        v.z -= self.press_depth * (d1 - u1);
-        a.z -= self.press_depth * (d2 - u2);
-        // theta(t) = swing b(t) sin(w_s t) about a tilted vertical axis
-        let axis = Vector3::new(0.3, 0.0, 1.0).normalize();
-        let ws = self.swing_omega;
-        let (ss, cs) = (ws * t).sin_cos();
-        let theta = self.swing * b * ss;
-        let theta1 = self.swing * (b1 * ss + b * ws * cs);
-        let theta2 = self.swing * (b2 * ss + 2.0 * b1 * ws * cs - b * ws * ws * ss);
-        let orientation = UnitQuaternion::from_scaled_axis(axis * theta) * start.orientation;
-        let twist = Vector6::new(
-            v.x,
-            v.y,
-            v.z,
-            axis.x * theta1,
-            axis.y * theta1,
-            axis.z * theta1,
-        );
-        let accel = Vector6::new(
-            a.x,
-            a.y,
-            a.z,
-            axis.x * theta2,
-            axis.y * theta2,
-            axis.z * theta2,
-        );
-        (
-            Pose {
-                position: p,
-                orientation,
-            },
-            twist,
-            accel,
-        )
-    }
-
-    /// The desired impedance at t: `Lambda_d` swinging about `Lambda_c`,
-    /// `K_d` the schedules, `D_d = D_c` (the constant impedance's damping).
-    fn impedance(&self, t: f64) -> (Matrix6<f64>, Matrix6<f64>, Matrix6<f64>) {
-        let lambda = self.lambda_c() * (1.0 + self.inertia_swing * (self.inertia_omega * t).sin());
-        let k = Matrix6::from_diagonal(&Vector6::new(
-            self.stiffness.at(t),
-            self.stiffness.at(t),
-            self.stiffness.at(t),
-            self.rotational_stiffness.at(t),
-            self.rotational_stiffness.at(t),
-            self.rotational_stiffness.at(t),
-        ));
-        (lambda, self.d_c(), k)
-    }
-
     /// `Lambda_c`: `mass` on the translation, `rotational_inertia` on the rotation.
     pub fn lambda_c(&self) -> Matrix6<f64> {
         let (m, i) = (self.mass, self.rotational_inertia);
@@ -294,77 +224,57 @@ impl PoseExperiment {
         PoseController::new(self.config(tank)).expect("the experiment's parameters are valid")
     }
 
-    /// The table under the flange's start position.
-    pub fn table(&self, start: &Pose) -> Table {
+    /// The table under the flange's start position `p0`.
+    pub fn table(&self, p0: &Vector3<f64>) -> Table {
         Table {
-            height: start.position.z - self.table_depth,
+            height: p0.z - self.table_depth,
             stiffness: self.table_stiffness,
         }
     }
 
-    /// Runs the experiment with the tank or conventionally.
+    /// Runs the experiment with the tank or conventionally, as the SSP
+    /// package's FMUs run it: the arm's pose read through its rotation
+    /// matrix, the reference as the scenario FMU gives it (`R_d`, the
+    /// impedance's variable parts), and time as a master adds it up.
     pub fn run(&self, tank: bool) -> Result<Vec<PoseRow>, PoseFailure> {
         let model = panda::panda(panda::GRAVITY.into()).expect("the Panda");
-        let q0 = panda::ready();
+        let start = Start::ready(&model);
+        let cfg = self.config(tank);
         let mut controller = self.controller(tank);
-        let flange = |q: &JointVector<N>| {
-            let k = model.kinematics(q);
-            let orientation = k.tip_orientation();
-            (
-                Pose {
-                    position: k.tip_origin,
-                    orientation,
-                },
-                k,
-            )
-        };
-        let start = flange(&q0).0;
         let mut plant = ArmPlant::new(
             model.with_tip_mass(self.payload),
             JointVector::<N>::zeros(),
-            q0,
+            start.q0,
             JointVector::<N>::zeros(),
         )
-        .with_table(self.table(&start));
+        .with_table(self.table(&start.p0));
         let steps = (self.t_end / self.dt).round() as usize;
         let mut rows = Vec::with_capacity(steps + 1);
+        let mut t = 0.0;
         for k in 0..=steps {
-            let t = k as f64 * self.dt;
             let state = plant.state;
-            let (pose, kin) = flange(&state.q);
+            let kin = model.kinematics(&state.q);
             let jacobian = model.tip_jacobian(&kin);
-            let (goal, goal_twist, goal_accel) = self.goal(&start, t);
-            let (lambda_d, d_d, k_d) = self.impedance(t);
-            let pushing = t >= self.push_time && t < self.push_time + self.push_duration;
-            let push = Vector6::new(
-                if pushing { self.push } else { 0.0 },
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-                0.0,
-            );
+            let r = self.reference(&start, t);
             let contact = plant.contact_force();
-            let wrench = push + Vector6::new(contact.x, contact.y, contact.z, 0.0, 0.0, 0.0);
-            let mut posture = q0;
-            posture[0] += self.posture_shift * blend(t, self.posture_time, 1.0).0;
             let sample = PoseSample {
                 t,
                 q: state.q,
                 dq: state.dq,
-                pose,
+                pose: Pose::from_matrix(kin.tip_origin, &kin.tip_rotation),
                 jacobian,
                 mass: model.mass_matrix(&kin),
                 coriolis: model.coriolis_matrix(&kin, &state.dq) * state.dq,
                 gravity: model.gravity_torque(&kin),
-                wrench,
-                goal,
-                goal_twist,
-                goal_accel,
-                lambda_d,
-                d_d,
-                k_d,
-                posture,
+                wrench: sensed(&r.push, &contact),
+                goal: Pose::from_matrix(r.p_d, &r.r_d),
+                goal_twist: r.v_d,
+                goal_accel: r.a_d,
+                // (22): the constant parts plus the variable parts
+                lambda_d: cfg.lambda_c + r.lambda_v,
+                d_d: cfg.d_c + r.d_v,
+                k_d: cfg.k_c + r.k_v,
+                posture: r.q_ns,
                 jacobian_rate_dq: self
                     .exact_jacobian_rate
                     .then(|| model.tip_jacobian_rate(&kin, &state.dq) * state.dq),
@@ -374,17 +284,19 @@ impl PoseExperiment {
             rows.push(PoseRow {
                 t,
                 contact,
-                posture,
+                posture: r.q_ns,
                 step,
             });
             if k == steps {
                 break;
             }
-            // the table acts inside the plant's integration; the push is held
-            let applied = step.tau + jacobian.transpose() * push;
+            // the table acts inside the plant's integration; the push is
+            // held, on the joints through the Jacobian at the sample
+            let applied = step.tau + jacobian.transpose() * r.push;
             plant
                 .step(&applied, self.dt)
                 .map_err(|_| PoseFailure::NotFinite { t })?;
+            t += self.dt;
         }
         Ok(rows)
     }
