@@ -81,6 +81,11 @@ pub struct PoseConfig<const J: usize> {
     /// `impedance_filter` (s): `K_d` and `D_d` through a first-order
     /// filter with this time constant.
     pub impedance_filter: f64,
+    /// The model-error observer's gain (§13 on SE(3); 0: off, 0.5 with a
+    /// robot in the loop): the flange's twist rate is measured against what
+    /// the arm's model predicted under the applied torque, and the estimate
+    /// is cancelled in the next wrench.
+    pub model_error_gain: f64,
 }
 
 /// Why a sample gets no torque.
@@ -119,6 +124,11 @@ pub struct PoseMemory<const J: usize> {
     /// The stiffness and damping the impedance filter passed.
     k_d: Matrix6<f64>,
     d_d: Matrix6<f64>,
+    /// The measured twist, the twist rate the model predicted under the
+    /// applied torque, and the model error's estimate (with the observer).
+    twist: Vector6<f64>,
+    expected: Vector6<f64>,
+    model_error: Vector6<f64>,
 }
 
 /// The goal and the impedance a step uses, after the reference shaping.
@@ -163,6 +173,9 @@ pub struct PoseStep<const J: usize> {
     pub posture_energy: f64,
     /// Whether a torque bound or the rate clamped the torque.
     pub clamped: bool,
+    /// The model error's estimate: the flange's twist rate beyond what the
+    /// model predicted (0 without the observer).
+    pub model_error: Vector6<f64>,
     /// The goal and the stiffness the controller used (after the
     /// reference shaping).
     pub goal: Pose,
@@ -224,6 +237,12 @@ impl<const J: usize> PoseController<J> {
                     message!("needs 0 < T_min < T_max and T_0 in [0, T_max]"),
                 ));
             }
+        }
+        if !(0.0..=1.0).contains(&cfg.model_error_gain) {
+            return Err(ConfigError::new(
+                "model_error_gain",
+                message!("must be in [0, 1] (0: off; 0.5 with a robot in the loop)"),
+            ));
         }
         for (name, v) in [
             ("goal_filter", cfg.goal_filter),
@@ -359,6 +378,21 @@ impl<const J: usize> PoseController<J> {
 
         // the error and the storage
         let twist = s.jacobian * s.dq;
+        // the model error (§13): the twist's mean rate over the step that
+        // ended against the model's prediction; below rounding it is none
+        let gain = self.cfg.model_error_gain;
+        let model_error = match prev {
+            Some(m) if gain > 0.0 && dt > 0.0 => {
+                let mut d = (twist - m.twist) / dt - m.expected;
+                if d.amax() <= 1e-6 * (1.0 + m.expected.amax()) {
+                    d = Vector6::zeros();
+                }
+                m.model_error + (d - m.model_error) * gain
+            }
+            Some(m) => m.model_error,
+            None => Vector6::zeros(),
+        };
+        let observed = gain > 0.0;
         let dv = twist - r.goal_twist;
         let error = PoseError::new(&s.pose, &r.goal);
         let e_p = error.position;
@@ -430,8 +464,21 @@ impl<const J: usize> PoseController<J> {
             null_torque -= spring.gradient(&s.q);
         }
         let null_part = null_space * null_torque;
-        let wrench_for =
-            |e_dd: &Vector6<f64>| lambda * (r.goal_accel + e_dd) + bias + task_gravity - s.wrench;
+        // with the observer the model is asked for the acceleration less the
+        // model error it will add
+        let wrench_for = |e_dd: &Vector6<f64>| {
+            let asked = if observed {
+                r.goal_accel + e_dd - model_error
+            } else {
+                r.goal_accel + e_dd
+            };
+            lambda * asked + bias + task_gravity - s.wrench
+        };
+        // the twist rate the model predicts under a torque
+        let model_accel = |tau: &Vector<J>| {
+            s.jacobian * m_inv * (tau + s.jacobian.transpose() * s.wrench - s.coriolis - s.gravity)
+                + jdot_dq
+        };
         let clamp = |commanded: Vector<J>| match &self.cfg.torque {
             None => commanded,
             Some(l) => l.clamp(prev.map(|m| &m.tau), &commanded, dt),
@@ -443,9 +490,11 @@ impl<const J: usize> PoseController<J> {
             if self.cfg.torque.is_none() {
                 return *e_dd;
             }
-            s.jacobian * m_inv * (tau + s.jacobian.transpose() * s.wrench - s.coriolis - s.gravity)
-                + jdot_dq
-                - r.goal_accel
+            if observed {
+                model_accel(&tau) + model_error - r.goal_accel
+            } else {
+                model_accel(&tau) - r.goal_accel
+            }
         };
         let predict = |commanded: &Vector6<f64>| {
             let e_dd = realised(commanded);
@@ -537,6 +586,7 @@ impl<const J: usize> PoseController<J> {
             goal_jumped,
             posture: anchor,
             posture_energy,
+            model_error,
             goal: r.goal,
             k_d: r.k_d,
             clamped,
@@ -559,6 +609,13 @@ impl<const J: usize> PoseController<J> {
                 posture_energy,
                 k_d: r.k_d,
                 d_d: r.d_d,
+                twist,
+                expected: if observed {
+                    model_accel(&tau)
+                } else {
+                    Vector6::zeros()
+                },
+                model_error,
             },
         })
     }
@@ -636,6 +693,7 @@ mod tests {
             joint_limits: None,
             goal_filter: 0.0,
             impedance_filter: 0.0,
+            model_error_gain: 0.0,
         }
     }
 

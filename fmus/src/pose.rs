@@ -129,7 +129,7 @@ fmi_layer::variables! {
             .depends_on(inputs.clone())) => o.posture_energy;
         posture: VecVar<N> = t.vector_of("q_ns_applied", output(Some("rad"),
             "The posture the null space pulls toward: q_ns, or as far toward it as the tank could pay")
-            .depends_on(inputs)) => &o.posture;
+            .depends_on(inputs.clone())) => &o.posture;
         // (appended: the value references above stay)
         goal_filter: Var = t.scalar("goal_filter", param(Some("rad/s"), ex.goal_filter,
             "The goal used follows p_d, R_d as a critically damped second-order filter of this frequency, with v_d and a_d \
@@ -137,6 +137,12 @@ fmi_layer::variables! {
              then booked as reference_energy)").min(0.0));
         impedance_filter: Var = t.scalar("impedance_filter", param(Some("s"), ex.impedance_filter,
             "Time constant of a first-order filter on K_d and D_d (0: off)").min(0.0));
+        model_error_gain: Var = t.scalar("model_error_gain", param(None, ex.model_error_gain,
+            "Gain of the model-error observer: the flange's twist rate is measured against what M, C, g, J predicted under the applied torque, and the estimate is cancelled in the next wrench (0: off; 0.5 with a robot in the loop; off by default, since an importer that replays recorded q, dq would wind it up)")
+            .min(0.0).max(1.0));
+        model_error: VecVar<6> = t.vector_of("model_error", output(None,
+            "The model error's estimate: the flange's twist rate beyond the model's prediction (m/s2, rad/s2; 0 without the observer)")
+            .depends_on(inputs)) => &o.model_error;
     }
 }
 
@@ -212,6 +218,7 @@ impl PoseFmu {
             }),
             goal_filter: v.real(w.goal_filter),
             impedance_filter: v.real(w.impedance_filter),
+            model_error_gain: v.real(w.model_error_gain),
         })
     }
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="TankImpedancePose" instantiationToken="{5a07ba43-c9b7-5086-95b7-24ebb8cb6962}" description="Pose (position and orientation) impedance with an energy tank for a 7-joint torque-controlled arm: from q, dq, the flange's pose p, R and Jacobian J, and M, C, g (PandaJoints' outputs), the joint torques tau that make the flange behave like Lambda_d(t) dv' + D_d(t) dv + g(xi; K_d(t)) = F_ext on SE(3) while the tank keeps the loop passive; the redundant joints follow a posture in the null space; tau within the arm's bounds and rate" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="TankImpedancePose" instantiationToken="{f690b18a-bcd1-5895-aaa6-43cd54b1d8ad}" description="Pose (position and orientation) impedance with an energy tank for a 7-joint torque-controlled arm: from q, dq, the flange's pose p, R and Jacobian J, and M, C, g (PandaJoints' outputs), the joint torques tau that make the flange behave like Lambda_d(t) dv' + D_d(t) dv + g(xi; K_d(t)) = F_ext on SE(3) while the tank keeps the loop passive; the redundant joints follow a posture in the null space; tau within the arm's bounds and rate" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="TankImpedancePose" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -170,6 +170,10 @@
     </Float64>
     <Float64 name="goal_filter" valueReference="46" description="The goal used follows p_d, R_d as a critically damped second-order filter of this frequency, with v_d and a_d fed forward: a smooth goal passes unchanged, a jump (a new goal) is approached smoothly (0: off; a jump is then booked as reference_energy)" causality="parameter" variability="fixed" initial="exact" declaredType="AngularVelocity" min="0.0" max="1000000000000000.0" start="10.0"/>
     <Float64 name="impedance_filter" valueReference="47" description="Time constant of a first-order filter on K_d and D_d (0: off)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1000000000000000.0" start="0.02"/>
+    <Float64 name="model_error_gain" valueReference="48" description="Gain of the model-error observer: the flange's twist rate is measured against what M, C, g, J predicted under the applied torque, and the estimate is cancelled in the next wrench (0: off; 0.5 with a robot in the loop; off by default, since an importer that replays recorded q, dq would wind it up)" causality="parameter" variability="fixed" initial="exact" min="0.0" max="1.0" start="0.0"/>
+    <Float64 name="model_error" valueReference="49" description="The model error's estimate: the flange's twist rate beyond the model's prediction (m/s2, rad/s2; 0 without the observer)" causality="output" variability="continuous">
+      <Dimension start="6"/>
+    </Float64>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="36" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
@@ -182,15 +186,17 @@
     <Output valueReference="43" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <Output valueReference="44" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
     <Output valueReference="45" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
-    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
-    <InitialUnknown valueReference="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47"/>
+    <Output valueReference="49" dependencies="19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35"/>
+    <InitialUnknown valueReference="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
+    <InitialUnknown valueReference="49" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 46 47 48"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -63,15 +63,16 @@ def variable_parts(t):
     return lam, np.zeros((6, 6)), k
 
 
-def run(fmi: int, controller_code: int = 3):
-    c = Fmu("TankImpedancePose", f"pose-{fmi}-{controller_code}", n=N, fmi=fmi, path=fmu_path("TankImpedancePose", fmi))
-    arm = Fmu("PandaJoints", f"pose-arm-{fmi}-{controller_code}", n=N, fmi=fmi, path=fmu_path("PandaJoints", fmi))
-    c.initialize({"controller_code": controller_code})
-    arm.initialize()
+def run(fmi: int, controller_code: int = 3, payload: float = 0.0, gain: float = 0.0):
+    tag = f"{fmi}-{controller_code}-{payload}-{gain}"
+    c = Fmu("TankImpedancePose", f"pose-{tag}", n=N, fmi=fmi, path=fmu_path("TankImpedancePose", fmi))
+    arm = Fmu("PandaJoints", f"pose-arm-{tag}", n=N, fmi=fmi, path=fmu_path("PandaJoints", fmi))
+    c.initialize({"controller_code": controller_code, "model_error_gain": gain})
+    arm.initialize({"payload": payload})
     from_arm = arm.vrs("q", "dq", "p", "R", "J", "M", "C", "g")
     to_c = c.vrs("q", "dq", "p", "R", "J", "M", "C", "g")
     ref = c.vrs("F_ext", "p_d", "R_d", "v_d", "a_d", "Lambda_v", "D_v", "K_v", "q_ns")
-    out = c.vrs("tau", "T", "passivity_margin", "clamped")
+    out = c.vrs("tau", "T", "passivity_margin", "clamped", "xi")
     c_tau = c.vrs("tau")
     tau, tau_ext, jac = arm.vrs("tau"), arm.vrs("tau_ext"), arm.vrs("J")
     state = arm.get(from_arm)
@@ -119,6 +120,26 @@ def test_the_tank_keeps_the_pose_loop_passive_within_the_arm_s_limits(tank_run):
     assert margin.min() >= -1e-9
     assert (np.abs(tau) <= np.array(EFFORT)).all()
     assert np.abs(np.diff(tau, axis=0)).max() <= 1000.0 * DT * (1 + 1e-9)
+
+
+@pytest.mark.parametrize("payload, gain", [(1.0, 0.0), (0.0, 0.5), (1.0, 0.5)])
+def test_with_an_unknown_payload_and_the_model_error_observer(payload, gain):
+    """The same guarantees with an unknown 1 kg at the flange, and with the
+    model-error observer on (gain 0.5), which takes the payload's sag of
+    the orientation back."""
+    rows = run(2, payload=payload, gain=gain)
+    times = np.arange(len(rows)) * DT
+    tau, tank, margin = rows[:, :N], rows[:, N], rows[:, N + 1]
+    rotation = np.linalg.norm(rows[:, N + 6 : N + 9], axis=1)
+    print(f"payload {payload} kg, gain {gain}: T min {tank[times >= 0.01].min():.4f} J, margin min {margin.min():.2e} J, "
+          f"|2 eps| max {rotation.max():.4f}")
+    assert tank[times >= 0.01].min() >= 0.65 * 0.1
+    assert margin.min() >= -1e-9
+    assert (np.abs(tau) <= np.array(EFFORT)).all()
+    assert np.abs(np.diff(tau, axis=0)).max() <= 1000.0 * DT * (1 + 1e-9)
+    assert np.linalg.norm(rows[:, N + 3 : N + 6], axis=1).max() < 0.15
+    if payload and gain:
+        assert rotation.max() < 0.02
 
 
 def test_without_the_tank_the_stiffening_spring_generates_energy():

@@ -94,6 +94,7 @@ impl Experiment {
         c.set("step_size_hint", Real(ex.dt))?;
         c.set("goal_filter", Real(cfg.goal_filter))?;
         c.set("impedance_filter", Real(cfg.impedance_filter))?;
+        c.set("model_error_gain", Real(cfg.model_error_gain))?;
         if ex.exact_jacobian_rate {
             return Err(ConfigError::new(
                 "exact_jacobian_rate",

@@ -84,6 +84,8 @@ pub struct PoseExperiment {
     /// constant, s (0: off).
     pub goal_filter: f64,
     pub impedance_filter: f64,
+    /// The model-error observer's gain (0: off).
+    pub model_error_gain: f64,
     /// Joint 1's posture moves by this (rad), smoothly over 1 s from `posture_time`.
     pub posture_shift: f64,
     pub posture_time: f64,
@@ -142,6 +144,7 @@ impl Default for PoseExperiment {
             goal_time: 8.5,
             goal_filter: 10.0,
             impedance_filter: 0.02,
+            model_error_gain: 0.0,
             posture_shift: 0.3,
             posture_time: 5.0,
             tank: TankParams {
@@ -217,6 +220,7 @@ impl PoseExperiment {
             }),
             goal_filter: self.goal_filter,
             impedance_filter: self.impedance_filter,
+            model_error_gain: self.model_error_gain,
         }
     }
 

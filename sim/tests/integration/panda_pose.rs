@@ -84,3 +84,50 @@ fn the_posture_moves_no_flange() {
     // the torque is held over 1 ms while J and M change under it
     assert!(moved < 5e-5, "{moved}");
 }
+
+/// With the model-error observer (gain 0.5, §13) the loop keeps every
+/// guarantee, with no payload and with an unknown 1 kg one, and the
+/// observer brings back the tracking the unknown payload took.
+#[test]
+fn the_model_error_observer_keeps_the_books_and_brings_back_the_tracking() {
+    let limits = panda::limits();
+    for payload in [0.0, 1.0] {
+        let run = |gain: f64, tank: bool| {
+            let ex = PoseExperiment {
+                payload,
+                model_error_gain: gain,
+                ..Default::default()
+            };
+            let rows = ex.run(tank).expect("no failure");
+            assert!(rows.iter().all(|r| r
+                .step
+                .tau
+                .iter()
+                .zip(&limits)
+                .all(|(t, l)| t.abs() <= l.effort)));
+            (PoseSummary::of(&rows, tank), ex)
+        };
+        let (without, _) = run(0.0, true);
+        let (with, ex) = run(0.5, true);
+        let (conventional, _) = run(0.5, false);
+        eprintln!("payload {payload} kg, gain 0.5: {with:?}\n  gain 0: {without:?}\n  conventional, gain 0.5: {conventional:?}");
+        assert!(with.tank_min.unwrap() >= 0.65 * ex.tank.t_min);
+        assert!(with.margin_min >= -1e-9, "{}", with.margin_min);
+        assert!(with.torque_rate_max <= panda::MAX_TORQUE_RATE * (1.0 + 1e-9));
+        assert!(with.position_max < 0.15 && with.rotation_max < 0.2);
+        assert!(
+            conventional.margin_min < -0.1,
+            "{}",
+            conventional.margin_min
+        );
+        if payload > 0.0 {
+            // the payload's sag of the orientation, mostly taken back
+            assert!(
+                with.rotation_max < 0.5 * without.rotation_max,
+                "{} vs {}",
+                with.rotation_max,
+                without.rotation_max
+            );
+        }
+    }
+}
