@@ -176,11 +176,19 @@ pub struct PoseStep<const J: usize> {
     /// The model error's estimate: the flange's twist rate beyond what the
     /// model predicted (0 without the observer).
     pub model_error: Vector6<f64>,
-    /// The goal and the stiffness the controller used (after the
-    /// reference shaping).
-    pub goal: Pose,
-    pub k_d: Matrix6<f64>,
     memory: PoseMemory<J>,
+}
+
+impl<const J: usize> PoseStep<J> {
+    /// The goal the controller used (after the reference shaping).
+    pub fn goal(&self) -> Pose {
+        self.memory.goal
+    }
+
+    /// The stiffness `K_d` the controller used (after the impedance filter).
+    pub fn k_d(&self) -> Matrix6<f64> {
+        self.memory.k_d
+    }
 }
 
 /// A pose impedance controller, with a tank or without.
@@ -265,8 +273,15 @@ impl<const J: usize> PoseController<J> {
     }
 
     /// `Lambda_d` with no eigenvalue below the floor (§4).
+    /// (Where every eigenvalue is above the floor, which a Cholesky factor
+    /// of `Lambda_d - floor I` shows at a fraction of an eigensolver's
+    /// cost, that is `Lambda_d`'s symmetric part itself.)
     fn floored(&self, lambda_d: &Matrix6<f64>) -> Matrix6<f64> {
-        let mut eig = SymmetricEigen::new((lambda_d + lambda_d.transpose()) * 0.5);
+        let sym = (lambda_d + lambda_d.transpose()) * 0.5;
+        if Cholesky::new(sym - Matrix6::identity() * self.floor).is_some() {
+            return sym;
+        }
+        let mut eig = SymmetricEigen::new(sym);
         eig.eigenvalues.apply(|l| *l = l.max(self.floor));
         eig.recompose()
     }
@@ -587,8 +602,6 @@ impl<const J: usize> PoseController<J> {
             posture: anchor,
             posture_energy,
             model_error,
-            goal: r.goal,
-            k_d: r.k_d,
             clamped,
             memory: PoseMemory {
                 t: s.t,
@@ -850,14 +863,14 @@ mod tests {
             .all(|s| !s.goal_jumped && s.reference_energy == 0.0));
         let largest_move = steps
             .windows(2)
-            .map(|w| (w[1].goal.position - w[0].goal.position).norm())
+            .map(|w| (w[1].goal().position - w[0].goal().position).norm())
             .fold(0.0, f64::max);
         // a critically damped follower at 10 rad/s: at most w/e of the way per s
         assert!(
             largest_move < 0.05 * 10.0 / core::f64::consts::E * 1e-3 * 1.01,
             "{largest_move}"
         );
-        let last = steps.last().unwrap().goal;
+        let last = steps.last().unwrap().goal();
         assert!((last.position - target.goal.position).norm() < 1e-5);
         assert!(last.orientation.angle_to(&target.goal.orientation) < 1e-5);
         // a goal moving at 0.1 m/s and 0.5 rad/s, its twist given
@@ -872,8 +885,8 @@ mod tests {
             let t = k as f64 * 1e-3;
             s.goal.position.y += 0.1 * t;
             let r = UnitQuaternion::from_axis_angle(&axis, 0.5 * t) * s.goal.orientation;
-            assert!((step.goal.position - s.goal.position).norm() < 1e-12);
-            assert!(step.goal.orientation.angle_to(&r) < 1e-9);
+            assert!((step.goal().position - s.goal.position).norm() < 1e-12);
+            assert!(step.goal().orientation.angle_to(&r) < 1e-9);
         }
     }
 
@@ -897,9 +910,9 @@ mod tests {
             };
             let expected = k0 * (1.0 + passed);
             assert!(
-                (step.k_d - expected).amax() < 1e-9,
+                (step.k_d() - expected).amax() < 1e-9,
                 "t {t}: {}",
-                step.k_d[(0, 0)]
+                step.k_d()[(0, 0)]
             );
         }
     }

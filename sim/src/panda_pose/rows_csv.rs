@@ -42,9 +42,9 @@ pub fn write_rows<W: Write>(out: W, rows: &[PoseRow]) -> csv::Result<()> {
         fields.extend(s.tau.iter());
         fields.extend([
             r.contact.z,
-            s.k_d[(0, 0)],
-            s.k_d[(3, 3)],
-            s.goal.position.z,
+            s.k_d()[(0, 0)],
+            s.k_d()[(3, 3)],
+            s.goal().position.z,
             f64::from(u8::from(s.clamped)),
         ]);
         w.write_record(fields.iter().map(|x| x.to_string()))?;
