@@ -26,3 +26,18 @@ pub fn cos(x: f64) -> f64 {
 pub fn sin_cos(x: f64) -> (f64, f64) {
     libm::sincos(x)
 }
+
+/// `exp(x) - 1`, accurate near 0.
+pub fn exp_m1(x: f64) -> f64 {
+    libm::expm1(x)
+}
+
+/// The square root (correctly rounded, as IEEE 754 requires everywhere).
+pub fn sqrt(x: f64) -> f64 {
+    libm::sqrt(x)
+}
+
+/// The angle of `(x, y)`: `atan2(y, x)`.
+pub fn atan2(y: f64, x: f64) -> f64 {
+    libm::atan2(y, x)
+}

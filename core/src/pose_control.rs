@@ -16,11 +16,14 @@
 //! measures.
 
 use crate::config::{ConfigError, TankParams};
+use crate::elementary;
 use crate::limits::{JointLimitSpring, TorqueLimits};
 use crate::message;
 use crate::pose::{Pose, PoseError};
 use crate::{Matrix, Vector};
-use nalgebra::{Cholesky, Matrix6, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{
+    Cholesky, Matrix6, Quaternion, SMatrix, SymmetricEigen, UnitQuaternion, Vector3, Vector6,
+};
 
 /// What the controller is told at one sample: the arm's state and model,
 /// the sensed wrench, and the reference with its impedance.
@@ -205,8 +208,30 @@ pub struct PoseController<const J: usize> {
 const RECOVERY_MAX: f64 = 0.5;
 
 /// `exp(w)`: the rotation by `|w|` about `w`.
+/// (With the elementary functions, not nalgebra's, which call the
+/// platform's C library: the same bits on every platform.)
 fn rotation(w: &Vector3<f64>) -> UnitQuaternion<f64> {
-    UnitQuaternion::from_scaled_axis(*w)
+    let angle = elementary::sqrt(w.norm_squared());
+    if angle == 0.0 {
+        return UnitQuaternion::identity();
+    }
+    let (s, c) = elementary::sin_cos(0.5 * angle);
+    let v = w * (s / angle);
+    UnitQuaternion::new_unchecked(Quaternion::new(c, v.x, v.y, v.z))
+}
+
+/// `log(q)`: the rotation vector of the shorter of `q`'s two rotations.
+fn rotation_vector(q: &UnitQuaternion<f64>) -> Vector3<f64> {
+    let (w, v) = if q.w < 0.0 {
+        (-q.w, -q.imag())
+    } else {
+        (q.w, q.imag())
+    };
+    let n = elementary::sqrt(v.norm_squared());
+    if n == 0.0 {
+        return Vector3::zeros();
+    }
+    v * (2.0 * elementary::atan2(n, w) / n)
 }
 
 /// Where the arm and the goal are predicted a step `h` on: each twist rate
@@ -334,7 +359,7 @@ impl<const J: usize> PoseController<J> {
             let goal = ahead(&m.goal, &m.goal_twist, &m.goal_accel, dt);
             let twist = m.goal_twist + m.goal_accel * dt;
             let off_p = s.goal.position - goal.position;
-            let off_r = (s.goal.orientation * goal.orientation.inverse()).scaled_axis();
+            let off_r = rotation_vector(&(s.goal.orientation * goal.orientation.inverse()));
             let off = Vector6::new(off_p.x, off_p.y, off_p.z, off_r.x, off_r.y, off_r.z);
             out.goal = goal;
             out.goal_twist = twist;
@@ -342,7 +367,7 @@ impl<const J: usize> PoseController<J> {
         }
         let tau = self.cfg.impedance_filter;
         if tau > 0.0 {
-            let a = -(-dt / tau).exp_m1();
+            let a = -elementary::exp_m1(-dt / tau);
             out.k_d = m.k_d + (s.k_d - m.k_d) * a;
             out.d_d = m.d_d + (s.d_d - m.d_d) * a;
         }
@@ -431,7 +456,9 @@ impl<const J: usize> PoseController<J> {
             (Some(m), t) => {
                 let assumed = ahead(&m.goal, &m.goal_twist, &m.goal_accel, dt);
                 let jumped = (assumed.position - r.goal.position).norm() > GOAL_JUMP
-                    || assumed.orientation.angle_to(&r.goal.orientation) > GOAL_JUMP;
+                    || rotation_vector(&(assumed.orientation.inverse() * r.goal.orientation))
+                        .norm()
+                        > GOAL_JUMP;
                 let (e_p_booked, dv_booked, storage_booked) = if jumped {
                     let error = PoseError::new(&s.pose, &assumed);
                     let dv = twist - (m.goal_twist + m.goal_accel * dt);
@@ -656,7 +683,8 @@ impl<const J: usize> PoseController<J> {
             Some(t) if k > 0.0 && dd > 0.0 && cost(1.0) > (tank - t.t_min).max(0.0) => {
                 let budget = (tank - t.t_min).max(0.0);
                 // the larger root of cost(beta) = budget
-                ((k * pull + (k * k * pull * pull + 2.0 * k * dd * budget).sqrt()) / (k * dd))
+                ((k * pull + elementary::sqrt(k * k * pull * pull + 2.0 * k * dd * budget))
+                    / (k * dd))
                     .clamp(0.0, 1.0)
             }
             _ => 1.0,

@@ -380,6 +380,22 @@ def _component(spec: dict, n: int, path: str, unzipped: str, tag: str, messages:
     return c
 
 
+def _feeds(experiment: dict, comps: dict, dests) -> dict:
+    """Each destination's inputs, grouped by source: {destination:
+    [(source Fmu, source vrs, destination vrs)]}."""
+    feeds = {}
+    for dest in dests:
+        by_source: dict[str, tuple[list[int], list[int]]] = {}
+        for w in experiment["connections"]:
+            (a, va), (b, vb) = w["from"], w["to"]
+            if b == dest:
+                src, dst = by_source.setdefault(a, ([], []))
+                src.append(comps[a].vr[va])
+                dst.append(comps[b].vr[vb])
+        feeds[dest] = [(comps[a], src, dst) for a, (src, dst) in by_source.items()]
+    return feeds
+
+
 def run_in_order(experiment: dict, fmus: dict[str, tuple[str, str]], record: list[tuple[str, str]], tag: str = "run") -> np.ndarray:
     """Runs `experiment` with `fmus` as the native runner orders a sample:
     each component's inputs are set from their sources' current outputs, in
@@ -396,16 +412,7 @@ def run_in_order(experiment: dict, fmus: dict[str, tuple[str, str]], record: lis
             path, unzipped = fmus[spec["model_identifier"]]
             comps[spec["name"]] = _component(spec, 1, path, unzipped, tag, messages)
         order = [spec["name"] for spec in experiment["components"]]
-        feeds = {}
-        for dest in order:
-            by_source: dict[str, tuple[list[int], list[int]]] = {}
-            for w in experiment["connections"]:
-                (a, va), (b, vb) = w["from"], w["to"]
-                if b == dest:
-                    src, dst = by_source.setdefault(a, ([], []))
-                    src.append(comps[a].vr[va])
-                    dst.append(comps[b].vr[vb])
-            feeds[dest] = [(comps[a], src, dst) for a, (src, dst) in by_source.items()]
+        feeds = _feeds(experiment, comps, order)
         recorded = [(comps[c], comps[c].vrs(v)) for c, v in record]
         steps = step_count(t_end, dt)
         rows, t = [], 0.0
@@ -464,17 +471,7 @@ def run(
                 spec = {**spec, "parameters": [*spec["parameters"], {"name": "actuation_delay", "value": {"integer": actuation_delay}}]}
             comps[spec["name"]] = _component(spec, n, path, unzipped, tag, messages)
         sc, ctrl, plant = comps["scenario"], comps["controller"], comps["plant"]
-        # each destination's inputs, grouped by source: (source, source vrs, destination vrs)
-        feeds = {}
-        for dest in ("controller", "plant"):
-            by_source: dict[str, tuple[list[int], list[int]]] = {}
-            for w in experiment["connections"]:
-                (a, va), (b, vb) = w["from"], w["to"]
-                if b == dest:
-                    src, dst = by_source.setdefault(a, ([], []))
-                    src.append(comps[a].vr[va])
-                    dst.append(comps[b].vr[vb])
-            feeds[dest] = [(comps[a], s, d) for a, (s, d) in by_source.items()]
+        feeds = _feeds(experiment, comps, ("controller", "plant"))
         e_vr = ctrl.vrs("e")
         f_vr = ctrl.vrs("F_tau")
         mon_vr = ctrl.vrs("T", "passivity_margin", "model_error_energy", "reference_energy")

@@ -5,8 +5,9 @@
 
 use super::{PoseExperiment, N};
 use crate::scenario::signals::quintic_blend as blend;
-use nalgebra::{Matrix3, Matrix6, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Quaternion, UnitQuaternion, Vector3, Vector6};
 use tank_impedance_arm::{panda, Chain, JointVector};
+use tank_impedance_core::elementary;
 use tank_impedance_core::pose::Pose;
 
 /// Where the flange and the posture start: the reference is relative to it.
@@ -65,7 +66,7 @@ impl PoseExperiment {
     /// - the push along x.
     pub fn reference(&self, start: &Start, t: f64) -> PoseReference {
         let (b, b1, b2) = blend(t, 0.0, self.ramp);
-        let (s, c) = (self.omega * t).sin_cos();
+        let (s, c) = elementary::sin_cos(self.omega * t);
         let w = self.omega;
         // r b(t) [sin wt, 1 - cos wt, 0] and its derivatives
         let g = Vector3::new(s, 1.0 - c, 0.0);
@@ -87,12 +88,20 @@ impl PoseExperiment {
         // theta(t) = swing b(t) sin(w_s t) about a tilted vertical axis
         let axis = Vector3::new(0.3, 0.0, 1.0).normalize();
         let ws = self.swing_omega;
-        let (ss, cs) = (ws * t).sin_cos();
+        let (ss, cs) = elementary::sin_cos(ws * t);
         let theta = self.swing * b * ss;
         let theta1 = self.swing * (b1 * ss + b * ws * cs);
         let theta2 = self.swing * (b2 * ss + 2.0 * b1 * ws * cs - b * ws * ws * ss);
         let start_orientation = Pose::from_matrix(start.p0, &start.r0).orientation;
-        let orientation = UnitQuaternion::from_scaled_axis(axis * theta) * start_orientation;
+        // exp(theta axis) with the elementary functions, the same bits on every platform
+        let (sh, ch) = elementary::sin_cos(0.5 * theta);
+        let swung = UnitQuaternion::new_unchecked(Quaternion::new(
+            ch,
+            axis.x * sh,
+            axis.y * sh,
+            axis.z * sh,
+        ));
+        let orientation = swung * start_orientation;
         let joined = |l: Vector3<f64>, k: f64| {
             Vector6::new(l.x, l.y, l.z, axis.x * k, axis.y * k, axis.z * k)
         };
@@ -108,7 +117,8 @@ impl PoseExperiment {
             r_d: orientation.to_rotation_matrix().into_inner(),
             v_d: joined(v, theta1),
             a_d: joined(a, theta2),
-            lambda_v: self.lambda_c() * (self.inertia_swing * (self.inertia_omega * t).sin()),
+            lambda_v: self.lambda_c()
+                * (self.inertia_swing * elementary::sin(self.inertia_omega * t)),
             d_v: Matrix6::zeros(),
             k_v: Matrix6::from_diagonal(&Vector6::new(kt, kt, kt, kr, kr, kr)),
             q_ns,
