@@ -80,9 +80,10 @@ fn the_posture_moves_no_flange() {
         .fold(0.0, f64::max);
     eprintln!("posture stiffness 10 -> 40 N m/rad: the flange moved {moved:.2e} m, torques by up to {torques:.3} N m");
     assert!(torques > 0.1, "the posture did change the torques");
-    // measured: 1.8e-5 m over 10 s (9.8e-6 m with the model's exact J' q'):
-    // the torque is held over 1 ms while J and M change under it
-    assert!(moved < 5e-5, "{moved}");
+    // measured: 2.35e-6 m over 10 s (2.31e-6 m with the model's exact J' q',
+    // 2.14e-6 m with the projector at a mid-step J): the torque is held over
+    // 1 ms while J, M and C q' change under it (controller.md §19)
+    assert!(moved < 5e-6, "{moved}");
 }
 
 /// With the model-error observer (gain 0.5, §13) the loop keeps every
