@@ -73,17 +73,18 @@ fn two_builds_are_byte_identical_and_dated_by_the_source() {
     };
     let names = fmus(&a);
     let fmus_per_version = tank_impedance_fmus::FACTORIES.len();
+    let n_packages = tank_impedance_fmus::experiment::packages::packages().len();
     let packages = names
         .iter()
         .filter(|n| n.extension() == Some("ssp".as_ref()));
     assert_eq!(
         packages.count(),
-        3,
-        "the paper's and the Panda's SSP packages"
+        n_packages,
+        "every SSP package fmu-build declares"
     );
     assert_eq!(
         names.len(),
-        2 * fmus_per_version + 3,
+        2 * fmus_per_version + n_packages,
         "every FMU in FMI 2.0 and 3.0 and the SSP packages: {names:?}"
     );
     assert_eq!(fmus(&b), names);
