@@ -697,6 +697,17 @@ impl<const J: usize> PoseController<J> {
         self.memory = Some(step.memory);
     }
 
+    /// Accept an evaluation whose torque the arm does not get: it holds
+    /// `applied` over the next step instead (a loop that passes the torque
+    /// on a step late, as a Jacobi co-simulation master does). The books
+    /// are the evaluation's; the next torque's rate is limited from
+    /// `applied`, the torque the arm holds.
+    pub fn commit_applied(&mut self, step: &PoseStep<J>, applied: &Vector<J>) {
+        let mut memory = step.memory;
+        memory.tau = *applied;
+        self.memory = Some(memory);
+    }
+
     /// What the controller remembers (`None` before its first commit).
     pub fn state(&self) -> Option<PoseMemory<J>> {
         self.memory
@@ -943,6 +954,34 @@ mod tests {
                 step.k_d()[(0, 0)]
             );
         }
+    }
+
+    /// A torque the arm holds instead of the evaluated one (a Jacobi
+    /// master's) is where the next torque's rate limit starts from.
+    #[test]
+    fn the_rate_limit_starts_from_the_torque_the_arm_held() {
+        let mut cfg = config(true);
+        cfg.torque = Some(TorqueLimits {
+            max: Vector::<J>::repeat(100.0),
+            rate: 1000.0,
+        });
+        let mut c = PoseController::new(cfg).unwrap();
+        let mut s = sample(&cfg, 0.0);
+        let first = c.evaluate(&s, 1e-3).unwrap();
+        let held = first.tau + Vector::<J>::repeat(0.5);
+        c.commit_applied(&first, &held);
+        s.t = 1e-3;
+        let next = c.evaluate(&s, 1e-3).unwrap();
+        // at rest at the goal it wants gravity again: 0.5 N m away, 1 N m/ms allowed
+        assert!((next.tau - first.tau).amax() < 1e-9);
+        // had it held 5 N m more, the limit would leave it 1 N m from there
+        let mut c = PoseController::new(cfg).unwrap();
+        let mut s = sample(&cfg, 0.0);
+        let first = c.evaluate(&s, 1e-3).unwrap();
+        c.commit_applied(&first, &(first.tau + Vector::<J>::repeat(5.0)));
+        s.t = 1e-3;
+        let next = c.evaluate(&s, 1e-3).unwrap();
+        assert!((next.tau - (first.tau + Vector::<J>::repeat(4.0))).amax() < 1e-9);
     }
 
     /// With the desired impedance constant and equal to the constant one,

@@ -16,7 +16,7 @@ use tank_impedance_core::pose::Pose;
 use tank_impedance_core::pose_control::{
     PoseConfig, PoseController, PoseFailure, PoseMemory, PoseSample, PoseStep,
 };
-use tank_impedance_core::{ControllerKind, TankParams};
+use tank_impedance_core::{ControllerKind, TankParams, Vector};
 use tank_impedance_sim::panda_pose::{PoseExperiment, POSTURE_DAMPING};
 
 const N: usize = panda::DOF;
@@ -165,6 +165,12 @@ pub struct PoseFmu {
     hint: f64,
     last_step: Option<f64>,
     pending: Option<PoseStep<N>>,
+    /// The torque of the outputs written before the latest evaluation, and
+    /// whether the master steps without having read the latest (a Jacobi
+    /// master: the arm then holds the earlier torque).
+    earlier_tau: Option<Vector<N>>,
+    late: bool,
+    told_late: bool,
     holding: bool,
     told_hold: bool,
     notices: VecDeque<Notice>,
@@ -182,6 +188,9 @@ impl Adapter for PoseFmu {
             hint: 1e-3,
             last_step: None,
             pending: None,
+            earlier_tau: None,
+            late: false,
+            told_late: false,
             holding: false,
             told_hold: false,
             notices: VecDeque::new(),
@@ -278,6 +287,8 @@ impl Model for PoseFmu {
             .controller
             .as_ref()
             .ok_or_else(|| ModelError("not initialized".into()))?;
+        // what the outputs say now is what a master read, if it read
+        self.earlier_tau = Some(values.vector(self.vars.tau));
         let (m, jacobian) = (values.matrix(self.vars.m), values.rect(self.vars.jacobian));
         if m.iter().all(|x| *x == 0.0) || jacobian.iter().all(|x| *x == 0.0) {
             // a master that starts its connectors at 0 has not passed the
@@ -310,10 +321,28 @@ impl Model for PoseFmu {
                 )));
             }
         } else if let Some(step) = self.pending.take() {
-            self.controller.as_mut().expect("initialized").commit(&step);
+            let c = self.controller.as_mut().expect("initialized");
+            match (self.late, self.earlier_tau) {
+                // a Jacobi master passes on the torque it read before it set
+                // these inputs: the arm holds that one
+                (true, Some(applied)) => {
+                    if !self.told_late {
+                        self.told_late = true;
+                        self.notices.push_back(Notice::Info(format!(
+                            "at t = {t} s the master stepped without reading tau for the inputs it had just set (a Jacobi master): the arm holds the torque read before, and the rate limit and the books follow that one. Told once"
+                        )));
+                    }
+                    c.commit_applied(&step, &applied)
+                }
+                _ => c.commit(&step),
+            }
         }
         self.last_step = Some(h);
         Ok(())
+    }
+
+    fn before_step(&mut self, outputs_read: bool) {
+        self.late = !outputs_read;
     }
 
     fn reset(&mut self) {

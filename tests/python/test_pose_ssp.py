@@ -64,3 +64,25 @@ def test_the_package_gives_the_native_run_bit_for_bit(package, native, name):
     else:
         assert tank[10:].min() >= 0.65 * 0.1
         assert margin.min() >= -1e-9
+
+
+def test_fmpy_s_own_ssp_loop_keeps_the_tank_and_the_torque_rate():
+    """fmpy's SSP loop starts every connector at 0 and passes each output on
+    a step late (a Jacobi master). The controller then holds gravity until
+    the arm arrives, and books and rate-limits the torque the arm holds,
+    the one read before its latest inputs (controller.md §19)."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    r = simulate_ssp(SSP, stop_time=10.0, step_size=1e-3)
+    t, tank, margin = r["time"], r["controller.T"], r["controller.passivity_margin"]
+    tau = np.array([r[f"controller.tau[{i}]"] for i in range(1, 8)]).T
+    p = np.array([r[f"plant.p[{i}]"] for i in range(1, 4)]).T
+    p_d = np.array([r[f"scenario.p_d[{i}]"] for i in range(1, 4)]).T
+    rate = np.abs(np.diff(tau, axis=0)).max() / 1e-3
+    print(f"fmpy's SSP loop: T min {tank[t >= 0.01].min():.4f} J, margin min {margin.min():.2e} J, "
+          f"torque rate max {rate:.3f} N m/s, |p - p_d| max {np.linalg.norm(p - p_d, axis=1).max():.4f} m")
+    assert tank[t >= 0.01].min() >= 0.65 * 0.1
+    assert margin.min() >= -1e-9
+    assert (np.abs(tau) <= EFFORT).all()
+    assert rate <= 1000.0 * (1 + 1e-9)
+    assert np.linalg.norm(p - p_d, axis=1).max() < 0.15
