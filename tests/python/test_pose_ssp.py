@@ -13,7 +13,7 @@ from fmpy.ssp.ssd import read_ssd
 
 from conftest import NATIVE
 from tank_impedance_study.master import dist_dir, run_in_order
-from tank_impedance_study.ssp import Package
+from tank_impedance_study.ssp import Package, libcosim_run
 
 SSP = os.path.join(dist_dir(), "PandaPoseExperiment.ssp")
 RECORD = [("controller", v) for v in ("tau", "xi", "T", "valve", "passivity_margin")]
@@ -86,3 +86,27 @@ def test_fmpy_s_own_ssp_loop_keeps_the_tank_and_the_torque_rate():
     assert (np.abs(tau) <= EFFORT).all()
     assert rate <= 1000.0 * (1 + 1e-9)
     assert np.linalg.norm(p - p_d, axis=1).max() < 0.15
+
+
+@pytest.mark.parametrize("name", ["exponential", "conventional-payload1"])
+def test_libcosim_runs_the_package_with_the_same_guarantees(package, name):
+    """OSP libcosim, a Jacobi master too, with the set's values as initial
+    values (it applies no SSD parameter binding)."""
+    record = [("controller", "T"), ("controller", "passivity_margin")]
+    record += [("controller", f"tau[{i}]") for i in range(1, 8)]
+    record += [("plant", f"p[{i}]") for i in range(1, 4)] + [("scenario", f"p_d[{i}]") for i in range(1, 4)]
+    rows = libcosim_run(package, package.parameters(name), record, 10.0, 1e-3)
+    assert rows.shape == (10_000, len(record))
+    tank, margin, tau = rows[:, 0], rows[:, 1], rows[:, 2:9]
+    error = np.linalg.norm(rows[:, 9:12] - rows[:, 12:15], axis=1)
+    rate = np.abs(np.diff(tau, axis=0)).max() / 1e-3
+    print(f"libcosim {name}: T min {tank[10:].min():.4f} J, margin min {margin.min():.3e} J, torque rate max {rate:.3f} N m/s, "
+          f"|p - p_d| max {error.max():.4f} m")
+    assert (np.abs(tau) <= EFFORT).all()
+    assert rate <= 1000.0 * (1 + 1e-9)
+    assert error.max() < 0.15
+    if name.startswith("conventional"):
+        assert margin.min() < -0.1
+    else:
+        assert tank[10:].min() >= 0.65 * 0.1
+        assert margin.min() >= -1e-9
