@@ -19,6 +19,8 @@ from __future__ import annotations
 import functools
 import math
 import os
+import shutil
+import weakref
 from collections import deque
 from ctypes import byref
 from dataclasses import dataclass, field
@@ -171,6 +173,10 @@ class Fmu:
             path = fmu_path(model if n == 1 else f"{model}{n}", fmi)
         self.md = read_model_description(path, validate=validate)
         self.unzipped = unzipped or extract(path)
+        if unzipped is None:
+            # our own copy of the FMU's files: removed when the instance goes
+            # (or at exit), not left in the temporary directory
+            weakref.finalize(self, shutil.rmtree, self.unzipped, True)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self._elements: dict[str, list[str]] = {}
         self.types = {v.name: v.type for v in self.md.modelVariables}

@@ -9,7 +9,9 @@ the `Experiment` that `master.run` runs in the native runner's order.
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
+import weakref
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -29,6 +31,8 @@ class Package:
     def __init__(self, path: str):
         self.path = path
         self.dir = tempfile.mkdtemp()
+        # the package and its FMUs' files, removed with the package (or at exit)
+        weakref.finalize(self, shutil.rmtree, self.dir, True)
         zipfile.ZipFile(path).extractall(self.dir)
         root = ET.parse(os.path.join(self.dir, "SystemStructure.ssd")).getroot()
         self.components = []  # (name, FMU path, [(connector, kind)])
@@ -71,7 +75,7 @@ class Package:
         out = {}
         for _, path, _ in self.components:
             ident = os.path.splitext(os.path.basename(path))[0]
-            out[ident] = (path, extract(path))
+            out[ident] = (path, extract(path, unzipdir=tempfile.mkdtemp(dir=self.dir)))
         return out
 
     def experiment(self, name: str, t_end: float | None = None) -> dict:
