@@ -437,10 +437,13 @@ impl<const J: usize> PoseController<J> {
         let error = PoseError::new(&s.pose, &r.goal);
         let e_p = error.position;
         let tank_on = self.cfg.tank.is_some();
+        // the desired inertia as realised (§4), for the storage without a
+        // tank and for the open valve's acceleration
+        let lambda_d = self.floored(&s.lambda_d);
         let (lam, k) = if tank_on {
             (self.cfg.lambda_c, self.cfg.k_c)
         } else {
-            (self.floored(&s.lambda_d), r.k_d)
+            (lambda_d, r.k_d)
         };
         let storage = Self::storage(&lam, &k, &error, &dv);
 
@@ -495,7 +498,6 @@ impl<const J: usize> PoseController<J> {
         let closed = self
             .lambda_c
             .solve(&(s.wrench - self.cfg.d_c * dv - error.gradient(&self.cfg.k_c)));
-        let lambda_d = self.floored(&s.lambda_d);
         let open = Cholesky::new(lambda_d)
             .ok_or(singular)?
             .solve(&(s.wrench - r.d_d * dv - error.gradient(&r.k_d)));
