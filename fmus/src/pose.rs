@@ -146,16 +146,27 @@ fmi_layer::variables! {
     }
 }
 
-/// A rotation matrix input as a quaternion; an error names it if it is
-/// not a rotation.
-fn rotation(name: &str, m: Matrix3<f64>) -> Result<UnitQuaternion<f64>, ModelError> {
+/// Refuses `m` unless it is a rotation to within `tolerance`
+/// (`|R^T R - I|`, and `det R > 0`); the error names it.
+pub(crate) fn check_rotation(
+    name: &str,
+    m: &Matrix3<f64>,
+    tolerance: f64,
+) -> Result<(), ModelError> {
     let off = (m.transpose() * m - Matrix3::identity()).amax();
-    if !(off <= ROTATION_TOLERANCE && m.determinant() > 0.0) {
+    if !(off <= tolerance && m.determinant() > 0.0) {
         return Err(ModelError(format!(
             "{name} is not a rotation matrix: |R^T R - I| = {off:e}, det R = {}",
             m.determinant()
         )));
     }
+    Ok(())
+}
+
+/// A rotation matrix input as a quaternion; an error names it if it is
+/// not a rotation.
+fn rotation(name: &str, m: Matrix3<f64>) -> Result<UnitQuaternion<f64>, ModelError> {
+    check_rotation(name, &m, ROTATION_TOLERANCE)?;
     Ok(Pose::from_matrix(Vector3::zeros(), &m).orientation)
 }
 

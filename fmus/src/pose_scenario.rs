@@ -140,12 +140,7 @@ impl Model for PoseScenarioFmu {
             ..Default::default()
         };
         let r0: Matrix3<f64> = v.matrix(w.r0);
-        let off = (r0.transpose() * r0 - Matrix3::identity()).amax();
-        if !(off <= 1e-9 && r0.determinant() > 0.0) {
-            return Err(ModelError(format!(
-                "R0 is not a rotation matrix: |R^T R - I| = {off:e}"
-            )));
-        }
+        crate::pose::check_rotation("R0", &r0, 1e-9)?;
         let start = Start {
             p0: v.vector(w.p0),
             r0,
