@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tank_impedance_study.master import run, run_in_order
+from tank_impedance_study.master import POSE_RECORD, native_pose_rows, run, run_in_order
 from tank_impedance_study.ssp import Package
 
 # package, its native runs' directory and scenario name
@@ -68,16 +68,6 @@ def main() -> int:
     return 1 if differ else 0
 
 
-POSE_RECORD = [("controller", v) for v in ("tau", "xi", "T", "valve", "passivity_margin")]
-POSE_COLUMNS = [f"tau[{i}]" for i in range(1, 8)] + [f"xi[{i}]" for i in range(1, 7)] + ["T", "valve", "passivity_margin"]
-
-
-def native_pose(path: Path) -> np.ndarray:
-    names = path.read_text().split("\n", 1)[0].split(",")
-    data = np.genfromtxt(path, delimiter=",", skip_header=1)
-    return data[:, [names.index(c) for c in POSE_COLUMNS]]
-
-
 def pose(dist: Path, out: Path) -> list[str]:
     """Every set of PandaPoseExperiment.ssp against the native pose runs."""
     package = Package(str(dist / "PandaPoseExperiment.ssp"))
@@ -87,7 +77,7 @@ def pose(dist: Path, out: Path) -> list[str]:
     print("|---|---|---|---|---|")
     for name in package.sets:
         kind, _, payload = name.partition("-payload")
-        native = native_pose(dist / "panda-pose" / f"{'conventional' if kind == 'conventional' else 'tank'}-payload{payload or 0}.csv")
+        native = native_pose_rows(dist / "panda-pose" / f"{'conventional' if kind == 'conventional' else 'tank'}-payload{payload or 0}.csv")
         rows = run_in_order(package.experiment(name), fmus, POSE_RECORD, tag=name)
         np.save(out / f"PandaPoseExperiment-{name}.npy", rows)
         same = rows.shape == native.shape and np.array_equal(rows, native)

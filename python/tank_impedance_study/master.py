@@ -386,6 +386,30 @@ def _component(spec: dict, n: int, path: str, unzipped: str, tag: str, messages:
     return c
 
 
+def _free_all(comps: dict):
+    """Frees every instance; one that fails to free does not keep the others."""
+    for c in comps.values():
+        try:
+            c.free()
+        except Exception:
+            pass
+
+
+# The pose controller's outputs a pose run records, and the columns of the
+# native runner's pose CSV (`tank-impedance pose`) that hold the same values.
+POSE_RECORD = [("controller", v) for v in ("tau", "xi", "T", "valve", "passivity_margin")]
+POSE_COLUMNS = [f"tau[{i}]" for i in range(1, 8)] + [f"xi[{i}]" for i in range(1, 7)] + ["T", "valve", "passivity_margin"]
+
+
+def native_pose_rows(path) -> np.ndarray:
+    """A native pose run's CSV, its POSE_COLUMNS at every sample: what
+    `run_in_order` with POSE_RECORD gives, bit for bit."""
+    with open(path) as f:
+        names = f.readline().strip().split(",")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1)
+    return data[:, [names.index(c) for c in POSE_COLUMNS]]
+
+
 def _feeds(experiment: dict, comps: dict, dests) -> dict:
     """Each destination's inputs, grouped by source: {destination:
     [(source Fmu, source vrs, destination vrs)]}."""
@@ -435,11 +459,7 @@ def run_in_order(experiment: dict, fmus: dict[str, tuple[str, str]], record: lis
             t += h
         return np.array(rows)
     finally:
-        for c in comps.values():
-            try:
-                c.free()
-            except Exception:
-                pass
+        _free_all(comps)
 
 
 def run(
@@ -586,8 +606,4 @@ def run(
         summary["reference_jumps"] = sum(1 for st, _, text in messages if st == 0 and REFERENCE_JUMP in text)
         return summary
     finally:
-        for c in comps.values():
-            try:
-                c.free()
-            except Exception:
-                pass
+        _free_all(comps)

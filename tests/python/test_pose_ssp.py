@@ -12,12 +12,10 @@ import pytest
 from fmpy.ssp.ssd import read_ssd
 
 from conftest import NATIVE
-from tank_impedance_study.master import dist_dir, run_in_order
+from tank_impedance_study.master import POSE_COLUMNS as COLUMNS, POSE_RECORD as RECORD, dist_dir, native_pose_rows, run_in_order
 from tank_impedance_study.ssp import Package, libcosim_run
 
 SSP = os.path.join(dist_dir(), "PandaPoseExperiment.ssp")
-RECORD = [("controller", v) for v in ("tau", "xi", "T", "valve", "passivity_margin")]
-COLUMNS = [f"tau[{i}]" for i in range(1, 8)] + [f"xi[{i}]" for i in range(1, 7)] + ["T", "valve", "passivity_margin"]
 EFFORT = np.array([87.0] * 4 + [12.0] * 3)
 
 
@@ -34,10 +32,7 @@ def native(tmp_path_factory):
     runs = {}
     for c in ("conventional", "tank"):
         for payload in (0, 1):
-            path = out / f"{c}-payload{payload}.csv"
-            names = path.read_text().split("\n", 1)[0].split(",")
-            data = np.genfromtxt(path, delimiter=",", skip_header=1)
-            runs[(c, payload)] = data[:, [names.index(n) for n in COLUMNS]]
+            runs[(c, payload)] = native_pose_rows(out / f"{c}-payload{payload}.csv")
     return runs
 
 
