@@ -11,20 +11,14 @@ use tank_impedance_sim::panda_pose::{runs, table, PoseExperiment, PoseSummary};
 /// rate, and docs/results.md's table is what they measure, cell for cell.
 #[test]
 fn the_tank_keeps_the_pose_loop_passive_where_the_conventional_one_is_not() {
-    let limits = panda::limits();
     let mut summaries = Vec::new();
     for (payload, name, ex, tank) in runs() {
         let rows = ex.run(tank).expect("no failure");
         let s = PoseSummary::of(&rows, tank);
         eprintln!("payload {payload} kg, {name}: {s:?}");
-        // the output within the Panda's bounds and rate, every sample
+        // the output within the Panda's bounds (every sample: the summary's
+        // over_bound) and rate
         assert!(!s.over_bound);
-        assert!(rows.iter().all(|r| r
-            .step
-            .tau
-            .iter()
-            .zip(&limits)
-            .all(|(t, l)| t.abs() <= l.effort)));
         assert!(
             s.torque_rate_max <= panda::MAX_TORQUE_RATE * (1.0 + 1e-9),
             "{}",
@@ -91,7 +85,6 @@ fn the_posture_moves_no_flange() {
 /// observer brings back the tracking the unknown payload took.
 #[test]
 fn the_model_error_observer_keeps_the_books_and_brings_back_the_tracking() {
-    let limits = panda::limits();
     for payload in [0.0, 1.0] {
         let run = |gain: f64, tank: bool| {
             let ex = PoseExperiment {
@@ -100,13 +93,10 @@ fn the_model_error_observer_keeps_the_books_and_brings_back_the_tracking() {
                 ..Default::default()
             };
             let rows = ex.run(tank).expect("no failure");
-            assert!(rows.iter().all(|r| r
-                .step
-                .tau
-                .iter()
-                .zip(&limits)
-                .all(|(t, l)| t.abs() <= l.effort)));
-            (PoseSummary::of(&rows, tank), ex)
+            let summary = PoseSummary::of(&rows, tank);
+            // every sample's torque within the Panda's bounds
+            assert!(!summary.over_bound);
+            (summary, ex)
         };
         let (without, _) = run(0.0, true);
         let (with, ex) = run(0.5, true);
