@@ -49,35 +49,51 @@ fn the_tank_keeps_the_pose_loop_passive_where_the_conventional_one_is_not() {
 /// Moving the posture's stiffness moves the redundant joints, not the
 /// flange: the null space is dynamically consistent. (Without torque clamps,
 /// which couple the two; with the exact model, and `J' q'` estimated from
-/// the Jacobian's change over a step, as from a real arm.)
+/// the Jacobian's change over a step, as from a real arm.) The projector is
+/// exact at the sample, but the torque is held over 1 ms while `J`, `M` and
+/// `C q'` change under it. The model-error observer (§13) sees that leak as
+/// what it is, a difference between the predicted and the measured twist
+/// rate, and cancels it in the next wrench.
 #[test]
 fn the_posture_moves_no_flange() {
-    let run = |k_ns: f64| {
-        PoseExperiment {
-            posture_stiffness: k_ns,
-            torque_limits: false,
-            ..Default::default()
-        }
-        .run(true)
-        .expect("no failure")
+    let moved = |gain: f64| {
+        let run = |k_ns: f64| {
+            PoseExperiment {
+                posture_stiffness: k_ns,
+                torque_limits: false,
+                model_error_gain: gain,
+                ..Default::default()
+            }
+            .run(true)
+            .expect("no failure")
+        };
+        let (soft, stiff) = (run(10.0), run(40.0));
+        let moved = soft
+            .iter()
+            .zip(&stiff)
+            .map(|(a, b)| {
+                (a.step.error.fixed_rows::<3>(0) - b.step.error.fixed_rows::<3>(0)).norm()
+            })
+            .fold(0.0, f64::max);
+        let torques = soft
+            .iter()
+            .zip(&stiff)
+            .map(|(a, b)| (a.step.tau - b.step.tau).amax())
+            .fold(0.0, f64::max);
+        eprintln!(
+            "model_error_gain {gain}: posture stiffness 10 -> 40 N m/rad moved the flange {moved:.2e} m, the torques by up to {torques:.3} N m"
+        );
+        assert!(torques > 0.1, "the posture did change the torques");
+        moved
     };
-    let (soft, stiff) = (run(10.0), run(40.0));
-    let moved = soft
-        .iter()
-        .zip(&stiff)
-        .map(|(a, b)| (a.step.error.fixed_rows::<3>(0) - b.step.error.fixed_rows::<3>(0)).norm())
-        .fold(0.0, f64::max);
-    let torques = soft
-        .iter()
-        .zip(&stiff)
-        .map(|(a, b)| (a.step.tau - b.step.tau).amax())
-        .fold(0.0, f64::max);
-    eprintln!("posture stiffness 10 -> 40 N m/rad: the flange moved {moved:.2e} m, torques by up to {torques:.3} N m");
-    assert!(torques > 0.1, "the posture did change the torques");
-    // measured: 2.35e-6 m over 10 s (2.31e-6 m with the model's exact J' q',
-    // 2.14e-6 m with the projector at a mid-step J): the torque is held over
-    // 1 ms while J, M and C q' change under it (controller.md §19)
-    assert!(moved < 5e-6, "{moved}");
+    // measured: 6.9e-8 m over 10 s with the observer at 0.5
+    let observed = moved(0.5);
+    assert!(observed < 1e-6, "{observed}");
+    // measured: 2.35e-6 m without it (2.31e-6 m with the model's exact
+    // J' q', 2.14e-6 m with the projector at a mid-step J; controller.md §19)
+    let open = moved(0.0);
+    assert!(open < 5e-6, "{open}");
+    assert!(observed < open / 10.0, "{observed} vs {open}");
 }
 
 /// With the model-error observer (gain 0.5, §13) the loop keeps every
