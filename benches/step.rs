@@ -69,8 +69,8 @@ fn plant_step<const N: usize>(c: &mut Criterion) {
     });
 }
 
-/// The Panda as the plant of its experiments: one 1 ms step (10 RK4
-/// sub-steps, 40 ABA) from a moving state.
+/// The Panda as the plant of its experiments: one 1 ms step at its default
+/// integrator (2 RK4 sub-steps, 8 ABA) from a moving state.
 fn panda_plant_step(c: &mut Criterion) {
     use tank_impedance_arm::{panda, JointVector};
     let chain = panda::panda(panda::GRAVITY.into()).unwrap();

@@ -2,7 +2,7 @@
 the same URDF (arm/urdf/panda.urdf, fingers fixed) and the same state, in
 one invocation. Not part of CI; docs/performance.md records its output.
 
-    .venv/bin/python benchmarks/pinocchio.py [--repeat 3] [--rounds 31] [--batch 2000]
+    .venv/bin/python benchmarks/pinocchio.py [--repeat 3] [--rounds 31] [--batch 2000] [--callgrind]
 
 It builds benchmarks/pinocchio/timing.cpp with g++ -O3 against the `pin`
 wheel's headers (the algorithms instantiated in that program, so compiled
@@ -12,7 +12,9 @@ with cargo --release. Both time each algorithm from `q` (the joint
 transforms or placements inside the timed call) as the median of `rounds`
 batches of `batch` calls. The two programs run alternately `repeat` times
 and each figure is the median of its runs. Both print the 1 ms step's end
-and M[0, 0], which must agree: the same arm was timed.
+and M[0, 0], which must agree: the same arm was timed. With --callgrind it
+also counts instructions per call under valgrind (a run of K calls less a
+run of none), which the machine's noise does not move.
 """
 
 import argparse
@@ -50,6 +52,7 @@ ROWS = [
     ("coriolis", "Coriolis matrix, from q"),
     ("gravity", "gravity torque, from q"),
     ("step_1ms", "1 ms step: 10 RK4 sub-steps (40 ABA)"),
+    ("step_1ms_default", "1 ms step: our default, 2 RK4 sub-steps (8 ABA)"),
 ]
 
 
@@ -88,11 +91,28 @@ def run(cmd):
     return {k: float(v) for k, v in (line.split() for line in out.splitlines())}
 
 
+def instructions(cmd, calls):
+    """Instructions per call of `cmd --only NAME CALLS` under callgrind."""
+
+    def collected(k):
+        out = subprocess.run(
+            ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null"] + cmd(k),
+            check=True,
+            capture_output=True,
+            text=True,
+        ).stderr
+        (line,) = [l for l in out.splitlines() if "Collected" in l]
+        return int(line.split()[-1])
+
+    return (collected(calls) - collected(0)) / calls
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--rounds", type=int, default=31)
     ap.add_argument("--batch", type=int, default=2000)
+    ap.add_argument("--callgrind", action="store_true", help="count instructions per call too")
     a = ap.parse_args()
     build()
     pin_runs, our_runs = [], []
@@ -105,15 +125,31 @@ def main():
             sys.exit(f"not the same arm: {key} ours {ours!r}, Pinocchio's {theirs!r}")
     print(f"medians of {a.repeat} runs, each the median of {a.rounds} batches of {a.batch} calls")
     print()
-    print("| algorithm | ours | Pinocchio | ours / Pinocchio |")
-    print("|---|---|---|---|")
+    counts = {}
+    if a.callgrind:
+        for key, _ in ROWS:
+            calls = 200 if key.startswith("step") else 5000
+            ours = instructions(lambda k: [str(OURS), "--only", key, "--calls", str(k)], calls)
+            theirs = None
+            if key in pin_runs[0]:
+                theirs = instructions(lambda k: [str(BINARY), str(URDF), "--only", key, str(k)], calls)
+            counts[key] = (ours, theirs)
+    print("| algorithm | ours | Pinocchio | ours / Pinocchio |" + (" ours: instr. | Pinocchio: instr. |" if counts else ""))
+    print("|---|---|---|---|" + ("---|---|" if counts else ""))
     for key, what in ROWS:
         ours = statistics.median(r[key] for r in our_runs)
+        unit, scale = ("µs", 1e-3) if ours >= 5_000 else ("ns", 1.0)
+        extra = ""
+        if counts:
+            i_ours, i_theirs = counts[key]
+            extra = f" {i_ours:,.0f} | " + ("-" if i_theirs is None else f"{i_theirs:,.0f}") + " |"
+        if key not in pin_runs[0]:
+            print(f"| {what} | {ours * scale:.1f} {unit} | - | - |{extra}")
+            continue
         theirs = statistics.median(r[key] for r in pin_runs)
-        unit, scale = ("µs", 1e-3) if theirs >= 10_000 else ("ns", 1.0)
         print(
             f"| {what} | {ours * scale:.1f} {unit} | {theirs * scale:.1f} {unit} "
-            f"| {ours / theirs:.2f} |"
+            f"| {ours / theirs:.2f} |{extra}"
         )
 
 

@@ -3,12 +3,14 @@
 //! joint transforms computed inside the timed call), timed exactly as
 //! `benchmarks/pinocchio/timing.cpp` times Pinocchio's: `rounds` batches of
 //! `batch` calls, the median per call. Prints `name median_ns` lines.
+//! `step_1ms` is the reference integrator's (10 RK4 sub-steps, as Pinocchio's
+//! side does), `step_1ms_default` the arm's default ([`DEFAULT_SUBSTEP`]).
 //! `--only NAME --calls K` runs one of them K times, untimed, for callgrind.
 use clap::Parser;
 use std::hint::black_box;
 use std::time::Instant;
 use tank_impedance_arm::{panda, JointVector};
-use tank_impedance_sim::arm_plant::ArmPlant;
+use tank_impedance_sim::{ArmPlant, DEFAULT_SUBSTEP, REFERENCE_SUBSTEP};
 
 #[derive(Parser)]
 struct Args {
@@ -51,7 +53,12 @@ fn main() {
     let dq = JointVector::<7>::from_fn(|i, _| 0.3 - 0.1 * i as f64);
     let tau = JointVector::<7>::repeat(1.0);
     let ddq = JointVector::<7>::from_fn(|i, _| 0.2 * i as f64 - 0.5);
+    // the reference integrator (10 RK4 sub-steps per 1 ms, as timing.cpp
+    // does), and the arm's default
     let mut plant = ArmPlant::new(chain.clone(), JointVector::zeros(), q, dq);
+    plant.set_substep(REFERENCE_SUBSTEP).expect("in range");
+    let mut fast = ArmPlant::new(chain.clone(), JointVector::zeros(), q, dq);
+    fast.set_substep(DEFAULT_SUBSTEP).expect("in range");
     let start = plant.state;
     let mut cases: Vec<Case> = vec![
         (
@@ -100,6 +107,14 @@ fn main() {
                 black_box(plant.state);
             }),
         ),
+        (
+            "step_1ms_default",
+            Box::new(move || {
+                fast.state = start;
+                fast.step(black_box(&tau), 1e-3).expect("1 ms");
+                black_box(fast.state);
+            }),
+        ),
     ];
     match &args.only {
         Some(name) => {
@@ -116,6 +131,7 @@ fn main() {
                 println!("{name} {:.1}", median_ns(args.rounds, args.batch, call));
             }
             let mut check = ArmPlant::new(chain.clone(), JointVector::zeros(), q, dq);
+            check.set_substep(REFERENCE_SUBSTEP).expect("in range");
             check.step(&tau, 1e-3).expect("1 ms");
             println!("check_q1 {:.17}", check.state.q[0]);
             println!(

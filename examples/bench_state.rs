@@ -1,24 +1,29 @@
-//! Profiling aid: the `step` bench's state (N = 1, exponential), evaluated
-//! repeatedly, e.g. `valgrind --tool=callgrind target/release/examples/bench_state 200000`.
+//! Profiling aid: the `step` bench's state (exponential tank), evaluated
+//! repeatedly, e.g. `valgrind --tool=callgrind
+//! target/release/examples/bench_state 200000 [N] [inputs]`: N = 1 (the
+//! default), 3 or 7; `inputs`: the sample carries the robot model, as
+//! `controller_step_model_inputs` in `benches/step.rs`.
 use tank_impedance_core::{build_controller, ControllerKind, Plant, Vector};
 use tank_impedance_sim::scenario::{ForceProfile, Preset};
 
-fn main() {
+fn run<const N: usize>(n: usize, model_inputs: bool) {
     let sc = Preset::Step.scenario();
-    let force = ForceProfile::new(&sc.force, 1);
+    let force = ForceProfile::new(&sc.force, N);
     let mut ctrl =
-        build_controller(ControllerKind::Exponential, &sc.controller_config::<1>()).unwrap();
-    let mut plant = Plant::new(sc.plant_params::<1>(), Vector::zeros(), Vector::zeros()).unwrap();
+        build_controller(ControllerKind::Exponential, &sc.controller_config::<N>()).unwrap();
+    let mut plant = Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::zeros()).unwrap();
     for k in 0..=10_000 {
-        let s = sc.sample::<1>(k as f64 * sc.dt, plant.x, plant.v, &force);
+        let s = sc.sample::<N>(k as f64 * sc.dt, plant.x, plant.v, &force);
         let step = ctrl.evaluate(&s, sc.dt).unwrap();
         plant.step(step.f_tau(), &s.f_ext, sc.dt);
         ctrl.commit(&step);
     }
     // the next sample: a step of dt from the state after 10 s
-    let s = sc.sample::<1>(10_001.0 * sc.dt, plant.x, plant.v, &force);
+    let mut s = sc.sample::<N>(10_001.0 * sc.dt, plant.x, plant.v, &force);
+    if model_inputs {
+        s.robot = Some(sc.controller_config::<N>().robot);
+    }
     let state = ctrl.state();
-    let n: usize = std::env::args().nth(1).map_or(1, |v| v.parse().unwrap());
     for _ in 0..n {
         ctrl.set_state(state).unwrap();
         let step = ctrl.evaluate(std::hint::black_box(&s), sc.dt).unwrap();
@@ -27,4 +32,17 @@ fn main() {
     }
     let step = ctrl.evaluate(&s, sc.dt).unwrap();
     println!("{:?}\n{:?}", step, state);
+}
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let n: usize = args.next().map_or(1, |v| v.parse().unwrap());
+    let dof: usize = args.next().map_or(1, |v| v.parse().unwrap());
+    let inputs = args.next().as_deref() == Some("inputs");
+    match dof {
+        1 => run::<1>(n, inputs),
+        3 => run::<3>(n, inputs),
+        7 => run::<7>(n, inputs),
+        other => panic!("N = {other}: 1, 3 or 7"),
+    }
 }

@@ -295,9 +295,9 @@ fn simulate(args: SimulateArgs) -> Result<(), Failure> {
     let gain = model_error_gain.unwrap_or(0.0);
     if let Some(arm @ (PresetArg::PandaJoints | PresetArg::PandaCartesian)) = scenario {
         let run = sim::panda::ArmRun {
-            kind: controller,
             model_error_gain: gain,
             actuation,
+            ..sim::panda::ArmRun::new(controller)
         };
         let set = |target: &mut f64, value: Option<f64>| {
             if let Some(v) = value {

@@ -25,6 +25,7 @@
 //! ```
 
 mod aba;
+mod base_frame;
 mod coriolis;
 mod crba;
 pub mod data;

@@ -5,6 +5,7 @@
 use crate::data::Joints;
 use crate::model::{axis, Chain, JointVector, AXIS};
 use crate::spatial::{cross_force, cross_motion, Vector6};
+use nalgebra::{Matrix3, Vector3};
 
 impl<const N: usize> Chain<N> {
     /// RNEA: the joint torques for `q''` at `(q, q')`, with or without
@@ -38,10 +39,32 @@ impl<const N: usize> Chain<N> {
         tau
     }
 
-    /// Gravity torques `g(q)`.
+    /// Gravity torques `g(q) = dV/dq`, in the base frame as Pinocchio's
+    /// `computeGeneralizedGravity` is: with `V = -sum m_k g . c_k` and a turn
+    /// of joint `i` moving every centre of mass beyond it by `z_i x (c_k -
+    /// o_i)`, `g_i = -z_i . ((h_i - m_i o_i) x g)` for the subtree's mass
+    /// `m_i` and first moment `h_i` (`base_frame`): no velocities or
+    /// accelerations to carry through the joints as the RNEA does (0.44 µs
+    /// before, docs/performance.md).
     pub fn gravity_torque(&self, k: &impl AsRef<Joints<N>>) -> JointVector<N> {
-        let k = k.as_ref();
-        let zero = JointVector::<N>::zeros();
-        self.inverse_dynamics(k, &zero, &zero, true)
+        // each body's mass and first moment, its joint's axis and origin,
+        // in the base (the placements as `Chain::kinematics` has them)
+        let mut body = [(0.0, Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); N];
+        let (mut r, mut o) = (Matrix3::identity(), Vector3::zeros());
+        for (i, x) in k.as_ref().x.iter().enumerate() {
+            o += r * x.r;
+            r *= x.e.transpose();
+            let (m, h, _) = self.base_moment(i, &r, &o);
+            body[i] = (m, h, r.column(2).into_owned(), o);
+        }
+        let mut g = JointVector::<N>::zeros();
+        let (mut m, mut h) = (0.0, Vector3::zeros());
+        for i in (0..N).rev() {
+            let (m_i, h_i, z, o) = &body[i];
+            m += m_i;
+            h += h_i;
+            g[i] = -z.dot(&(h - o * m).cross(&self.gravity));
+        }
+        g
     }
 }

@@ -2,6 +2,8 @@
 // fingers fixed, the same state as arm/examples/timing.rs, each algorithm
 // timed over ROUNDS batches of BATCH calls; prints one line per algorithm,
 // "name median_ns_per_call", for the script to put beside ours.
+// `timing panda.urdf --only NAME CALLS` runs one of them CALLS times,
+// untimed, for callgrind (as arm_timing --only does).
 // Built by the script against the `pin` wheel's headers and libraries
 // (the algorithms instantiated here, at -O3; only the URDF parser is the
 // wheel's library).
@@ -30,6 +32,21 @@ template <class T> inline void keep(T const &value) {
 static int ROUNDS = 31;
 static int BATCH = 2000;
 
+static std::string ONLY;
+static long CALLS = 0;
+
+template <class F> double median_ns(F &&call);
+
+// times `call` and prints its line, or with --only runs the named one
+template <class F> void report(const char *name, F &&call) {
+  if (!ONLY.empty()) {
+    if (ONLY == name)
+      for (long i = 0; i < CALLS; ++i) call();
+    return;
+  }
+  std::printf("%s %.1f\n", name, median_ns(call));
+}
+
 template <class F> double median_ns(F &&call) {
   for (int i = 0; i < BATCH; ++i) call();  // warm up
   std::vector<double> per_call;
@@ -48,7 +65,12 @@ int main(int argc, char **argv) {
     std::fprintf(stderr, "usage: %s panda.urdf [rounds batch]\n", argv[0]);
     return 2;
   }
-  if (argc >= 4) {
+  std::string only;
+  long calls = 0;
+  if (argc >= 4 && std::string(argv[2]) == "--only") {
+    only = argv[3];
+    calls = argc >= 5 ? std::atol(argv[4]) : 10000;
+  } else if (argc >= 4) {
     ROUNDS = std::atoi(argv[2]);
     BATCH = std::atoi(argv[3]);
   }
@@ -64,6 +86,8 @@ int main(int argc, char **argv) {
     return 1;
   }
   pin::Data data(model);
+  ONLY = only;
+  CALLS = calls;
 
   // the state of arm/examples/timing.rs (and arm/benches/arm.rs)
   const double ready[7] = {0.0, -0.7853981633974483, 0.0, -2.356194490192345,
@@ -76,29 +100,29 @@ int main(int argc, char **argv) {
     a[i] = 0.2 * i - 0.5;
   }
 
-  std::printf("kinematics %.1f\n", median_ns([&] {
+  report("kinematics", [&] {
                 pin::forwardKinematics(model, data, q);
                 keep(data.oMi[7]);
-              }));
-  std::printf("aba %.1f\n", median_ns([&] {
+              });
+  report("aba", [&] {
                 keep(pin::aba(model, data, q, v, tau));
-              }));
-  std::printf("crba %.1f\n", median_ns([&] {
+              });
+  report("crba", [&] {
                 keep(pin::crba(model, data, q));
-              }));
-  std::printf("rnea %.1f\n", median_ns([&] {
+              });
+  report("rnea", [&] {
                 keep(pin::rnea(model, data, q, v, a));
-              }));
-  std::printf("coriolis %.1f\n", median_ns([&] {
+              });
+  report("coriolis", [&] {
                 keep(pin::computeCoriolisMatrix(model, data, q, v));
-              }));
-  std::printf("gravity %.1f\n", median_ns([&] {
+              });
+  report("gravity", [&] {
                 keep(pin::computeGeneralizedGravity(model, data, q));
-              }));
+              });
   // the arm's 1 ms step: 10 classical RK4 sub-steps of 0.1 ms, the torque
   // held (revolute joints: q integrates by addition)
   Eigen::VectorXd qs = q, vs = v;
-  std::printf("step_1ms %.1f\n", median_ns([&] {
+  report("step_1ms", [&] {
                 const double h = 1e-4;
                 Eigen::VectorXd q0 = q, v0 = v;
                 for (int s = 0; s < 10; ++s) {
@@ -116,7 +140,8 @@ int main(int argc, char **argv) {
                 vs = v0;
                 keep(qs);
                 keep(vs);
-              }));
+              });
+  if (!ONLY.empty()) return 0;
   // a check that both sides computed the same arm: the 1 ms step's end
   std::printf("check_q1 %.17g\n", qs[0]);
   std::printf("check_M00 %.17g\n", (pin::crba(model, data, q), data.M(0, 0)));

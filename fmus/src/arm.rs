@@ -6,7 +6,9 @@ use fmi_layer::{ModelError, Values, Var, VecVar};
 use serde::{Deserialize, Serialize};
 use tank_impedance_arm::nalgebra::Vector3;
 use tank_impedance_arm::{panda, Chain, JointVector};
-use tank_impedance_sim::{contact, ArmPlant, ArmState};
+use tank_impedance_sim::{
+    contact, ArmPlant, ArmState, DEFAULT_SUBSTEP, REFERENCE_SUBSTEP, SUBSTEP_RANGE,
+};
 
 pub(crate) const N: usize = panda::DOF;
 
@@ -25,8 +27,26 @@ fmi_layer::variables! {
     }
 }
 
-/// The stiffest table the 0.1 ms RK4 sub-steps integrate with a wide margin, N/m.
+/// The stiffest table the arm integrates with a wide margin, N/m (its RK4
+/// sub-steps shorten with the table's stiffness: `ArmPlant::step`).
 pub(crate) const MAX_TABLE_STIFFNESS: f64 = 1e6;
+
+fmi_layer::variables! {
+    /// The arm's integrator.
+    pub(crate) struct Integrator in t {
+        substep: Var = t.scalar("substep", param(Some("s"), DEFAULT_SUBSTEP,
+            &format!("Longest RK4 sub-step of the arm's integration: each step is cut into equal sub-steps of at most this, shorter near a stiff table ({REFERENCE_SUBSTEP} s: the reference integrator; docs/panda.md gives the error per sub-step)"))
+            .min(SUBSTEP_RANGE.0).max(SUBSTEP_RANGE.1));
+    }
+}
+
+impl Integrator {
+    pub fn apply(&self, v: &Values, arm: &mut Arm) -> Result<(), ModelError> {
+        arm.plant
+            .set_substep(v.real(self.substep))
+            .map_err(|e| ModelError(format!("substep: {e}")))
+    }
+}
 
 fmi_layer::variables! {
     /// A frictionless table under the flange (the Panda FMUs' contact).

@@ -3,7 +3,7 @@
 //! Cartesian controller connects to it as to the point-mass robot.
 
 use crate::adapter::{input, output, param, Adapter};
-use crate::arm::{self, Arm, ArmParams, Books, Ledger, TableParams, N};
+use crate::arm::{self, Arm, ArmParams, Books, Integrator, Ledger, TableParams, N};
 use fmi_layer::{MatVar, Model, ModelError, Table, Values, Var, VecVar};
 use tank_impedance_arm::{Kinematics, OperationalSpace};
 use tank_impedance_sim::panda_cartesian::CartesianExperiment;
@@ -23,7 +23,7 @@ fn table() -> (Table, Vars) {
          as tau = J^T F plus null-space joint damping and the null-space part of gravity, through the dynamically \
          consistent projector I - J^T J_bar^T. Outputs Khatib's operational-space quantities of the arm without the \
          payload, Lambda_p = (J M^-1 J^T)^-1, mu_p, F_g_p, to connect to a Cartesian controller's Lambda_m, mu_m, F_g. \
-         RK4 sub-steps of at most 0.1 ms",
+         RK4 sub-steps of at most `substep` (0.5 ms by default)",
     );
     t.default_experiment = (0.0, 10.0, 1e-3);
     let vars = Vars::declare(&mut t);
@@ -62,6 +62,8 @@ fmi_layer::variables! {
         f_contact: VecVar<3> = t.vector_of("F_contact", output(Some("N"),
             "The table's force on the flange, base frame (what a wrist sensor measures: connect it to the controller's F_ext)"))
             => &o.arm.plant.contact_force();
+        // appended too: the arm's integrator
+        integrator: Integrator = Integrator::declare(t);
     }
 }
 
@@ -107,6 +109,7 @@ impl Vars {
     fn build(&self, v: &Values) -> Result<Arm, ModelError> {
         let mut arm = self.arm.build(v)?;
         self.table.apply(v, &mut arm)?;
+        self.integrator.apply(v, &mut arm)?;
         Ok(arm)
     }
 }

@@ -3,7 +3,7 @@
 //! quantities a controller compensates with as outputs.
 
 use crate::adapter::{input, output, Adapter};
-use crate::arm::{self, Arm, ArmParams, Books, Ledger, TableParams, N};
+use crate::arm::{self, Arm, ArmParams, Books, Integrator, Ledger, TableParams, N};
 use fmi_layer::{MatVar, Model, ModelError, RectVar, Table, Values, VecVar};
 use tank_impedance_arm::nalgebra::Vector6;
 use tank_impedance_arm::{JointVector, Kinematics};
@@ -20,7 +20,7 @@ fn table() -> (Table, Vars) {
         "PandaJoints",
         "The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, \
          the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. \
-         Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the \
+         Inputs held over each communication step, integrated by RK4 in sub-steps of at most `substep` (0.5 ms by default). Outputs: the \
          state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a \
          controller's Lambda_m, mu_m and F_g; the flange's pose and Jacobian for a pose controller. Optionally a table \
          under the flange (its force the output F_contact) and a wrench F_flange on it",
@@ -67,6 +67,8 @@ fmi_layer::variables! {
         f_contact: VecVar<3> = t.vector_of("F_contact", output(Some("N"),
             "The table's force on the flange, base frame (with F_flange, what a wrist sensor measures)"))
             => &o.arm.plant.contact_force();
+        // appended too: the arm's integrator
+        integrator: Integrator = Integrator::declare(t);
     }
 }
 
@@ -93,6 +95,7 @@ impl Model for PandaJointsFmu {
     fn initialize(&mut self, v: &Values, _start_time: f64) -> Result<(), ModelError> {
         let mut arm = self.vars.arm.build(v)?;
         self.vars.table.apply(v, &mut arm)?;
+        self.vars.integrator.apply(v, &mut arm)?;
         self.arm = Some(arm);
         Ok(())
     }
@@ -135,6 +138,7 @@ impl Model for PandaJointsFmu {
         self.arm = arm::restore("PandaJoints", bytes, || {
             let mut arm = self.vars.arm.build(values)?;
             self.vars.table.apply(values, &mut arm)?;
+            self.vars.integrator.apply(values, &mut arm)?;
             Ok(arm)
         })?;
         Ok(())

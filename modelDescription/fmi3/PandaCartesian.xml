@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PandaCartesian" instantiationToken="{e40c3f98-aba4-57b0-9695-62f86cd53828}" description="The Franka Emika Panda seen from its flange (translation, N = 3): a Cartesian force F at the flange is applied as tau = J^T F plus null-space joint damping and the null-space part of gravity, through the dynamically consistent projector I - J^T J_bar^T. Outputs Khatib's operational-space quantities of the arm without the payload, Lambda_p = (J M^-1 J^T)^-1, mu_p, F_g_p, to connect to a Cartesian controller's Lambda_m, mu_m, F_g. RK4 sub-steps of at most 0.1 ms" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PandaCartesian" instantiationToken="{b3391da2-70c1-56c2-8da1-3055bf8d8de9}" description="The Franka Emika Panda seen from its flange (translation, N = 3): a Cartesian force F at the flange is applied as tau = J^T F plus null-space joint damping and the null-space part of gravity, through the dynamically consistent projector I - J^T J_bar^T. Outputs Khatib's operational-space quantities of the arm without the payload, Lambda_p = (J M^-1 J^T)^-1, mu_p, F_g_p, to connect to a Cartesian controller's Lambda_m, mu_m, F_g. RK4 sub-steps of at most `substep` (0.5 ms by default)" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PandaCartesian" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -113,6 +113,7 @@
     <Float64 name="F_contact" valueReference="22" description="The table's force on the flange, base frame (what a wrist sensor measures: connect it to the controller's F_ext)" causality="output" variability="continuous" declaredType="Force">
       <Dimension start="3"/>
     </Float64>
+    <Float64 name="substep" valueReference="23" description="Longest RK4 sub-step of the arm's integration: each step is cut into equal sub-steps of at most this, shorter near a stiff table (0.0001 s: the reference integrator; docs/panda.md gives the error per sub-step)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="1e-5" max="0.001" start="0.0005"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="9" dependencies=""/>
@@ -127,17 +128,17 @@
     <Output valueReference="18" dependencies=""/>
     <Output valueReference="19" dependencies=""/>
     <Output valueReference="22" dependencies=""/>
-    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 20 21"/>
-    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 20 21"/>
+    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 6 20 21 23"/>
+    <InitialUnknown valueReference="22" dependencies="1 2 3 4 5 6 20 21 23"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{d0632b70-2f9a-5b32-95ad-ca76f49facbe}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most 0.1 ms. Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g; the flange's pose and Jacobian for a pose controller. Optionally a table under the flange (its force the output F_contact) and a wrench F_flange on it" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="PandaJoints" instantiationToken="{f1863d6d-2d5d-554b-8d8c-6899d9d0bb89}" description="The Franka Emika Panda (7 revolute joints; kinematics and inertias of example-robot-data 6.0.0's panda.urdf, the hand and fingers on link 7) in joint space: M(q) q'' + C(q, q') q' + g(q) = tau + tau_ext - friction q'. Inputs held over each communication step, integrated by RK4 in sub-steps of at most `substep` (0.5 ms by default). Outputs: the state, the flange's position and velocity, and M, C, g of the arm without the payload, to connect to a controller's Lambda_m, mu_m and F_g; the flange's pose and Jacobian for a pose controller. Optionally a table under the flange (its force the output F_contact) and a wrench F_flange on it" author="The tank-impedance developers" version="0.1.0" copyright="Copyright (c) 2026 The tank-impedance developers" license="MIT OR Apache-2.0" generationTool="tank-impedance 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="PandaJoints" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" providesPerElementDependencies="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false" providesEvaluateDiscreteStates="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -127,6 +127,7 @@
     <Float64 name="F_contact" valueReference="24" description="The table's force on the flange, base frame (with F_flange, what a wrist sensor measures)" causality="output" variability="continuous" declaredType="Force">
       <Dimension start="3"/>
     </Float64>
+    <Float64 name="substep" valueReference="25" description="Longest RK4 sub-step of the arm's integration: each step is cut into equal sub-steps of at most this, shorter near a stiff table (0.0001 s: the reference integrator; docs/panda.md gives the error per sub-step)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="1e-5" max="0.001" start="0.0005"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="8" dependencies=""/>
@@ -143,19 +144,19 @@
     <Output valueReference="19" dependencies=""/>
     <Output valueReference="20" dependencies=""/>
     <Output valueReference="24" dependencies=""/>
-    <InitialUnknown valueReference="8" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 21 22"/>
-    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 21 22"/>
+    <InitialUnknown valueReference="8" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="9" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="10" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="11" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="12" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="13" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="14" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="15" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="16" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="17" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="18" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="19" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="20" dependencies="1 2 3 4 5 21 22 25"/>
+    <InitialUnknown valueReference="24" dependencies="1 2 3 4 5 21 22 25"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,12 +5,28 @@ use crate::contact::Table;
 use nalgebra::Vector3;
 use tank_impedance_arm::{Chain, JointVector};
 
-/// The longest integration sub-step, s: a communication step is cut into
-/// equal sub-steps of at most this.
-pub const MAX_SUBSTEP: f64 = 1e-4;
+/// The reference integrator's sub-step, s: classical RK4 at 0.1 ms, what
+/// every arm run used before the default became [`DEFAULT_SUBSTEP`]
+/// (docs/panda.md, "The arm's integrator").
+pub const REFERENCE_SUBSTEP: f64 = 1e-4;
 
-/// The longest step [`ArmPlant::step`] takes at once, s (1 000 sub-steps,
-/// about 70 ms of work): a longer one is refused, so that no call of an FMU
+/// The longest integration sub-step by default, s: a communication step is
+/// cut into equal RK4 sub-steps of at most this, two per 1 ms sample (a
+/// quarter of the reference's work). From every sample of the 10 s joint
+/// and pose experiments, one 1 ms step is off RK4 at 10 µs by at most
+/// 5.3e-15 rad in free motion and 4e-10 rad where the table's force kinks
+/// (9.3e-10 rad summed over the pose experiment), its books by 8.6e-12 J;
+/// the conventional joint-space loop's trajectory, by 3.1e-13 rad
+/// (`sim/tests/integration/arm_plant.rs`, docs/panda.md).
+pub const DEFAULT_SUBSTEP: f64 = 5e-4;
+
+/// The range a sub-step may be set in, s: from RK4 at 10 µs (the
+/// integration error's reference) to one sub-step per 1 ms sample.
+pub const SUBSTEP_RANGE: (f64, f64) = (1e-5, 1e-3);
+
+/// The longest step [`ArmPlant::step`] takes at once, s (200 sub-steps by
+/// default, 10 000 at the shortest sub-step: about 35 ms of work): a
+/// longer one is refused, so that no call of an FMU
 /// takes long (the fuzzer's 10 s budget per input holds many calls). A
 /// master steps an arm at a few ms.
 pub const MAX_STEP: f64 = 0.1;
@@ -25,13 +41,32 @@ impl core::fmt::Display for StepTooLong {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         write!(
             f,
-            "a step of {} s is longer than the {MAX_STEP} s the arm integrates at once (in sub-steps of at most {MAX_SUBSTEP} s): take shorter steps",
+            "a step of {} s is longer than the {MAX_STEP} s the arm integrates at once: take shorter steps",
             self.h
         )
     }
 }
 
 impl std::error::Error for StepTooLong {}
+
+/// A sub-step [`ArmPlant::set_substep`] refuses: outside [`SUBSTEP_RANGE`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SubstepOutOfRange {
+    pub substep: f64,
+}
+
+impl core::fmt::Display for SubstepOutOfRange {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let (lo, hi) = SUBSTEP_RANGE;
+        write!(
+            f,
+            "an integration sub-step of {} s is outside [{lo}, {hi}] s",
+            self.substep
+        )
+    }
+}
+
+impl std::error::Error for SubstepOutOfRange {}
 
 /// The arm's state and its energy books since the start.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,6 +93,8 @@ pub struct ArmPlant<const N: usize> {
     pub state: ArmState<N>,
     /// Kinetic plus potential energy at the start, J.
     start_energy: f64,
+    /// The longest RK4 sub-step, s.
+    substep: f64,
 }
 
 /// The state's derivative: (q', q'', the port's power, the friction's).
@@ -82,6 +119,7 @@ impl<const N: usize> ArmPlant<N> {
             table: None,
             state,
             start_energy: 0.0,
+            substep: DEFAULT_SUBSTEP,
         };
         plant.start_energy = plant.energy();
         plant
@@ -100,6 +138,22 @@ impl<const N: usize> ArmPlant<N> {
             Some(t) => t.force(&self.chain.kinematics(&self.state.q).tip_origin),
             None => Vector3::zeros(),
         }
+    }
+
+    /// The longest RK4 sub-step, s.
+    pub fn substep(&self) -> f64 {
+        self.substep
+    }
+
+    /// Integrates in RK4 sub-steps of at most `substep` s, within
+    /// [`SUBSTEP_RANGE`] ([`REFERENCE_SUBSTEP`] for the reference).
+    pub fn set_substep(&mut self, substep: f64) -> Result<(), SubstepOutOfRange> {
+        let (lo, hi) = SUBSTEP_RANGE;
+        if !(lo..=hi).contains(&substep) {
+            return Err(SubstepOutOfRange { substep });
+        }
+        self.substep = substep;
+        Ok(())
     }
 
     /// Continues from `state` (a restored one), keeping the start energy.
@@ -150,7 +204,7 @@ impl<const N: usize> ArmPlant<N> {
     }
 
     /// Holds `applied = tau + tau_ext` for `h` seconds: classical RK4 in
-    /// equal sub-steps of at most [`MAX_SUBSTEP`], the energy books
+    /// equal sub-steps of at most [`Self::substep`], the energy books
     /// integrated with the state. A step beyond [`MAX_STEP`] (or not a
     /// number) is refused, and nothing moves; `h <= 0` does nothing.
     pub fn step(&mut self, applied: &JointVector<N>, h: f64) -> Result<(), StepTooLong> {
@@ -160,7 +214,14 @@ impl<const N: usize> ArmPlant<N> {
         if h <= 0.0 {
             return Ok(());
         }
-        let n = (h / MAX_SUBSTEP).ceil().max(1.0) as usize;
+        // a table's contact is a spring on the flange: keep its frequency
+        // times the sub-step at 0.1 or less, for an effective mass down to
+        // 0.5 kg (no shorter than the default below 5e3 N/m)
+        let substep = match self.table {
+            Some(t) if t.stiffness > 0.0 => self.substep.min(0.1 * (0.5 / t.stiffness).sqrt()),
+            _ => self.substep,
+        };
+        let n = (h / substep).ceil().max(1.0) as usize;
         let dt = h / n as f64;
         for _ in 0..n {
             let s = self.state;

@@ -29,7 +29,10 @@ pub mod runner;
 pub mod scenario;
 pub mod studies;
 
-pub use arm_plant::{ArmPlant, ArmState, StepTooLong, MAX_STEP, MAX_SUBSTEP};
+pub use arm_plant::{
+    ArmPlant, ArmState, StepTooLong, SubstepOutOfRange, DEFAULT_SUBSTEP, MAX_STEP,
+    REFERENCE_SUBSTEP, SUBSTEP_RANGE,
+};
 pub use contact::Table;
 #[cfg(feature = "files")]
 pub use csv_sink::CsvSink;

@@ -150,6 +150,22 @@ pub struct ArmRun {
     pub model_error_gain: f64,
     /// How late the arm holds each force (docs/controller.md §16).
     pub actuation: Actuation,
+    /// The arm's longest RK4 sub-step, s ([`crate::DEFAULT_SUBSTEP`], or
+    /// [`crate::REFERENCE_SUBSTEP`] for the reference integrator).
+    pub substep: f64,
+}
+
+impl ArmRun {
+    /// `kind` without a model-error observer, its forces held as the master
+    /// orders them, the arm at the default sub-step.
+    pub fn new(kind: ControllerKind) -> Self {
+        Self {
+            kind,
+            model_error_gain: 0.0,
+            actuation: Actuation::default(),
+            substep: crate::DEFAULT_SUBSTEP,
+        }
+    }
 }
 
 /// One parameter set of both Panda experiments: where the controller's
@@ -216,7 +232,7 @@ pub fn run_joints(
     cfg.model_error_gain = run.model_error_gain;
     cfg.actuation_delay = run.actuation.told();
     let mut controller = build_controller(run.kind, &cfg)?;
-    let mut arm = at_rest(&model, ex.payload);
+    let mut arm = at_rest(&model, ex.payload, run.substep)?;
     let eye = Matrix::<N>::identity();
     let scenario = scenario_name("panda-joints", ex.model);
     let mut result = RunResult::new(run.kind, &scenario, ex.dt, ex.t_end);
@@ -264,14 +280,22 @@ pub fn model() -> Result<Chain<N>, ConfigError> {
 }
 
 /// The arm of both experiments: the model with `payload` kg at the flange,
-/// no friction, at rest in the ready pose.
-pub(crate) fn at_rest(model: &Chain<N>, payload: f64) -> ArmPlant<N> {
-    ArmPlant::new(
+/// no friction, at rest in the ready pose, integrated in sub-steps of at
+/// most `substep` s.
+pub(crate) fn at_rest(
+    model: &Chain<N>,
+    payload: f64,
+    substep: f64,
+) -> Result<ArmPlant<N>, ConfigError> {
+    let mut arm = ArmPlant::new(
         model.with_tip_mass(payload),
         JointVector::zeros(),
         panda::ready(),
         JointVector::zeros(),
-    )
+    );
+    arm.set_substep(substep)
+        .map_err(|e| ConfigError::new("substep", e.to_string()))?;
+    Ok(arm)
 }
 
 /// What both arm experiments check of a run: positive `dt` and `t_end`, a

@@ -188,7 +188,7 @@ pub fn run_cartesian(
     cfg.actuation_delay = run.actuation.told();
     let mut controller = build_controller(run.kind, &cfg)?;
     let p_0 = model.kinematics(&panda::ready()).tip_origin;
-    let mut arm = at_rest(&model, ex.payload);
+    let mut arm = at_rest(&model, ex.payload, run.substep)?;
     if ex.table_stiffness > 0.0 {
         arm = arm.with_table(ex.table(&p_0));
     }

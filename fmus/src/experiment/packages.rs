@@ -54,9 +54,8 @@ fn panda_sets(
     make: impl Fn(RobotModelSource, f64, ArmRun) -> Experiment,
 ) -> Vec<(String, Experiment)> {
     let run = ArmRun {
-        kind: ControllerKind::Exponential,
         model_error_gain: 0.5,
-        actuation: Default::default(),
+        ..ArmRun::new(ControllerKind::Exponential)
     };
     tank_impedance_sim::panda::SETS
         .iter()

@@ -98,6 +98,8 @@ pub struct PoseExperiment {
     pub posture_stiffness: f64,
     /// The Panda's torque bounds and rate on the output (off: unlimited).
     pub torque_limits: bool,
+    /// The arm's longest RK4 sub-step, s (`crate::DEFAULT_SUBSTEP`).
+    pub substep: f64,
 }
 
 impl Default for PoseExperiment {
@@ -156,6 +158,7 @@ impl Default for PoseExperiment {
             exact_jacobian_rate: false,
             posture_stiffness: 10.0,
             torque_limits: true,
+            substep: crate::DEFAULT_SUBSTEP,
         }
     }
 }
@@ -164,6 +167,12 @@ impl Default for PoseExperiment {
 #[derive(Clone, Copy, Debug)]
 pub struct PoseRow {
     pub t: f64,
+    /// The arm's state at the sample.
+    pub q: JointVector<N>,
+    pub dq: JointVector<N>,
+    /// What the arm held over the step from the sample: the torque plus
+    /// the push through the Jacobian (zero at the last sample).
+    pub applied: JointVector<N>,
     /// The table's force on the flange at the sample, N (sensed).
     pub contact: Vector3<f64>,
     /// The posture requested at the sample.
@@ -252,6 +261,9 @@ impl PoseExperiment {
             JointVector::<N>::zeros(),
         )
         .with_table(self.table(&start.p0));
+        plant
+            .set_substep(self.substep)
+            .expect("the experiment's sub-step is in range");
         let steps = (self.t_end / self.dt).round() as usize;
         let mut rows = Vec::with_capacity(steps + 1);
         let mut t = 0.0;
@@ -285,8 +297,18 @@ impl PoseExperiment {
             };
             let step = controller.evaluate(&sample, self.dt)?;
             controller.commit(&step);
+            // the table acts inside the plant's integration; the push is
+            // held, on the joints through the Jacobian at the sample
+            let applied = if k == steps {
+                JointVector::zeros()
+            } else {
+                step.tau + jacobian.transpose() * r.push
+            };
             rows.push(PoseRow {
                 t,
+                q: state.q,
+                dq: state.dq,
+                applied,
                 contact,
                 posture: r.q_ns,
                 step,
@@ -294,9 +316,6 @@ impl PoseExperiment {
             if k == steps {
                 break;
             }
-            // the table acts inside the plant's integration; the push is
-            // held, on the joints through the Jacobian at the sample
-            let applied = step.tau + jacobian.transpose() * r.push;
             plant
                 .step(&applied, self.dt)
                 .map_err(|_| PoseFailure::NotFinite { t })?;

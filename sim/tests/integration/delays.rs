@@ -72,9 +72,9 @@ fn arm(
     actuation: Actuation,
 ) -> Summary {
     let run = ArmRun {
-        kind,
         model_error_gain: gain,
         actuation,
+        ..ArmRun::new(kind)
     };
     // long enough for their events: the 5 N m step at 2 s; the table from
     // 3.25 s and the new goal at 7 s

@@ -31,9 +31,8 @@ fn run(ex: CartesianExperiment, kind: ControllerKind, gain: f64) -> Seen {
     let r = run_cartesian(
         &ex,
         ArmRun {
-            kind,
             model_error_gain: gain,
-            actuation: Default::default(),
+            ..ArmRun::new(kind)
         },
         |s, o| {
             if s.t >= 0.01 {

@@ -23,9 +23,8 @@ fn run(
     let r = run_joints(
         &ex,
         ArmRun {
-            kind,
             model_error_gain: gain,
-            actuation: Default::default(),
+            ..ArmRun::new(kind)
         },
         |s, o| {
             if s.t >= 0.01 {
