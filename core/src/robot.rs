@@ -94,6 +94,12 @@ impl<const N: usize> RobotDynamics<N> {
     /// The acceleration the model expects at `s` under the held force
     /// `f_tau`: `Lambda^{-1} (F_tau - mu v - F_g + F_ext)`.
     pub fn acceleration(&self, f_tau: &Vector<N>, s: &Sample<N>) -> Vector<N> {
-        self.lambda_inv * (f_tau - self.model.mu * s.v - s.f_g + s.f_ext)
+        self.acceleration_at(f_tau, &s.v, s)
+    }
+
+    /// [`Self::acceleration`] at the velocity `v` instead of the sample's
+    /// (with the sample's `F_g` and `F_ext`), without a copy of the sample.
+    pub fn acceleration_at(&self, f_tau: &Vector<N>, v: &Vector<N>, s: &Sample<N>) -> Vector<N> {
+        self.lambda_inv * (f_tau - self.model.mu * v - s.f_g + s.f_ext)
     }
 }

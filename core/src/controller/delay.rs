@@ -79,8 +79,9 @@ pub(crate) fn ahead<const N: usize>(
     let (mut x, mut v) = (s.x, s.v);
     let mut next = (x, v);
     for (i, f) in forces.iter().enumerate() {
-        let probe = Sample { x, v, ..*s };
-        let a = robot.acceleration(f, &probe) + disturbance;
+        // at the velocity reached so far (the sample is not copied: a
+        // Sample<7> is 2.5 kB)
+        let a = robot.acceleration_at(f, &v, s) + disturbance;
         let m = robot.drift * a;
         x += v * h + a * (0.5 * h * h) - m * (h * h * h / 6.0);
         v += a * h - m * (0.5 * h * h);
