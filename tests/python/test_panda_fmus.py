@@ -135,3 +135,36 @@ def test_the_fmus_follow_the_native_runner(fmi2, tmp_path):
 def test_an_unknown_payload_keeps_the_tank_non_negative():
     rows, _ = run(2, payload=1.0, gain=0.5)
     assert rows[:, 2 * N].min() >= 0.0
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_the_arm_s_substep_is_a_parameter_with_the_reference_in_reach(fmi):
+    """PandaJoints at its default sub-step (RK4 at 0.5 ms) and at RK4 at
+    10 µs, under gravity compensation plus a torque, 0.5 s: the same motion
+    to 1e-10 rad (measured 2.9e-13 rad; docs/panda.md, "The arm's
+    integrator"); a sub-step beyond 1 ms is refused."""
+
+    def motion(start: dict) -> np.ndarray:
+        arm = Fmu("PandaJoints", f"substep-{fmi}-{start}", n=N, fmi=fmi, path=fmu_path("PandaJoints", fmi))
+        arm.initialize(start)
+        q, g, tau = arm.vrs("q"), arm.vrs("g"), arm.vrs("tau")
+        path = []
+        t = 0.0
+        for _ in range(500):
+            # gentle: the wrist's inertia is a hundredth of the shoulder's
+            push = [(0.5 if i < 4 else 0.02) * math.sin(3.0 * t + i) for i in range(N)]
+            arm.set(tau, [a + b for a, b in zip(arm.get(g), push)])
+            arm.slave.doStep(currentCommunicationPoint=t, communicationStepSize=DT)
+            t += DT
+            path.append(arm.get(q))
+        arm.free()
+        return np.array(path)
+
+    default, reference = motion({}), motion({"substep": 1e-5})
+    moved = np.abs(default[-1] - default[0]).max()
+    off = np.abs(default - reference).max()
+    print(f"moved {moved:.3f} rad, off RK4 at 10 µs by {off:.1e} rad")
+    assert moved > 0.01
+    assert off < 1e-10
+    with pytest.raises(Exception):
+        motion({"substep": 2e-3})
