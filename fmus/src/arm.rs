@@ -136,7 +136,7 @@ fmi_layer::variables! {
         dissipated: Var = t.scalar("E_friction", output(Some("J"), "Energy the joint friction took since the start"))
             => o.dissipated;
         residual: Var = t.scalar("energy_residual", output(Some("J"),
-            "E - E(0) - W_port + E_friction: the integration's energy error (about 1e-10 J over 10 s)")) => o.residual;
+            "E - E(0) - W_port + E_friction: the integration's energy error (under 1e-6 J over 10 s at the default substep; docs/panda.md)")) => o.residual;
     }
 }
 

@@ -38,7 +38,8 @@ fn the_arm_books_balance_over_ten_seconds() {
 
 /// The arm falls (no torques, friction 0.5) onto a 1e4 N/m table 2 cm under
 /// its flange (measured: up to 742 N of contact): the table's work is port
-/// work, and the books still balance to 1e-6 J over 3 s (6e-11 J).
+/// work, and the books still balance to 1e-6 J over 3 s (4.4e-8 J at the
+/// default sub-step, 6e-11 J at the reference's 0.1 ms).
 #[test]
 fn the_books_balance_with_the_table_in_every_stage() {
     let model = arm();
