@@ -12,21 +12,17 @@
 use crate::base_frame::{joint_axis, BaseInertia};
 use crate::data::Joints;
 use crate::model::{Chain, JointMatrix};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 impl<const N: usize> Chain<N> {
     /// CRBA: the joint-space inertia `M(q)`, symmetric by construction.
     pub fn mass_matrix(&self, k: &impl AsRef<Joints<N>>) -> JointMatrix<N> {
         let mut composite = [BaseInertia::zero(); N];
         let mut axis = [(Vector3::zeros(), Vector3::zeros()); N];
-        // every body's frame in the base, as `Chain::kinematics` has them
-        let (mut r, mut o) = (Matrix3::identity(), Vector3::zeros());
-        for (i, x) in k.as_ref().x.iter().enumerate() {
-            o += r * x.r;
-            r *= x.e.transpose();
-            composite[i] = self.base_inertia(i, &r, &o);
-            axis[i] = joint_axis(&r, &o);
-        }
+        k.as_ref().each_placement(|i, r, o| {
+            composite[i] = self.base_inertia(i, r, o);
+            axis[i] = joint_axis(r, o);
+        });
         for i in (1..N).rev() {
             let child = composite[i];
             composite[i - 1].add(&child);

@@ -60,21 +60,34 @@ impl<const N: usize> Chain<N> {
         let joints = self.joints(q);
         let mut rotation = [Matrix3::identity(); N];
         let mut origin = [Vector3::zeros(); N];
-        let (mut r, mut o) = (Matrix3::identity(), Vector3::zeros());
-        for i in 0..N {
-            let x = &joints.x[i];
-            // a frame B reached from A by (e, r): R_B = R_A e^T, o_B = o_A + R_A r
-            o += r * x.r;
-            r *= x.e.transpose();
-            rotation[i] = r;
-            origin[i] = o;
-        }
+        joints.each_placement(|i, r, o| (rotation[i], origin[i]) = (*r, *o));
+        // the last body's frame (the base's for N = 0), for the tip
+        let (r, o) = match (rotation.last(), origin.last()) {
+            (Some(r), Some(o)) => (*r, *o),
+            _ => (Matrix3::identity(), Vector3::zeros()),
+        };
         Kinematics {
             joints,
             rotation,
             origin,
             tip_rotation: r * self.tip.e.transpose(),
             tip_origin: o + r * self.tip.r,
+        }
+    }
+}
+
+impl<const N: usize> Joints<N> {
+    /// Calls `f(i, R_i, o_i)` with every body's orientation and origin in
+    /// the base frame, base to tip, as they are computed (nothing stored or
+    /// copied out): a frame B reached from A by `(e, r)` is at `R_B = R_A
+    /// e^T`, `o_B = o_A + R_A r`.
+    #[inline(always)]
+    pub fn each_placement(&self, mut f: impl FnMut(usize, &Matrix3<f64>, &Vector3<f64>)) {
+        let (mut r, mut o) = (Matrix3::identity(), Vector3::zeros());
+        for (i, x) in self.x.iter().enumerate() {
+            o += r * x.r;
+            r *= x.e.transpose();
+            f(i, &r, &o);
         }
     }
 }

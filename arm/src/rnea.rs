@@ -5,7 +5,7 @@
 use crate::data::Joints;
 use crate::model::{axis, Chain, JointVector, AXIS};
 use crate::spatial::{cross_force, cross_motion, Vector6};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 impl<const N: usize> Chain<N> {
     /// RNEA: the joint torques for `q''` at `(q, q')`, with or without
@@ -48,15 +48,12 @@ impl<const N: usize> Chain<N> {
     /// before, docs/performance.md).
     pub fn gravity_torque(&self, k: &impl AsRef<Joints<N>>) -> JointVector<N> {
         // each body's mass and first moment, its joint's axis and origin,
-        // in the base (the placements as `Chain::kinematics` has them)
+        // in the base
         let mut body = [(0.0, Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); N];
-        let (mut r, mut o) = (Matrix3::identity(), Vector3::zeros());
-        for (i, x) in k.as_ref().x.iter().enumerate() {
-            o += r * x.r;
-            r *= x.e.transpose();
-            let (m, h, _) = self.base_moment(i, &r, &o);
-            body[i] = (m, h, r.column(2).into_owned(), o);
-        }
+        k.as_ref().each_placement(|i, r, o| {
+            let (m, h, _) = self.base_moment(i, r, o);
+            body[i] = (m, h, r.column(2).into_owned(), *o);
+        });
         let mut g = JointVector::<N>::zeros();
         let (mut m, mut h) = (0.0, Vector3::zeros());
         for i in (0..N).rev() {
