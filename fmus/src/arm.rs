@@ -48,6 +48,21 @@ impl Integrator {
     }
 }
 
+/// A Panda FMU's arm from its parameters: the arm, its table (none at zero
+/// stiffness) and its integrator's sub-step (both FMUs, at initialization
+/// and at a restore).
+pub(crate) fn build(
+    v: &Values,
+    arm: &ArmParams,
+    table: &TableParams,
+    integrator: &Integrator,
+) -> Result<Arm, ModelError> {
+    let mut built = arm.build(v)?;
+    table.apply(v, &mut built)?;
+    integrator.apply(v, &mut built)?;
+    Ok(built)
+}
+
 fmi_layer::variables! {
     /// A frictionless table under the flange (the Panda FMUs' contact).
     pub(crate) struct TableParams in t {

@@ -105,12 +105,9 @@ fn operational(arm: &Arm) -> Result<(OperationalSpace<N>, Kinematics<N>), ModelE
 }
 
 impl Vars {
-    /// The arm with its table (none at zero stiffness).
+    /// The arm with its table and integrator.
     fn build(&self, v: &Values) -> Result<Arm, ModelError> {
-        let mut arm = self.arm.build(v)?;
-        self.table.apply(v, &mut arm)?;
-        self.integrator.apply(v, &mut arm)?;
-        Ok(arm)
+        arm::build(v, &self.arm, &self.table, &self.integrator)
     }
 }
 

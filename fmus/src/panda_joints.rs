@@ -72,6 +72,13 @@ fmi_layer::variables! {
     }
 }
 
+impl Vars {
+    /// The arm with its table and integrator.
+    fn build(&self, v: &Values) -> Result<Arm, ModelError> {
+        arm::build(v, &self.arm, &self.table, &self.integrator)
+    }
+}
+
 pub struct PandaJointsFmu {
     vars: Vars,
     arm: Option<Arm>,
@@ -93,10 +100,7 @@ fn not_initialized() -> ModelError {
 
 impl Model for PandaJointsFmu {
     fn initialize(&mut self, v: &Values, _start_time: f64) -> Result<(), ModelError> {
-        let mut arm = self.vars.arm.build(v)?;
-        self.vars.table.apply(v, &mut arm)?;
-        self.vars.integrator.apply(v, &mut arm)?;
-        self.arm = Some(arm);
+        self.arm = Some(self.vars.build(v)?);
         Ok(())
     }
 
@@ -135,12 +139,7 @@ impl Model for PandaJointsFmu {
         _start_time: f64,
         bytes: &[u8],
     ) -> Result<(), ModelError> {
-        self.arm = arm::restore("PandaJoints", bytes, || {
-            let mut arm = self.vars.arm.build(values)?;
-            self.vars.table.apply(values, &mut arm)?;
-            self.vars.integrator.apply(values, &mut arm)?;
-            Ok(arm)
-        })?;
+        self.arm = arm::restore("PandaJoints", bytes, || self.vars.build(values))?;
         Ok(())
     }
 }
