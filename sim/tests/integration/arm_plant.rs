@@ -80,11 +80,13 @@ fn the_integration_error_per_sub_step() {
     use tank_impedance_sim::panda_pose::{PoseExperiment, Start};
     use tank_impedance_sim::{ArmState, DEFAULT_SUBSTEP, REFERENCE_SUBSTEP};
 
-    /// The arm, and every sample's state and held torque, of one run.
+    /// The arm, and every sample's state and held torque, of one run, and
+    /// whether the table pushed at the sample.
     struct Held {
         name: &'static str,
         plant: ArmPlant<7>,
         steps: Vec<(JointVector<7>, JointVector<7>, JointVector<7>)>,
+        touching: Vec<bool>,
     }
     let model = arm();
     let at_rest = |payload: f64| {
@@ -113,6 +115,7 @@ fn the_integration_error_per_sub_step() {
                 "joints"
             },
             plant: at_rest(payload),
+            touching: vec![false; steps.len()],
             steps,
         });
     }
@@ -123,6 +126,7 @@ fn the_integration_error_per_sub_step() {
         name: "pose, table",
         plant: at_rest(ex.payload).with_table(ex.table(&start.p0)),
         steps: rows.iter().map(|r| (r.q, r.dq, r.applied)).collect(),
+        touching: rows.iter().map(|r| r.contact.norm() > 0.0).collect(),
     });
 
     // one held step of 1 ms from (q, q') at `substep`: the end state and
@@ -136,7 +140,7 @@ fn the_integration_error_per_sub_step() {
             port_work: 0.0,
             dissipated: 0.0,
         };
-        plant.restore(state, 0.0);
+        plant.state = state;
         let e0 = plant.energy();
         plant.restore(state, e0);
         plant.set_substep(substep).unwrap();
@@ -147,14 +151,11 @@ fn the_integration_error_per_sub_step() {
         // the largest and the summed error of one step's q, and the books'
         let (mut worst, mut sum, mut books) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
         let substeps = [REFERENCE_SUBSTEP, 2.5e-4, 5e-4, 1e-3];
-        // every third sample, and every one in contact (where the force's
-        // kink costs RK4 its order)
+        // every third sample, and every step that starts or ends in contact
+        // (where the force's kink costs RK4 its order)
         let last = held.steps.len() - 1;
         for (k, step) in held.steps[..last].iter().enumerate() {
-            let touching = held.plant.table.is_some_and(|t| {
-                let at = |q| t.force(&model.kinematics(q).tip_origin).norm() > 0.0;
-                at(&step.0) || at(&held.steps[k + 1].0)
-            });
+            let touching = held.touching[k] || held.touching[k + 1];
             if k % 3 != 0 && !touching {
                 continue;
             }
