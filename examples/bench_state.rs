@@ -1,16 +1,16 @@
 //! Profiling aid: the `step` bench's state (exponential tank), evaluated
 //! repeatedly, e.g. `valgrind --tool=callgrind
-//! target/release/examples/bench_state 200000 [N] [inputs]`: N = 1 (the
-//! default), 3 or 7; `inputs`: the sample carries the robot model, as
-//! `controller_step_model_inputs` in `benches/step.rs`.
-use tank_impedance_core::{build_controller, ControllerKind, Plant, Vector};
+//! target/release/examples/bench_state 200000 [N] [inputs|model] [KIND]`:
+//! N = 1 (the default), 3 or 7; `inputs`: the sample carries the robot model,
+//! as `controller_step_model_inputs` in `benches/step.rs` (`model`: it does
+//! not); KIND the controller, `exponential` by default.
+use tank_impedance_core::{build_controller, Choice, ControllerKind, Plant, Vector};
 use tank_impedance_sim::scenario::{ForceProfile, Preset};
 
-fn run<const N: usize>(n: usize, model_inputs: bool) {
+fn run<const N: usize>(n: usize, model_inputs: bool, kind: ControllerKind) {
     let sc = Preset::Step.scenario();
     let force = ForceProfile::new(&sc.force, N);
-    let mut ctrl =
-        build_controller(ControllerKind::Exponential, &sc.controller_config::<N>()).unwrap();
+    let mut ctrl = build_controller(kind, &sc.controller_config::<N>()).unwrap();
     let mut plant = Plant::new(sc.plant_params::<N>(), Vector::zeros(), Vector::zeros()).unwrap();
     for k in 0..=10_000 {
         let s = sc.sample::<N>(k as f64 * sc.dt, plant.x, plant.v, &force);
@@ -39,10 +39,13 @@ fn main() {
     let n: usize = args.next().map_or(1, |v| v.parse().unwrap());
     let dof: usize = args.next().map_or(1, |v| v.parse().unwrap());
     let inputs = args.next().as_deref() == Some("inputs");
+    let kind = args.next().map_or(ControllerKind::Exponential, |k| {
+        ControllerKind::from_name(&k).unwrap_or_else(|| panic!("no controller {k}"))
+    });
     match dof {
-        1 => run::<1>(n, inputs),
-        3 => run::<3>(n, inputs),
-        7 => run::<7>(n, inputs),
+        1 => run::<1>(n, inputs, kind),
+        3 => run::<3>(n, inputs, kind),
+        7 => run::<7>(n, inputs, kind),
         other => panic!("N = {other}: 1, 3 or 7"),
     }
 }

@@ -147,7 +147,7 @@ impl ModelErrorCompensation {
     /// it is below `T_min` (`tank_low`).
     pub fn observe<const N: usize>(
         &self,
-        robot: &RobotDynamics<N>,
+        robot: &RobotDynamics<'_, N>,
         prev: Option<Before<'_, N>>,
         s: &Sample<N>,
         dt: f64,
@@ -196,7 +196,7 @@ impl ModelErrorCompensation {
     /// the model expected. `None` while it is within [`NOISE`] of the force.
     fn measure<const N: usize>(
         &self,
-        robot: &RobotDynamics<N>,
+        robot: &RobotDynamics<'_, N>,
         v: Vector<N>,
         f_ext: Vector<N>,
         me: &ModelErrorMemory<N>,
@@ -207,14 +207,14 @@ impl ModelErrorCompensation {
             return None;
         }
         // the model's x'' drifts at Lambda^{-1} mu x'' as the velocity changes
-        let mut expected = me.accel - robot.drift * me.accel * (0.5 * dt);
+        let mut expected = me.accel - robot.drift(&me.accel) * (0.5 * dt);
         if self.sensing == ForceSensing::Continuous {
             // the force changed within the step: that is not model error
-            expected += robot.lambda_inv * ((s.f_ext - f_ext) * 0.5);
+            expected += robot.solve(&((s.f_ext - f_ext) * 0.5));
         }
         let error = (s.v - v) / dt - expected;
-        let force = robot.model.lambda * error;
-        let scale = 1.0 + (robot.model.lambda * me.accel).amax();
+        let force = robot.lambda() * error;
+        let scale = 1.0 + (robot.lambda() * me.accel).amax();
         (force.amax() > NOISE * scale && force.iter().all(|f| f.is_finite())).then_some(error)
     }
 
@@ -317,9 +317,9 @@ impl<const N: usize> Observation<N> {
 
     /// The measured model error as a force, `Lambda (x''_measured -
     /// x''_model)`, N (zero while the model is exact).
-    pub fn force(&self, robot: &RobotDynamics<N>) -> Vector<N> {
+    pub fn force(&self, robot: &RobotDynamics<'_, N>) -> Vector<N> {
         self.measured
-            .map_or(Vector::<N>::zeros(), |d| robot.model.lambda * d)
+            .map_or(Vector::<N>::zeros(), |d| robot.lambda() * d)
     }
 }
 
@@ -327,19 +327,21 @@ impl<const N: usize> Observation<N> {
 mod tests {
     use super::*;
     use crate::config::RobotModel;
+    use crate::robot::Inverted;
+    extern crate std;
+    use std::boxed::Box;
 
     type V = Vector<1>;
     const T_MIN: f64 = 0.1;
     const DT: f64 = 1e-3;
 
-    fn robot() -> RobotDynamics<1> {
-        RobotDynamics::new(
-            RobotModel {
-                lambda: Matrix::<1>::new(2.0),
-                mu: Matrix::<1>::new(0.0),
-            },
-            f64::INFINITY,
-        )
+    /// A 2 kg mass (leaked: a test's model lives as long as the test).
+    fn robot() -> RobotDynamics<'static, 1> {
+        let model = Inverted::new(RobotModel {
+            lambda: Matrix::<1>::new(2.0),
+            mu: Matrix::<1>::new(0.0),
+        });
+        RobotDynamics::inverted(Box::leak(Box::new(model)), f64::INFINITY)
     }
 
     fn compensation(gain: f64) -> ModelErrorCompensation {

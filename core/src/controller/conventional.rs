@@ -8,14 +8,15 @@ use crate::config::{ConfigError, ControllerConfig, ForceSensing};
 use crate::error::ControlError;
 use crate::impedance::{impedance_rhs, solve_unprotected};
 use crate::reference;
-use crate::robot::RobotDynamics;
+use crate::robot::{Inverted, RobotDynamics};
 use crate::sample::Sample;
 use crate::Vector;
 
 /// The desired impedance (18) applied directly, no tank.
 #[derive(Clone, Debug)]
 pub struct Conventional<const N: usize> {
-    robot: RobotDynamics<N>,
+    robot: Inverted<N>,
+    f_max: f64,
     sensing: ForceSensing,
     /// The energy scale of a reference discontinuity (§14).
     t_min: f64,
@@ -26,7 +27,8 @@ impl<const N: usize> Conventional<N> {
     pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
         cfg.validate()?;
         Ok(Self {
-            robot: RobotDynamics::new(cfg.robot, cfg.f_max),
+            robot: Inverted::new(cfg.robot),
+            f_max: cfg.f_max,
             sensing: cfg.force_sensing,
             t_min: cfg.tank.t_min,
             memory: None,
@@ -66,8 +68,8 @@ impl<const N: usize> Controller<N> for Conventional<N> {
         let h = horizon_or_zero(horizon);
         let a_ff = feedforward(s, &reference.jerk, h);
         let f_tau = match &s.robot {
-            None => self.robot.force(s, &a_ff, &e_dd),
-            Some(model) => self.robot.at_sample(model)?.force(s, &a_ff, &e_dd),
+            None => RobotDynamics::inverted(&self.robot, self.f_max).force(s, &a_ff, &e_dd),
+            Some(model) => RobotDynamics::at_sample(model, self.f_max)?.force(s, &a_ff, &e_dd),
         };
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });

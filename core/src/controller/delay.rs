@@ -7,6 +7,8 @@
 
 use crate::config::MAX_ACTUATION_DELAY;
 use crate::reference::Reference;
+#[cfg(test)]
+use crate::robot::Inverted;
 use crate::robot::RobotDynamics;
 use crate::sample::Sample;
 use crate::Vector;
@@ -70,7 +72,7 @@ pub(crate) struct Ahead<const N: usize> {
 /// and the desired impedance stay the sample's.
 pub(crate) fn ahead<const N: usize>(
     s: &Sample<N>,
-    robot: &RobotDynamics<N>,
+    robot: &RobotDynamics<'_, N>,
     forces: &[Vector<N>],
     disturbance: &Vector<N>,
     jerk: &Vector<N>,
@@ -82,7 +84,7 @@ pub(crate) fn ahead<const N: usize>(
         // at the velocity reached so far (the sample is not copied: a
         // Sample<7> is 2.5 kB)
         let a = robot.acceleration_at(f, &v, s) + disturbance;
-        let m = robot.drift * a;
+        let m = robot.drift(&a);
         x += v * h + a * (0.5 * h * h) - m * (h * h * h / 6.0);
         v += a * h - m * (0.5 * h * h);
         if i == 0 {
@@ -130,13 +132,11 @@ mod tests {
     #[test]
     fn a_free_mass_is_predicted_exactly() {
         // 2 kg, no damping, no gravity: 4 N for 2 steps of 0.1 s from 1 m/s
-        let robot = RobotDynamics::new(
-            RobotModel {
-                lambda: Matrix::<1>::new(2.0),
-                mu: Matrix::<1>::new(0.0),
-            },
-            f64::INFINITY,
-        );
+        let model = Inverted::new(RobotModel {
+            lambda: Matrix::<1>::new(2.0),
+            mu: Matrix::<1>::new(0.0),
+        });
+        let robot = RobotDynamics::inverted(&model, f64::INFINITY);
         let cfg = ControllerConfig::<1>::default();
         let mut s = Sample::new(0.0, &cfg, Vector::<1>::new(0.0), Vector::<1>::new(1.0));
         s.v_d = Vector::<1>::new(0.5);

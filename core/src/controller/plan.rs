@@ -10,7 +10,7 @@ use crate::Vector;
 pub(crate) struct Plan<'a, const N: usize> {
     pub s: &'a Sample<N>,
     /// The robot model of this step (the sample's, or the configuration's).
-    pub robot: &'a RobotDynamics<N>,
+    pub robot: &'a RobotDynamics<'a, N>,
     pub e: Vector<N>,
     pub e_dot: Vector<N>,
     pub v_c: f64,

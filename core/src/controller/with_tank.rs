@@ -13,7 +13,7 @@ use crate::error::ControlError;
 use crate::impedance::{impedance_rhs, ConstantImpedance, InertiaFloor, Newmark};
 use crate::model_error::{self, ModelErrorCompensation, Observation};
 use crate::reference::{self, Followed};
-use crate::robot::RobotDynamics;
+use crate::robot::{Inverted, RobotDynamics};
 use crate::sample::Sample;
 use crate::tank::TankFunction;
 use crate::Vector;
@@ -25,7 +25,9 @@ use crate::Vector;
 pub struct TankController<const N: usize, L> {
     imp: ConstantImpedance<N>,
     floor: InertiaFloor<N>,
-    robot: RobotDynamics<N>,
+    robot: Inverted<N>,
+    /// The actuator limit per component, N (infinite: none).
+    f_max: f64,
     tank: TankParams,
     tank_fn: TankFunction,
     /// The longest step the master may take: the force is planned for it.
@@ -109,7 +111,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     fn plan<'a>(
         &self,
         s: &'a Sample<N>,
-        robot: &'a RobotDynamics<N>,
+        robot: &'a RobotDynamics<'a, N>,
         e: Vector<N>,
         e_dot: Vector<N>,
         v_c: f64,
@@ -286,7 +288,8 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         Ok(Self {
             imp,
             floor,
-            robot: RobotDynamics::new(cfg.robot, cfg.f_max),
+            robot: Inverted::new(cfg.robot),
+            f_max: cfg.f_max,
             tank: cfg.tank,
             tank_fn,
             h_max: cfg.h_max,
@@ -336,9 +339,9 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         if p.robot.f_max.is_finite() {
             let commanded = p.robot.unlimited_force(p.s, &p.a_cmd, &e_dd);
             let limited = p.robot.limit(commanded);
-            e_dd += p.robot.lambda_inv * (limited - commanded);
+            e_dd += p.robot.solve(&(limited - commanded));
         }
-        let m = p.robot.drift * (p.a_ff + e_dd);
+        let m = p.robot.drift(&(p.a_ff + e_dd));
         let h = p.h;
         let (h2, h3) = (h * h, h * h * h);
         let de = p.e_dot * h + e_dd * (0.5 * h2) + p.jerk.0 * (h3 / 12.0) - m * (h3 / 6.0);
@@ -437,14 +440,11 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
         let v_c = self.imp.energy(&e, &e_dot); // (23)
-        let stepped;
         let robot = match &s.robot {
-            None => &self.robot,
-            Some(model) => {
-                stepped = self.robot.at_sample(model)?;
-                &stepped
-            }
+            None => RobotDynamics::inverted(&self.robot, self.f_max),
+            Some(model) => RobotDynamics::at_sample(model, self.f_max)?,
         };
+        let robot = &robot;
 
         // 1. Book the step that just ended (§5), as if the reference had done
         // what the step assumed: a jump of it is not the controller's

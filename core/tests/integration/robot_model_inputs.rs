@@ -14,28 +14,40 @@ const KINDS: [ControllerKind; 3] = [
     ControllerKind::Exponential,
 ];
 
-fn bits<const N: usize>(s: &tank_impedance_core::Step<N>) -> Vec<u64> {
-    s.f_tau()
-        .iter()
-        .chain(s.e().iter())
-        .chain(s.model_error_force().iter())
-        .copied()
-        .chain([
+/// Each output and the scale its rounding is judged against: a force's
+/// magnitude (plus 1 N), an error's (plus 1 mm), 1 for the valve and `T_min`
+/// for the energies.
+fn outputs<const N: usize>(s: &tank_impedance_core::Step<N>, t_min: f64) -> Vec<(f64, f64)> {
+    let scaled = |v: &Vector<N>, floor: f64| -> Vec<(f64, f64)> {
+        v.iter().map(|x| (*x, floor + x.abs())).collect()
+    };
+    let mut all = scaled(s.f_tau(), 1.0);
+    all.extend(scaled(s.e(), 1e-3));
+    all.extend(scaled(s.model_error_force(), 1.0));
+    all.push((s.valve(), 1.0));
+    all.extend(
+        [
             s.tank_energy().unwrap_or(0.0),
-            s.valve(),
             s.passivity_margin(),
             s.model_error_energy(),
             s.p_tank(),
             s.reference_energy(),
-        ])
-        .map(f64::to_bits)
-        .collect()
+        ]
+        .map(|x| (x, t_min)),
+    );
+    all
 }
 
 /// Every use of the model goes through the step's model: handing the
-/// controller its own constant model as an input changes no bit of any step.
+/// controller its own constant model as an input changes the outputs by
+/// rounding only. The constant model is inverted once; the sample's is
+/// factored and solved with (docs/performance.md), so the model's expected
+/// acceleration differs in its last bits, and the observer carries that
+/// from step to step: over 3000 steps of a wrong model with the observer on,
+/// the outputs stay within 1.1e-12 of their scale (asserted 1e-10). The
+/// conventional controller, which keeps no acceleration, is bit-identical.
 #[test]
-fn a_model_input_equal_to_the_parameters_changes_no_bit() {
+fn a_model_input_equal_to_the_parameters_changes_the_outputs_by_rounding() {
     let tank = TankParams {
         t_max: 20.0,
         t_min: 0.1,
@@ -50,6 +62,7 @@ fn a_model_input_equal_to_the_parameters_changes_no_bit() {
         let mut given = build_controller(kind, &lp.cfg).unwrap();
         let mut own = build_controller(kind, &lp.cfg).unwrap();
         let mut plant = tank_impedance_core::Plant::new(lp.plant, lp.x0, lp.v0).unwrap();
+        let mut worst = 0.0_f64;
         for k in 0..=lp.steps {
             let s = lp.sample(k as f64 * lp.dt, plant.x, plant.v);
             let with_model = Sample {
@@ -58,12 +71,18 @@ fn a_model_input_equal_to_the_parameters_changes_no_bit() {
             };
             let a = own.evaluate(&s, lp.dt).unwrap();
             let b = given.evaluate(&with_model, lp.dt).unwrap();
-            assert_eq!(bits(&a), bits(&b), "{kind:?} step {k}");
+            let (a_out, b_out) = (outputs(&a, tank.t_min), outputs(&b, tank.t_min));
+            for (i, ((x, scale), (y, _))) in a_out.into_iter().zip(b_out).enumerate() {
+                let off = (x - y).abs() / scale;
+                assert!(off <= 1e-10, "{kind:?} step {k}, output {i}: {x} vs {y}");
+                worst = worst.max(off);
+            }
             plant.step(a.f_tau(), &s.f_ext, lp.dt);
             own.commit(&a);
             given.commit(&b);
         }
         assert!(own.state().is_some());
+        println!("{kind:?}: at most {worst:.1e} apart");
     }
 }
 
