@@ -145,6 +145,7 @@ impl ModelErrorCompensation {
     /// to cancel next, and what the plant took beyond the prediction, given
     /// the tank as booked (`uncapped`, before a full tank's cap) and whether
     /// it is below `T_min` (`tank_low`).
+    #[inline(always)]
     pub fn observe<const N: usize>(
         &self,
         robot: &RobotDynamics<'_, N>,
@@ -194,6 +195,7 @@ impl ModelErrorCompensation {
     /// from the robot's velocity `v` and the force `f_ext` at its start: the
     /// robot's mean acceleration (from the measured velocities) less the one
     /// the model expected. `None` while it is within [`NOISE`] of the force.
+    #[inline(always)]
     fn measure<const N: usize>(
         &self,
         robot: &RobotDynamics<'_, N>,
@@ -222,6 +224,7 @@ impl ModelErrorCompensation {
     /// overdraw of the recent steps (`unplanned < 0`), decaying with a time
     /// constant of [`RESERVE_MEMORY`] s. Zero while the plant takes no more
     /// than [`NOISE`] `T_min` beyond the prediction, as with an exact model.
+    #[inline(always)]
     fn reserve<const N: usize>(
         &self,
         prev: Option<&ModelErrorMemory<N>>,
@@ -249,6 +252,7 @@ impl<const N: usize> Observation<N> {
     /// `e_dot`, with the constant inertia `lambda_c`: the reserve, or, once
     /// the model error has been seen to jump, a multiple of what such a jump
     /// costs before it can be measured, `h e'^T Lambda_c jump`.
+    #[inline(always)]
     pub fn kept(&self, h: f64, lambda_c: &Matrix<N>, e_dot: &Vector<N>) -> f64 {
         if self.jump > 0.0 && self.enabled {
             self.reserve
@@ -267,6 +271,7 @@ impl<const N: usize> Observation<N> {
     /// Returns the least `b` (at most [`RECOVERY_B_MAX`]) that keeps `need`,
     /// with its acceleration and prediction; `None` when none is injected.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub fn recover(
         &self,
         kept: f64,
@@ -303,6 +308,7 @@ impl<const N: usize> Observation<N> {
 
     /// What the next sample observes from: this observation, and the
     /// acceleration `accel` the model expects under the force now held.
+    #[inline(always)]
     pub fn remember(&self, accel: Vector<N>) -> ModelErrorMemory<N> {
         ModelErrorMemory {
             accel,

@@ -176,6 +176,7 @@ pub(crate) struct Before<'a, const N: usize> {
 /// What the reference did over the step from `prev` that ended at `s`.
 /// `e`, `e_dot` are the sample's error and `storage` the storage function
 /// `energy` there; `t_min` sets the tolerances' energy scale.
+#[inline(always)]
 pub(crate) fn follow<const N: usize>(
     prev: Option<Before<'_, N>>,
     s: &Sample<N>,
@@ -242,6 +243,7 @@ pub(crate) fn follow<const N: usize>(
 /// position. Not a robot but a master's first samples, which start at 0, or
 /// a sensor that was re-zeroed: the step books nothing, and the storage's
 /// change is counted as a jump (§14). How far, when it did.
+#[inline(always)]
 fn teleported<const N: usize>(m: &Before<'_, N>, s: &Sample<N>) -> Option<f64> {
     let h = s.t - m.t;
     if h.is_nan() || h <= 0.0 {
@@ -261,6 +263,7 @@ fn teleported<const N: usize>(m: &Before<'_, N>, s: &Sample<N>) -> Option<f64> {
 /// `s` holds the inputs of the sample `m` remembers, bit for bit, only later,
 /// although the robot or the reference moves: the master read the outputs
 /// again (a robot at rest on a goal at rest repeats its samples honestly).
+#[inline(always)]
 fn repeated<const N: usize>(m: &Before<'_, N>, s: &Sample<N>, e: &Vector<N>) -> bool {
     let r = &m.reference.reference;
     let moving = s.v.iter().chain(s.v_d.iter()).any(|&v| v != 0.0);
@@ -272,6 +275,7 @@ fn repeated<const N: usize>(m: &Before<'_, N>, s: &Sample<N>, e: &Vector<N>) -> 
 /// `storage` its storage and `energy` the storage function (V_c with a tank,
 /// V_d without); `t_min` sets the energy scale of the tolerances.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 pub(crate) fn departure<const N: usize>(
     before: &Reference<N>,
     jerk: &Vector<N>,

@@ -55,11 +55,11 @@ impl<const N: usize> Sample<N> {
         }
     }
 
-    /// The first input that is NaN or infinite, by its user-facing name.
-    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
-        // fast path: every input finite (the common case). `x - x` is 0 for
-        // a finite x and NaN otherwise, so the sum over all inputs is 0
-        // exactly when each is finite: no branch per element
+    /// Every input is finite (the common case): no branch per element. `x -
+    /// x` is 0 for a finite x and NaN otherwise, so the sum over all inputs
+    /// is 0 exactly when each is finite.
+    #[inline(always)]
+    pub fn all_finite(&self) -> bool {
         #[inline(always)]
         #[allow(clippy::eq_op)] // x - x is the point: 0 or NaN
         fn residue(s: &[f64]) -> f64 {
@@ -80,9 +80,20 @@ impl<const N: usize> Sample<N> {
             + self.robot.as_ref().map_or(0.0, |m| {
                 residue(m.lambda.as_slice()) + residue(m.mu.as_slice())
             });
-        if all == 0.0 {
+        all == 0.0
+    }
+
+    /// The first input that is NaN or infinite, by its user-facing name.
+    pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        if self.all_finite() {
             return None;
         }
+        self.named_non_finite()
+    }
+
+    /// The first input that is not finite, found one by one.
+    #[cold]
+    fn named_non_finite(&self) -> Option<(&'static str, f64)> {
         let vectors = [
             ("x", &self.x),
             ("v", &self.v),

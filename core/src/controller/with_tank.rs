@@ -108,6 +108,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// step `h` the master may take, and the feedforward. Also whether the
     /// inertia floor limited `Lambda_d`.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn plan<'a>(
         &self,
         s: &'a Sample<N>,
@@ -146,6 +147,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// Step 2's choice: the valve the law opens for `plan`, keeping what
     /// model error may take (§13); a closed valve that cannot keep it injects
     /// damping that refills the tank. The force (29) through the robot model.
+    #[inline(always)]
     fn force(
         &self,
         plan: &Plan<N>,
@@ -181,6 +183,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// the model error, all at the sample (`actual`; the plan may be for a
     /// later state, §16), and the forces in flight with the new one.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn record(
         &self,
         plan: &Plan<N>,
@@ -267,6 +270,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     /// `T` booked (§5) at a later state of the error, `e_a` with the storage
     /// `v_c_a`, from the sample's (`e`, `v_c`, `tank`) under the sample's
     /// held `F_ext`; capped at `T_max` as the books cap it.
+    #[inline(always)]
     fn booked_ahead(
         &self,
         s: &Sample<N>,
@@ -381,6 +385,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
 
     /// Why `T` (`tank`, booked at `s`) fell below `T_min` here, if it did and
     /// was not below it at the previous sample (where it was `before`).
+    #[inline(always)]
     fn why_low(
         &self,
         prev: Option<(&Memory<N>, &TankMemory<N>)>,
