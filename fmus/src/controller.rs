@@ -192,6 +192,7 @@ impl<const N: usize> Model for ControllerFmu<N> {
         let sample = self.sample(values, t);
         if sample
             .robot
+            .as_ref()
             .is_some_and(|m| m.lambda.iter().all(|x| *x == 0.0))
         {
             // a master that starts its connectors at 0 (fmpy's SSP loop) has
@@ -203,10 +204,10 @@ impl<const N: usize> Model for ControllerFmu<N> {
             return Ok(());
         }
         self.holding = false;
-        let step = c.evaluate(&sample, horizon)?;
+        // (into the pending slot: a step is 1 kB at N = 7)
+        let step = self.pending.insert(c.evaluate(&sample, horizon)?);
         self.late_reads |= step.repeated_sample();
-        self.vars.write(values, &step);
-        self.pending = Some(step);
+        self.vars.write(values, step);
         Ok(())
     }
 

@@ -70,6 +70,7 @@ pub(crate) struct Ahead<const N: usize> {
 /// observer's estimate of the model error) drifts as the velocity changes,
 /// `Lambda^{-1} mu x''`, as in the valve's own prediction; `F_ext`, `F_g`
 /// and the desired impedance stay the sample's.
+#[inline(always)]
 pub(crate) fn ahead<const N: usize>(
     s: &Sample<N>,
     robot: &RobotDynamics<'_, N>,

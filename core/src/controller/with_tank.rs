@@ -488,17 +488,19 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         let h = horizon_or_zero(horizon).max(self.h_max);
         let in_flight = prev.map(|(_, t)| &t.in_flight);
         let acting = in_flight.map_or(&[][..], |f| f.last(self.delay));
-        let ahead = (!acting.is_empty())
-            .then(|| {
-                delay::ahead(
-                    s,
-                    robot,
-                    acting,
-                    &observed.disturbance,
-                    &reference.jerk.0,
-                    h,
-                )
-            })
+        let predicted_ahead = (!acting.is_empty()).then(|| {
+            delay::ahead(
+                s,
+                robot,
+                acting,
+                &observed.disturbance,
+                &reference.jerk.0,
+                h,
+            )
+        });
+        // (by reference: the prediction holds a whole sample)
+        let ahead = predicted_ahead
+            .as_ref()
             // an absurd horizon predicts nothing: plan at the sample
             .filter(|a| {
                 let s = &a.sample;
@@ -509,7 +511,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
                     .chain(s.a_d.iter())
                     .all(|x| x.is_finite())
             });
-        let (at, e_at, e_dot_at, v_c_at, tank_at) = match &ahead {
+        let (at, e_at, e_dot_at, v_c_at, tank_at) = match ahead {
             None => (s, e, e_dot, v_c, booked.tank),
             Some(a) => {
                 let (e_a, e_dot_a) = (a.sample.x - a.sample.x_d, a.sample.v - a.sample.v_d);
@@ -530,7 +532,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
             }
         }
         // what the plant holds over the next step, and the tank it leaves
-        let (acts, predicted_next) = match (&ahead, acting.first()) {
+        let (acts, predicted_next) = match (ahead, acting.first()) {
             (Some(a), Some(f)) => {
                 let (x, v) = a.next;
                 let (e1, e_dot1) = error_at(s, &reference.jerk.0, h, &x, &v);
