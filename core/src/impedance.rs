@@ -1,16 +1,19 @@
 //! The desired impedance (18), its constant part (22)-(23), and the exact solve
 //! of the algebraic loop hidden in the `Lambda'(t) e''` term.
 
+use crate::structured::Structured;
 use crate::{Matrix, Vector};
 use nalgebra::{Cholesky, ComplexField, Const};
 
 /// The constant parts `Lambda_c, D_c, K_c` of eq. (22), with the Cholesky
-/// factor of `Lambda_c` kept so that the hot path never inverts a matrix.
+/// factor of `Lambda_c` kept so that the hot path never inverts a matrix,
+/// and each kept with its structure (a diagonal one multiplies entry by
+/// entry).
 #[derive(Clone, Debug)]
 pub struct ConstantImpedance<const N: usize> {
-    pub lambda: Matrix<N>,
-    pub damping: Matrix<N>,
-    pub stiffness: Matrix<N>,
+    pub(crate) lambda: Structured<N>,
+    pub(crate) damping: Structured<N>,
+    pub(crate) stiffness: Structured<N>,
     lambda_chol: Cholesky<f64, Const<N>>,
 }
 
@@ -35,9 +38,9 @@ impl<const N: usize> ConstantImpedance<N> {
     pub fn new(lambda: Matrix<N>, damping: Matrix<N>, stiffness: Matrix<N>) -> Option<Self> {
         let lambda_chol = Cholesky::new(lambda)?;
         Some(Self {
-            lambda,
-            damping,
-            stiffness,
+            lambda: Structured::new(lambda),
+            damping: Structured::new(damping),
+            stiffness: Structured::new(stiffness),
             lambda_chol,
         })
     }
@@ -48,13 +51,14 @@ impl<const N: usize> ConstantImpedance<N> {
         if h == 0.0 {
             return None;
         }
-        Cholesky::new(self.midpoint_matrix(&self.damping, h)).map(|chol| Newmark { h, chol })
+        Cholesky::new(self.midpoint_matrix(self.damping.matrix(), h))
+            .map(|chol| Newmark { h, chol })
     }
 
     /// Energy of the constant impedance, eq. (23) with `p = Lambda_c e'`:
     /// `V = 1/2 e'^T Lambda_c e' + 1/2 e^T K_c e`.
     pub fn energy(&self, e: &Vector<N>, e_dot: &Vector<N>) -> f64 {
-        0.5 * e_dot.dot(&(self.lambda * e_dot)) + 0.5 * e.dot(&(self.stiffness * e))
+        0.5 * e_dot.dot(&self.lambda.mul(e_dot)) + 0.5 * e.dot(&self.stiffness.mul(e))
     }
 
     /// Error acceleration of the constant impedance alone (eq. 28 with a closed
@@ -110,9 +114,10 @@ impl<const N: usize> ConstantImpedance<N> {
         h: f64,
         beta: f64,
     ) -> Vector<N> {
-        let damping = self.damping + self.lambda * beta;
+        let damping = Structured::new(self.damping.matrix() + self.lambda.matrix() * beta);
         let rhs = self.midpoint_rhs(&damping, e, e_dot, f_ext, h);
-        match Cholesky::new(self.midpoint_matrix(&damping, h)).map(|chol| chol.solve(&rhs)) {
+        match Cholesky::new(self.midpoint_matrix(damping.matrix(), h)).map(|chol| chol.solve(&rhs))
+        {
             Some(a) if a.iter().all(|v| v.is_finite()) => a,
             _ => self.acceleration(e, e_dot, f_ext, h, None),
         }
@@ -122,28 +127,28 @@ impl<const N: usize> ConstantImpedance<N> {
     /// `F_ext - D e' - K_c (e + h/2 e')`.
     fn midpoint_rhs(
         &self,
-        damping: &Matrix<N>,
+        damping: &Structured<N>,
         e: &Vector<N>,
         e_dot: &Vector<N>,
         f_ext: &Vector<N>,
         h: f64,
     ) -> Vector<N> {
-        f_ext - damping * e_dot - self.stiffness * (e + e_dot * (0.5 * h))
+        f_ext - damping.mul(e_dot) - self.stiffness.mul(&(e + e_dot * (0.5 * h)))
     }
 
     /// The midpoint law's matrix `Lambda_c + h/2 D + h^2/4 K_c`.
     fn midpoint_matrix(&self, damping: &Matrix<N>, h: f64) -> Matrix<N> {
-        self.lambda + damping * (0.5 * h) + self.stiffness * (0.25 * h * h)
+        self.lambda.matrix() + damping * (0.5 * h) + self.stiffness.matrix() * (0.25 * h * h)
     }
 
     /// The virtual force that accelerates the constant inertia by `e_dd`.
     pub fn inertia_force(&self, e_dd: &Vector<N>) -> Vector<N> {
-        self.lambda * e_dd
+        self.lambda.mul(e_dd)
     }
 
     /// Smallest eigenvalue of `Lambda_c` (the reference for [`InertiaFloor`]).
     pub fn min_inertia(&self) -> f64 {
-        min_eigenvalue(&self.lambda)
+        min_eigenvalue(self.lambda.matrix())
     }
 }
 

@@ -82,6 +82,7 @@ pub mod pose_control;
 mod reference;
 mod robot;
 mod sample;
+mod structured;
 mod tank;
 pub mod tuning;
 

@@ -20,8 +20,9 @@
 use crate::config::ForceSensing;
 use crate::robot::RobotDynamics;
 use crate::sample::Sample;
+use crate::structured::Structured;
 use crate::tuning::{JUMP_FACTOR, RECOVERY_B_MAX, RESERVE_FACTOR, RESERVE_MEMORY};
-use crate::{Matrix, Vector};
+use crate::Vector;
 // the reserve's decay: std's exp with the `std` feature (as before the
 // crate split), libm's without
 use nalgebra::ComplexField;
@@ -215,9 +216,16 @@ impl ModelErrorCompensation {
             expected += robot.solve(&((s.f_ext - f_ext) * 0.5));
         }
         let error = (s.v - v) / dt - expected;
-        let force = robot.lambda() * error;
-        let scale = 1.0 + (robot.lambda() * me.accel).amax();
-        (force.amax() > NOISE * scale && force.iter().all(|f| f.is_finite())).then_some(error)
+        let force = robot.lambda(&error);
+        // the scale is at least 1: a force within NOISE of 0 is rounding
+        // whatever it is, and the model's force need not be computed (as
+        // with an exact model, at every step)
+        let size = force.amax();
+        if size.is_nan() || size <= NOISE {
+            return None;
+        }
+        let scale = 1.0 + robot.lambda(&me.accel).amax();
+        (size > NOISE * scale && force.iter().all(|f| f.is_finite())).then_some(error)
     }
 
     /// What the valve keeps above `T_min` for the next step: the largest
@@ -253,10 +261,10 @@ impl<const N: usize> Observation<N> {
     /// the model error has been seen to jump, a multiple of what such a jump
     /// costs before it can be measured, `h e'^T Lambda_c jump`.
     #[inline(always)]
-    pub fn kept(&self, h: f64, lambda_c: &Matrix<N>, e_dot: &Vector<N>) -> f64 {
+    pub fn kept(&self, h: f64, lambda_c: &Structured<N>, e_dot: &Vector<N>) -> f64 {
         if self.jump > 0.0 && self.enabled {
             self.reserve
-                .max(JUMP_FACTOR * h * (lambda_c * e_dot).norm() * self.jump)
+                .max(JUMP_FACTOR * h * lambda_c.mul(e_dot).norm() * self.jump)
         } else {
             self.reserve
         }
@@ -325,7 +333,7 @@ impl<const N: usize> Observation<N> {
     /// x''_model)`, N (zero while the model is exact).
     pub fn force(&self, robot: &RobotDynamics<'_, N>) -> Vector<N> {
         self.measured
-            .map_or(Vector::<N>::zeros(), |d| robot.lambda() * d)
+            .map_or(Vector::<N>::zeros(), |d| robot.lambda(&d))
     }
 }
 
@@ -334,6 +342,7 @@ mod tests {
     use super::*;
     use crate::config::RobotModel;
     use crate::robot::Inverted;
+    use crate::Matrix;
     extern crate std;
     use std::boxed::Box;
 
@@ -416,7 +425,10 @@ mod tests {
         assert_eq!(o.disturbance, V::zeros());
         assert_eq!((o.unplanned, o.reserve, o.jump), (0.0, 0.0, 0.0));
         assert!(!o.recovering);
-        assert_eq!(o.kept(DT, &Matrix::<1>::new(10.0), &V::new(1.0)), 0.0);
+        assert_eq!(
+            o.kept(DT, &Structured::new(Matrix::<1>::new(10.0)), &V::new(1.0)),
+            0.0
+        );
         assert_eq!(o.force(&robot()), V::zeros());
     }
 
@@ -506,7 +518,7 @@ mod tests {
         assert_eq!(o2.measured, None);
         assert!((o2.jump - 2.0).abs() < 1e-9, "{o2:?}");
         // 3 h |Lambda_c e'| jump at e' = 1 m/s, Lambda_c = 10 kg
-        let kept = o2.kept(DT, &Matrix::<1>::new(10.0), &V::new(1.0));
+        let kept = o2.kept(DT, &Structured::new(Matrix::<1>::new(10.0)), &V::new(1.0));
         assert!(
             (kept - JUMP_FACTOR * DT * 10.0 * 2.0).abs() < 1e-9,
             "{kept}"

@@ -11,19 +11,22 @@ use crate::config::RobotModel;
 use crate::error::{ControlError, ModelProblem};
 use crate::impedance::min_eigenvalue;
 use crate::sample::Sample;
+use crate::structured::Structured;
 use crate::tuning::MODEL_SYMMETRY_TOLERANCE;
 use crate::{Matrix, Vector};
 use nalgebra::{Cholesky, Const};
 
 /// The configuration's [`RobotModel`] with `Lambda^{-1}` and `Lambda^{-1} mu`
-/// computed once.
+/// computed once, each kept with its structure (a diagonal one multiplies
+/// entry by entry).
 #[derive(Clone, Debug)]
 pub(crate) struct Inverted<const N: usize> {
-    model: RobotModel<N>,
-    lambda_inv: Matrix<N>,
+    lambda: Structured<N>,
+    mu: Structured<N>,
+    lambda_inv: Structured<N>,
     /// `Lambda^{-1} mu`: how fast the acceleration drifts as the velocity
     /// changes.
-    drift: Matrix<N>,
+    drift: Structured<N>,
 }
 
 impl<const N: usize> Inverted<N> {
@@ -34,9 +37,10 @@ impl<const N: usize> Inverted<N> {
             .expect("validated: Lambda is SPD")
             .inverse();
         Self {
-            model,
-            lambda_inv,
-            drift: lambda_inv * model.mu,
+            lambda: Structured::new(model.lambda),
+            mu: Structured::new(model.mu),
+            lambda_inv: Structured::new(lambda_inv),
+            drift: Structured::new(lambda_inv * model.mu),
         }
     }
 }
@@ -116,26 +120,26 @@ impl<'a, const N: usize> RobotDynamics<'a, N> {
         })
     }
 
-    /// `Lambda`.
-    pub fn lambda(&self) -> &Matrix<N> {
+    /// `Lambda x`.
+    pub fn lambda(&self, x: &Vector<N>) -> Vector<N> {
         match &self.model {
-            Model::Inverted(m) => &m.model.lambda,
-            Model::Factored { lambda, .. } => lambda,
+            Model::Inverted(m) => m.lambda.mul(x),
+            Model::Factored { lambda, .. } => lambda * x,
         }
     }
 
-    /// `mu`.
-    pub fn mu(&self) -> &Matrix<N> {
+    /// `mu x`.
+    pub fn mu(&self, x: &Vector<N>) -> Vector<N> {
         match &self.model {
-            Model::Inverted(m) => &m.model.mu,
-            Model::Factored { mu, .. } => mu,
+            Model::Inverted(m) => m.mu.mul(x),
+            Model::Factored { mu, .. } => *mu * x,
         }
     }
 
     /// `Lambda^{-1} f`.
     pub fn solve(&self, f: &Vector<N>) -> Vector<N> {
         match &self.model {
-            Model::Inverted(m) => m.lambda_inv * f,
+            Model::Inverted(m) => m.lambda_inv.mul(f),
             Model::Factored { chol, .. } => chol.solve(f),
         }
     }
@@ -144,7 +148,7 @@ impl<'a, const N: usize> RobotDynamics<'a, N> {
     /// velocity changes under it.
     pub fn drift(&self, a: &Vector<N>) -> Vector<N> {
         match &self.model {
-            Model::Inverted(m) => m.drift * a,
+            Model::Inverted(m) => m.drift.mul(a),
             Model::Factored { mu, chol, .. } => chol.solve(&(*mu * a)),
         }
     }
@@ -152,7 +156,7 @@ impl<'a, const N: usize> RobotDynamics<'a, N> {
     /// Force of (13)/(29): the robot model accelerated to `a + e''`, with its
     /// damping, gravity and the measured external force compensated.
     pub fn unlimited_force(&self, s: &Sample<N>, a: &Vector<N>, e_dd: &Vector<N>) -> Vector<N> {
-        self.lambda() * (a + e_dd) + self.mu() * s.v + s.f_g - s.f_ext
+        self.lambda(&(a + e_dd)) + self.mu(&s.v) + s.f_g - s.f_ext
     }
 
     /// [`Self::unlimited_force`], limited to `f_max` per component.
@@ -177,6 +181,6 @@ impl<'a, const N: usize> RobotDynamics<'a, N> {
     /// [`Self::acceleration`] at the velocity `v` instead of the sample's
     /// (with the sample's `F_g` and `F_ext`), without a copy of the sample.
     pub fn acceleration_at(&self, f_tau: &Vector<N>, v: &Vector<N>, s: &Sample<N>) -> Vector<N> {
-        self.solve(&(f_tau - self.mu() * v - s.f_g + s.f_ext))
+        self.solve(&(f_tau - self.mu(v) - s.f_g + s.f_ext))
     }
 }

@@ -247,7 +247,7 @@ impl sealed::Law for PaperUpdate {
         let rate = f.paper_rate(
             x_t,
             booked.sigma,
-            e_dot.dot(&(imp.damping * e_dot)),
+            e_dot.dot(&imp.damping.mul(&e_dot)),
             f_w.dot(&e_dot),
         );
         if !rate.is_finite() {
