@@ -189,6 +189,14 @@ impl<const N: usize> InertiaFloor<N> {
     /// smallest eigenvalue is found by bisection on Cholesky feasibility. No
     /// path allocates.
     pub fn solve(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> (Vector<N>, bool) {
+        match self.solve_diagonal(lambda_d, rhs) {
+            Some(e_dd) => (e_dd, false),
+            None => self.solve_factored(lambda_d, rhs),
+        }
+    }
+
+    /// [`Self::solve`] by Cholesky factorisations.
+    fn solve_factored(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> (Vector<N>, bool) {
         let sym = (lambda_d + lambda_d.transpose()) * 0.5;
         let eye = Matrix::<N>::identity();
         // Gershgorin: a strictly dominant diagonal above the floor proves
@@ -212,6 +220,32 @@ impl<const N: usize> InertiaFloor<N> {
             // only reachable for non-finite input, which the controllers reject first
             None => (rhs / self.floor, true),
         }
+    }
+}
+
+impl<const N: usize> InertiaFloor<N> {
+    /// [`Self::solve`] for a diagonal `lambda_d` above the floor (the
+    /// paper's schedules), without a factorisation: what the Cholesky solve
+    /// computes there, `rhs_i / l_i / l_i` with `l_i = sqrt(Lambda_ii)`, to
+    /// its bits (its off-diagonal terms are exact zeros). `None` otherwise.
+    fn solve_diagonal(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> Option<Vector<N>> {
+        let diagonal = (0..N).all(|j| (0..N).all(|i| i == j || lambda_d[(i, j)] == 0.0));
+        if !diagonal {
+            return None;
+        }
+        let mut e_dd = *rhs;
+        for i in 0..N {
+            let a = lambda_d[(i, i)];
+            // the symmetric part's entry, and Gershgorin's test with no
+            // off-diagonal mass
+            let sym = (a + a) * 0.5;
+            if sym.is_nan() || sym <= self.floor {
+                return None;
+            }
+            let l = ComplexField::sqrt(sym);
+            e_dd[i] = e_dd[i] / l / l;
+        }
+        Some(e_dd)
     }
 }
 
@@ -291,6 +325,33 @@ mod tests {
         let (a, limited) = f.solve(&Matrix::<1>::new(5.0), &Vector::<1>::new(2.0));
         assert!(!limited);
         assert!((a[0] - 0.4).abs() < 1e-16);
+    }
+
+    /// The diagonal path is the factorisation's arithmetic, bit for bit,
+    /// and leaves a diagonal below the floor to it.
+    #[test]
+    fn a_diagonal_inertia_solves_to_the_factorisations_bits() {
+        let f = InertiaFloor::<7> { floor: 0.05 };
+        for k in 0..500 {
+            let wave = |i: usize| ((k * 7 + i) as f64 * 0.37).sin();
+            let lambda = Matrix::<7>::from_diagonal(&Vector::<7>::from_fn(|i, _| {
+                0.06 + 10f64.powf(3.0 * wave(i))
+            }));
+            let rhs = Vector::<7>::from_fn(|i, _| 1e3 * wave(i + 3));
+            let fast = f.solve_diagonal(&lambda, &rhs).expect("above the floor");
+            let (factored, limited) = f.solve_factored(&lambda, &rhs);
+            assert!(!limited);
+            assert_eq!(
+                fast.map(f64::to_bits),
+                factored.map(f64::to_bits),
+                "{lambda}"
+            );
+        }
+        let low = Matrix::<7>::from_diagonal_element(0.01);
+        assert_eq!(f.solve_diagonal(&low, &Vector::zeros()), None);
+        let mut full = Matrix::<7>::identity();
+        full[(3, 4)] = 1e-9;
+        assert_eq!(f.solve_diagonal(&full, &Vector::zeros()), None);
     }
 
     #[test]
