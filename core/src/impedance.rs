@@ -1,9 +1,9 @@
 //! The desired impedance (18), its constant part (22)-(23), and the exact solve
 //! of the algebraic loop hidden in the `Lambda'(t) e''` term.
 
-use crate::structured::Structured;
+use crate::structured::{Factor, Structured};
 use crate::{Matrix, Vector};
-use nalgebra::{Cholesky, ComplexField, Const};
+use nalgebra::{Cholesky, ComplexField};
 
 /// The constant parts `Lambda_c, D_c, K_c` of eq. (22), with the Cholesky
 /// factor of `Lambda_c` kept so that the hot path never inverts a matrix,
@@ -14,7 +14,7 @@ pub struct ConstantImpedance<const N: usize> {
     pub(crate) lambda: Structured<N>,
     pub(crate) damping: Structured<N>,
     pub(crate) stiffness: Structured<N>,
-    lambda_chol: Cholesky<f64, Const<N>>,
+    lambda_chol: Factor<N>,
 }
 
 /// The factor of the closed valve's matrix `Lambda_c + h/2 D_c + h^2/4 K_c`
@@ -23,7 +23,7 @@ pub struct ConstantImpedance<const N: usize> {
 #[derive(Clone, Copy, Debug)]
 pub struct Newmark<const N: usize> {
     h: f64,
-    chol: Cholesky<f64, Const<N>>,
+    chol: Factor<N>,
 }
 
 impl<const N: usize> Newmark<N> {
@@ -36,7 +36,7 @@ impl<const N: usize> Newmark<N> {
 impl<const N: usize> ConstantImpedance<N> {
     /// `None` when `lambda` is not symmetric positive definite.
     pub fn new(lambda: Matrix<N>, damping: Matrix<N>, stiffness: Matrix<N>) -> Option<Self> {
-        let lambda_chol = Cholesky::new(lambda)?;
+        let lambda_chol = Factor::new(lambda)?;
         Some(Self {
             lambda: Structured::new(lambda),
             damping: Structured::new(damping),
@@ -51,8 +51,7 @@ impl<const N: usize> ConstantImpedance<N> {
         if h == 0.0 {
             return None;
         }
-        Cholesky::new(self.midpoint_matrix(self.damping.matrix(), h))
-            .map(|chol| Newmark { h, chol })
+        Factor::new(self.midpoint_matrix(self.damping.matrix(), h)).map(|chol| Newmark { h, chol })
     }
 
     /// Energy of the constant impedance, eq. (23) with `p = Lambda_c e'`:
