@@ -16,7 +16,6 @@ impl<const N: usize> Chain<N> {
         let k = k.as_ref();
         let mut v_prev = Vector6::zeros();
         let mut c = [Vector6::zeros(); N];
-        let mut ia = self.inertia;
         let mut pa = [Vector6::zeros(); N];
         for i in 0..N {
             let s_dq = axis(dq[i]);
@@ -28,16 +27,23 @@ impl<const N: usize> Chain<N> {
         let mut u = [Vector6::zeros(); N];
         let mut d = [0.0; N];
         let mut torque = [0.0; N];
+        // what body i + 1 passes back into body i's articulated inertia: each
+        // body has one child, so I^A_i is I_i plus that (not an array of
+        // copies of the bodies' inertias)
+        let mut from_child = None;
         for i in (0..N).rev() {
-            u[i] = ia[i].column(AXIS).into_owned();
+            let ia = match from_child.take() {
+                Some(back) => self.inertia[i] + back,
+                None => self.inertia[i],
+            };
+            u[i] = ia.column(AXIS).into_owned();
             d[i] = u[i][AXIS];
             torque[i] = tau[i] - pa[i][AXIS];
             if i > 0 {
                 // I^A - U U^T / D, one division per entry of U
-                let articulated = ia[i] - u[i] * (u[i] / d[i]).transpose();
+                let articulated = ia - u[i] * (u[i] / d[i]).transpose();
                 let bias = pa[i] + articulated * c[i] + u[i] * (torque[i] / d[i]);
-                let back_i = inertia_back(&k.x[i], &articulated);
-                ia[i - 1] += back_i;
+                from_child = Some(inertia_back(&k.x[i], &articulated));
                 let back_p = k.x[i].force_back(&bias);
                 pa[i - 1] += back_p;
             }
