@@ -1,7 +1,7 @@
 //! The desired impedance (18), its constant part (22)-(23), and the exact solve
 //! of the algebraic loop hidden in the `Lambda'(t) e''` term.
 
-use crate::structured::{Factor, Structured};
+use crate::structured::{is_diagonal, Factor, Structured};
 use crate::{Matrix, Vector};
 use nalgebra::{Cholesky, ComplexField};
 
@@ -228,8 +228,7 @@ impl<const N: usize> InertiaFloor<N> {
     /// computes there, `rhs_i / l_i / l_i` with `l_i = sqrt(Lambda_ii)`, to
     /// its bits (its off-diagonal terms are exact zeros). `None` otherwise.
     fn solve_diagonal(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> Option<Vector<N>> {
-        let diagonal = (0..N).all(|j| (0..N).all(|i| i == j || lambda_d[(i, j)] == 0.0));
-        if !diagonal {
+        if !is_diagonal(lambda_d) {
             return None;
         }
         let mut e_dd = *rhs;

@@ -83,7 +83,9 @@ impl<const N: usize> Sample<N> {
         all == 0.0
     }
 
-    /// The first input that is NaN or infinite, by its user-facing name.
+    /// The first input that is NaN or infinite, by its user-facing name
+    /// (inlined: the common case is the branch-free check alone).
+    #[inline(always)]
     pub fn first_non_finite(&self) -> Option<(&'static str, f64)> {
         if self.all_finite() {
             return None;

@@ -13,6 +13,11 @@
 use crate::{Matrix, Vector};
 use nalgebra::{Cholesky, Const};
 
+/// No entry of `m` off its diagonal is nonzero.
+pub(crate) fn is_diagonal<const N: usize>(m: &Matrix<N>) -> bool {
+    (0..N).all(|j| (0..N).all(|i| i == j || m[(i, j)] == 0.0))
+}
+
 /// A constant matrix, and its diagonal when no other entry is nonzero.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Structured<const N: usize> {
@@ -25,11 +30,10 @@ pub(crate) struct Structured<const N: usize> {
 
 impl<const N: usize> Structured<N> {
     pub fn new(matrix: Matrix<N>) -> Self {
-        let is_diagonal = (0..N).all(|j| (0..N).all(|i| i == j || matrix[(i, j)] == 0.0));
         Self {
             matrix,
             diagonal: matrix.diagonal(),
-            is_diagonal,
+            is_diagonal: is_diagonal(&matrix),
         }
     }
 

@@ -32,9 +32,6 @@ pub(super) fn horizon_or_zero(h: f64) -> f64 {
 
 #[inline(always)]
 pub(super) fn check_inputs<const N: usize>(s: &Sample<N>) -> Result<(), ControlError> {
-    if s.all_finite() {
-        return Ok(());
-    }
     match s.first_non_finite() {
         Some((name, value)) => Err(ControlError::NonFiniteInput { name, value }),
         None => Ok(()),
