@@ -57,30 +57,44 @@ impl<const N: usize> Sample<N> {
 
     /// Every input is finite (the common case): no branch per element. `x -
     /// x` is 0 for a finite x and NaN otherwise, so the sum over all inputs
-    /// is 0 exactly when each is finite.
+    /// is 0 exactly when each is finite. The inputs are summed in pairs, two
+    /// independent sums (any order gives 0 or NaN), which the compiler packs
+    /// two to a register.
     #[inline(always)]
     pub fn all_finite(&self) -> bool {
         #[inline(always)]
         #[allow(clippy::eq_op)] // x - x is the point: 0 or NaN
-        fn residue(s: &[f64]) -> f64 {
-            s.iter().fold(0.0, |sum, x| sum + (x - x))
+        fn add(mut sum: [f64; 2], s: &[f64]) -> [f64; 2] {
+            let pairs = s.chunks_exact(2);
+            if let [x] = pairs.remainder() {
+                sum[0] += x - x;
+            }
+            for p in pairs {
+                sum[0] += p[0] - p[0];
+                sum[1] += p[1] - p[1];
+            }
+            sum
         }
-        #[allow(clippy::eq_op)]
-        let all = (self.t - self.t)
-            + residue(self.x.as_slice())
-            + residue(self.v.as_slice())
-            + residue(self.f_ext.as_slice())
-            + residue(self.x_d.as_slice())
-            + residue(self.v_d.as_slice())
-            + residue(self.a_d.as_slice())
-            + residue(self.f_g.as_slice())
-            + residue(self.lambda_d.as_slice())
-            + residue(self.d_d.as_slice())
-            + residue(self.k_d.as_slice())
-            + self.robot.as_ref().map_or(0.0, |m| {
-                residue(m.lambda.as_slice()) + residue(m.mu.as_slice())
-            });
-        all == 0.0
+        let mut sum = [0.0; 2];
+        for s in [
+            core::slice::from_ref(&self.t),
+            self.x.as_slice(),
+            self.v.as_slice(),
+            self.f_ext.as_slice(),
+            self.x_d.as_slice(),
+            self.v_d.as_slice(),
+            self.a_d.as_slice(),
+            self.f_g.as_slice(),
+            self.lambda_d.as_slice(),
+            self.d_d.as_slice(),
+            self.k_d.as_slice(),
+        ] {
+            sum = add(sum, s);
+        }
+        if let Some(m) = &self.robot {
+            sum = add(add(sum, m.lambda.as_slice()), m.mu.as_slice());
+        }
+        sum[0] + sum[1] == 0.0
     }
 
     /// The first input that is NaN or infinite, by its user-facing name
