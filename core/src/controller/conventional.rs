@@ -74,7 +74,7 @@ impl<const N: usize> Controller<N> for Conventional<N> {
         if f_tau.iter().any(|f| !f.is_finite()) {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }
-        let (port_work, w0) = carried(prev, self.sensing, s, &reference.departure.e, w);
+        let (port_work, w0) = carried(prev, self.sensing, s, &reference.departure.e, w, None);
         Ok(Step {
             memory: Memory {
                 t: s.t,

@@ -58,6 +58,10 @@ pub(crate) struct Booked {
     pub sigma: f64,
     /// Exact: `T` before the cap at `T_max`. Paper: `T`.
     pub uncapped: f64,
+    /// The port's work over the step, where the law booked it (the exact
+    /// bookkeeping, after the first sample), so that the memory carries the
+    /// same number without computing it again.
+    pub port: Option<f64>,
 }
 
 pub(crate) mod sealed {
@@ -117,8 +121,8 @@ impl sealed::Law for ExactUpdate {
         // everything that came into V_c otherwise was paid by it. Energy that
         // would overfill the tank is dissipated.
         let params = c.tank_params();
-        let booked = match prev {
-            None => params.t_0,
+        let (booked, port) = match prev {
+            None => (params.t_0, None),
             Some((m, tank)) => {
                 let port = port_work(c.sensing(), m, s, e);
                 let scale = v_c.abs().max(m.impedance_energy.abs()).max(port.abs());
@@ -134,7 +138,9 @@ impl sealed::Law for ExactUpdate {
                         },
                     });
                 }
-                tank.stored.energy(c.tank_function()) + port - (v_c - m.impedance_energy)
+                let booked =
+                    tank.stored.energy(c.tank_function()) + port - (v_c - m.impedance_energy);
+                (booked, Some(port))
             }
         };
         let (tank, sigma) = if booked > params.t_max {
@@ -147,6 +153,7 @@ impl sealed::Law for ExactUpdate {
             x_t: None,
             sigma,
             uncapped: booked,
+            port,
         })
     }
 
@@ -213,6 +220,7 @@ impl sealed::Law for PaperUpdate {
             x_t: Some(x_t),
             sigma: if tank <= params.t_max { 1.0 } else { 0.0 },
             uncapped: tank,
+            port: None,
         })
     }
 

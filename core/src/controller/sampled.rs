@@ -38,17 +38,23 @@ pub(super) fn check_inputs<const N: usize>(s: &Sample<N>) -> Result<(), ControlE
     }
 }
 
-/// Port work and `W(0)` carried from the previous sample.
+/// Port work and `W(0)` carried from the previous sample; `port` the step's
+/// work where it was computed already.
+#[inline(always)]
 pub(super) fn carried<const N: usize>(
     prev: Option<&Memory<N>>,
     sensing: ForceSensing,
     s: &Sample<N>,
     e: &Vector<N>,
     w_now: f64,
+    port: Option<f64>,
 ) -> (f64, f64) {
     match prev {
         None => (0.0, w_now),
-        Some(m) => (m.port_work + port_work(sensing, m, s, e), m.w0),
+        Some(m) => (
+            m.port_work + port.unwrap_or_else(|| port_work(sensing, m, s, e)),
+            m.w0,
+        ),
     }
 }
 

@@ -76,6 +76,7 @@ pub(crate) enum StoredTank {
 
 impl StoredTank {
     /// `T`.
+    #[inline]
     pub fn energy(self, f: TankFunction) -> f64 {
         match self {
             StoredTank::Energy(t) => t,

@@ -220,6 +220,7 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             s,
             &reference.departure.e,
             w,
+            booked.port,
         );
         let dt = prev.map_or(0.0, |(m, _)| s.t - m.t);
         let p_tank = match before {
