@@ -75,6 +75,7 @@ impl<const N: usize> ConstantImpedance<N> {
     ///
     /// `kept` is a factor from [`Self::newmark`]: used when it is for this
     /// `h`, else the matrix is factored here.
+    #[inline(always)]
     pub fn acceleration(
         &self,
         e: &Vector<N>,
@@ -83,6 +84,31 @@ impl<const N: usize> ConstantImpedance<N> {
         h: f64,
         kept: Option<&Newmark<N>>,
     ) -> Vector<N> {
+        // (the common case, a kept factor for this h, inlined; the rest not)
+        match kept {
+            Some(n) if n.h == h && h != 0.0 => {
+                let a = n
+                    .chol
+                    .solve(&self.midpoint_rhs(&self.damping, e, e_dot, f_ext, h));
+                if a.iter().all(|v| v.is_finite()) {
+                    a
+                } else {
+                    self.acceleration_refactored(e, e_dot, f_ext, 0.0)
+                }
+            }
+            _ => self.acceleration_refactored(e, e_dot, f_ext, h),
+        }
+    }
+
+    /// [`Self::acceleration`] without a kept factor.
+    #[inline(never)]
+    fn acceleration_refactored(
+        &self,
+        e: &Vector<N>,
+        e_dot: &Vector<N>,
+        f_ext: &Vector<N>,
+        h: f64,
+    ) -> Vector<N> {
         let rhs = self.midpoint_rhs(&self.damping, e, e_dot, f_ext, h);
         if h == 0.0 {
             return self.lambda_chol.solve(&rhs);
@@ -90,13 +116,9 @@ impl<const N: usize> ConstantImpedance<N> {
         // D_c, K_c are validated PSD, so the matrix is SPD; an absurd h
         // (overflow) falls back to the continuous-time law rather than to a
         // non-finite force
-        let solved = match kept {
-            Some(n) if n.h == h => Some(n.chol.solve(&rhs)),
-            _ => self.newmark(h).map(|n| n.chol.solve(&rhs)),
-        };
-        match solved {
+        match self.newmark(h).map(|n| n.chol.solve(&rhs)) {
             Some(a) if a.iter().all(|v| v.is_finite()) => a,
-            _ => self.acceleration(e, e_dot, f_ext, 0.0, None),
+            _ => self.acceleration_refactored(e, e_dot, f_ext, 0.0),
         }
     }
 
@@ -187,6 +209,7 @@ impl<const N: usize> InertiaFloor<N> {
     /// The common case costs two Cholesky factorisations; near a crossing the
     /// smallest eigenvalue is found by bisection on Cholesky feasibility. No
     /// path allocates.
+    #[inline(always)]
     pub fn solve(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> (Vector<N>, bool) {
         match self.solve_diagonal(lambda_d, rhs) {
             Some(e_dd) => (e_dd, false),
@@ -195,6 +218,7 @@ impl<const N: usize> InertiaFloor<N> {
     }
 
     /// [`Self::solve`] by Cholesky factorisations.
+    #[inline(never)]
     fn solve_factored(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> (Vector<N>, bool) {
         let sym = (lambda_d + lambda_d.transpose()) * 0.5;
         let eye = Matrix::<N>::identity();
@@ -227,6 +251,7 @@ impl<const N: usize> InertiaFloor<N> {
     /// paper's schedules), without a factorisation: what the Cholesky solve
     /// computes there, `rhs_i / l_i / l_i` with `l_i = sqrt(Lambda_ii)`, to
     /// its bits (its off-diagonal terms are exact zeros). `None` otherwise.
+    #[inline(always)]
     fn solve_diagonal(&self, lambda_d: &Matrix<N>, rhs: &Vector<N>) -> Option<Vector<N>> {
         if !is_diagonal(lambda_d) {
             return None;
