@@ -22,6 +22,19 @@ pub(super) fn feedforward<const N: usize>(
     s.a_d + jerk.0 * (0.5 * h.min(jerk.1))
 }
 
+/// The step the tank plans for: the master's `horizon`, at least `h_max` (a
+/// number >= 0, not -0), and `h_max` for a horizon that is not a positive
+/// finite number. This is `horizon_or_zero(horizon).max(h_max)`, in two
+/// comparisons.
+#[inline(always)]
+pub(super) fn planned_step(horizon: f64, h_max: f64) -> f64 {
+    if horizon > h_max && horizon < f64::INFINITY {
+        horizon
+    } else {
+        h_max
+    }
+}
+
 pub(super) fn horizon_or_zero(h: f64) -> f64 {
     if h.is_finite() && h > 0.0 {
         h
@@ -66,4 +79,36 @@ pub(super) fn port_work<const N: usize>(
     e: &Vector<N>,
 ) -> f64 {
     sensing.mean(&m.f_ext, &s.f_ext).dot(&(e - m.e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_planned_step_is_the_horizon_or_zero_at_least_h_max() {
+        let horizons = [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1.0,
+            -0.0,
+            0.0,
+            f64::MIN_POSITIVE,
+            5e-4,
+            1e-3,
+            2e-3,
+            f64::MAX,
+        ];
+        for h_max in [0.0, 5e-4, 1e-3] {
+            for h in horizons {
+                let expected = horizon_or_zero(h).max(h_max);
+                assert_eq!(
+                    planned_step(h, h_max).to_bits(),
+                    expected.to_bits(),
+                    "{h} {h_max}"
+                );
+            }
+        }
+    }
 }

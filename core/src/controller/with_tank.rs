@@ -6,7 +6,7 @@ use super::delay::{self, InFlight};
 use super::interface::{Controller, ControllerKind};
 use super::law::{Booked, Parts, TankLaw};
 use super::plan::Plan;
-use super::sampled::{carried, check_inputs, feedforward, horizon_or_zero};
+use super::sampled::{carried, check_inputs, feedforward, planned_step};
 use super::step::{ControllerState, Memory, StateError, Step, TankLow, TankMemory, TankReading};
 use crate::config::{ConfigError, ControllerConfig, ForceSensing, TankParams};
 use crate::error::ControlError;
@@ -297,7 +297,8 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             f_max: cfg.f_max,
             tank: cfg.tank,
             tank_fn,
-            h_max: cfg.h_max,
+            // (validated finite and >= 0; a -0 is 0)
+            h_max: if cfg.h_max == 0.0 { 0.0 } else { cfg.h_max },
             sensing: cfg.force_sensing,
             model_error: ModelErrorCompensation::new(
                 cfg.model_error_gain,
@@ -486,7 +487,7 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         // 2. The force for the next step: the valve (26) opened as far as the
         // tank can pay, through the robot model (29), for the state at which
         // it will act (§16).
-        let h = horizon_or_zero(horizon).max(self.h_max);
+        let h = planned_step(horizon, self.h_max);
         let in_flight = prev.map(|(_, t)| &t.in_flight);
         let acting = in_flight.map_or(&[][..], |f| f.last(self.delay));
         let predicted_ahead = (!acting.is_empty()).then(|| {
