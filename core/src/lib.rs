@@ -71,6 +71,7 @@ mod config;
 mod controller;
 pub mod elementary;
 mod error;
+mod finite;
 mod impedance;
 pub mod limits;
 mod model_error;

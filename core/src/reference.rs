@@ -294,12 +294,13 @@ pub(crate) fn departure<const N: usize>(
     // an absurd step (of 1e308 s) assumes nothing that can be compared, and a
     // loop whose storage overflowed (a conventional controller diverging) is
     // past judging
-    let finite = |v: &Vector<N>| v.iter().all(|x| x.is_finite());
-    let comparable = storage.is_finite()
-        && finite(&x_hat)
-        && finite(&v_hat)
-        && finite(&x_expl)
-        && finite(&v_expl);
+    let comparable = crate::finite::all_finite([
+        core::slice::from_ref(&storage),
+        x_hat.as_slice(),
+        v_hat.as_slice(),
+        x_expl.as_slice(),
+        v_expl.as_slice(),
+    ]);
     if !comparable {
         return Departure::none(e, e_dot, storage);
     }

@@ -3,6 +3,7 @@
 //! (optionally) the robot's model at that configuration.
 
 use crate::config::{ControllerConfig, RobotModel};
+use crate::finite;
 use crate::{Matrix, Vector};
 
 /// Everything the controller measures or is told at one sample time.
@@ -55,26 +56,10 @@ impl<const N: usize> Sample<N> {
         }
     }
 
-    /// Every input is finite (the common case): no branch per element. `x -
-    /// x` is 0 for a finite x and NaN otherwise, so the sum over all inputs
-    /// is 0 exactly when each is finite. The inputs are summed in pairs, two
-    /// independent sums (any order gives 0 or NaN), which the compiler packs
-    /// two to a register.
+    /// Every input is finite (the common case), with no branch per element
+    /// (the sum of `x - x` over them, [`finite::residue`]).
     #[inline(always)]
     pub fn all_finite(&self) -> bool {
-        #[inline(always)]
-        #[allow(clippy::eq_op)] // x - x is the point: 0 or NaN
-        fn add(mut sum: [f64; 2], s: &[f64]) -> [f64; 2] {
-            let pairs = s.chunks_exact(2);
-            if let [x] = pairs.remainder() {
-                sum[0] += x - x;
-            }
-            for p in pairs {
-                sum[0] += p[0] - p[0];
-                sum[1] += p[1] - p[1];
-            }
-            sum
-        }
         let mut sum = [0.0; 2];
         for s in [
             core::slice::from_ref(&self.t),
@@ -89,12 +74,12 @@ impl<const N: usize> Sample<N> {
             self.d_d.as_slice(),
             self.k_d.as_slice(),
         ] {
-            sum = add(sum, s);
+            sum = finite::residue(sum, s);
         }
         if let Some(m) = &self.robot {
-            sum = add(add(sum, m.lambda.as_slice()), m.mu.as_slice());
+            sum = finite::residue(finite::residue(sum, m.lambda.as_slice()), m.mu.as_slice());
         }
-        sum[0] + sum[1] == 0.0
+        finite::is_zero(sum)
     }
 
     /// The first input that is NaN or infinite, by its user-facing name
