@@ -59,6 +59,15 @@ impl<const N: usize> AnyController<N> {
     pub fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
         each!(self, c => c.evaluate(s, horizon))
     }
+    /// See [`Controller::evaluate_into`].
+    pub fn evaluate_into(
+        &self,
+        s: &Sample<N>,
+        horizon: f64,
+        out: &mut Option<Step<N>>,
+    ) -> Result<(), ControlError> {
+        each!(self, c => c.evaluate_into(s, horizon, out))
+    }
     /// See [`Controller::commit`].
     pub fn commit(&mut self, step: &Step<N>) {
         each!(self, c => c.commit(step))
@@ -93,6 +102,14 @@ impl<const N: usize> Controller<N> for AnyController<N> {
     }
     fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
         AnyController::evaluate(self, s, horizon)
+    }
+    fn evaluate_into(
+        &self,
+        s: &Sample<N>,
+        horizon: f64,
+        out: &mut Option<Step<N>>,
+    ) -> Result<(), ControlError> {
+        AnyController::evaluate_into(self, s, horizon, out)
     }
     fn commit(&mut self, step: &Step<N>) {
         AnyController::commit(self, step)

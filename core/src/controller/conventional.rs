@@ -34,14 +34,16 @@ impl<const N: usize> Conventional<N> {
             memory: None,
         })
     }
-}
 
-impl<const N: usize> Controller<N> for Conventional<N> {
-    fn kind(&self) -> ControllerKind {
-        ControllerKind::Conventional
-    }
-
-    fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
+    /// The evaluation at `s`, handed to `put` where it is built (so that
+    /// [`Controller::evaluate_into`] writes it in place).
+    #[inline(always)]
+    fn evaluate_then<R>(
+        &self,
+        s: &Sample<N>,
+        horizon: f64,
+        put: impl FnOnce(Step<N>) -> R,
+    ) -> Result<R, ControlError> {
         check_inputs(s)?;
         let prev = self.memory.as_ref();
         let e = s.x - s.x_d;
@@ -75,7 +77,7 @@ impl<const N: usize> Controller<N> for Conventional<N> {
             return Err(ControlError::NonFiniteForce { t: s.t });
         }
         let (port_work, w0) = carried(prev, self.sensing, s, &reference.departure.e, w, None);
-        Ok(Step {
+        Ok(put(Step {
             memory: Memory {
                 t: s.t,
                 e,
@@ -101,7 +103,26 @@ impl<const N: usize> Controller<N> for Conventional<N> {
             repeated_sample: reference.departure.repeated,
             horizon: h,
             delay: 0,
-        })
+        }))
+    }
+}
+
+impl<const N: usize> Controller<N> for Conventional<N> {
+    fn kind(&self) -> ControllerKind {
+        ControllerKind::Conventional
+    }
+
+    fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
+        self.evaluate_then(s, horizon, |step| step)
+    }
+
+    fn evaluate_into(
+        &self,
+        s: &Sample<N>,
+        horizon: f64,
+        out: &mut Option<Step<N>>,
+    ) -> Result<(), ControlError> {
+        self.evaluate_then(s, horizon, |step| *out = Some(step))
     }
 
     fn commit(&mut self, step: &Step<N>) {

@@ -75,6 +75,21 @@ pub trait Controller<const N: usize>: Send + Sync {
     /// Pure: calling it twice gives the same answer.
     fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError>;
 
+    /// [`Controller::evaluate`], written into `out` where the caller keeps
+    /// the step it will commit (a co-simulation wrapper's pending step, a
+    /// control loop's own slot): the step (0.4 kB at N = 1, 1.2 kB at N = 7)
+    /// is built there, not returned and then moved. On an error `out` is
+    /// left as it was.
+    fn evaluate_into(
+        &self,
+        s: &Sample<N>,
+        horizon: f64,
+        out: &mut Option<Step<N>>,
+    ) -> Result<(), ControlError> {
+        *out = Some(self.evaluate(s, horizon)?);
+        Ok(())
+    }
+
     /// Accept an evaluation of this controller: its force is held from now
     /// on. (A step of another kind of controller restarts a tank controller,
     /// as [`Controller::reset`] does.)

@@ -284,6 +284,140 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         (tank + s.f_ext.dot(&(e_a - e)) - (v_c_a - v_c)).min(self.tank.t_max)
     }
 
+    /// The evaluation at `s`, handed to `put` where it is built (so that
+    /// [`Controller::evaluate_into`] writes it in place).
+    #[inline(always)]
+    fn evaluate_then<R>(
+        &self,
+        s: &Sample<N>,
+        horizon: f64,
+        put: impl FnOnce(Step<N>) -> R,
+    ) -> Result<R, ControlError> {
+        check_inputs(s)?;
+        // (a memory without a tank, another controller's, counts as none)
+        let prev = self
+            .memory
+            .as_ref()
+            .and_then(|m| Some((m, m.tank.as_ref()?)));
+        let e = s.x - s.x_d;
+        let e_dot = s.v - s.v_d;
+        let v_c = self.imp.energy(&e, &e_dot); // (23)
+        let robot = match &s.robot {
+            None => RobotDynamics::inverted(&self.robot, self.f_max),
+            Some(model) => RobotDynamics::at_sample(model, self.f_max)?,
+        };
+        let robot = &robot;
+
+        // 1. Book the step that just ended (§5), as if the reference had done
+        // what the step assumed: a jump of it is not the controller's
+        // spending (§14); and what the step says about the robot model (§13).
+        let storage = |e: &Vector<N>, e_dot: &Vector<N>| self.imp.energy(e, e_dot);
+        let reference = reference::follow(
+            prev.map(|p| p.0.before()),
+            s,
+            &e,
+            &e_dot,
+            v_c,
+            storage,
+            self.tank.t_min,
+        )?;
+        let booked = L::book(
+            self,
+            prev,
+            s,
+            &reference.departure.e,
+            reference.departure.storage,
+        )?;
+        let dt = prev.map_or(0.0, |(m, _)| s.t - m.t);
+        let tank_low = booked.tank < self.tank.t_min * (1.0 - 1e-6);
+        let observed = self.model_error.observe(
+            robot,
+            prev.map(observer_before),
+            s,
+            dt,
+            booked.uncapped,
+            tank_low,
+        );
+
+        // 2. The force for the next step: the valve (26) opened as far as the
+        // tank can pay, through the robot model (29), for the state at which
+        // it will act (§16).
+        let h = planned_step(horizon, self.h_max);
+        let in_flight = prev.map(|(_, t)| &t.in_flight);
+        let acting = in_flight.map_or(&[][..], |f| f.last(self.delay));
+        let predicted_ahead = (!acting.is_empty()).then(|| {
+            delay::ahead(
+                s,
+                robot,
+                acting,
+                &observed.disturbance,
+                &reference.jerk.0,
+                h,
+            )
+        });
+        // (by reference: the prediction holds a whole sample)
+        let ahead = predicted_ahead
+            .as_ref()
+            // an absurd horizon predicts nothing: plan at the sample
+            .filter(|a| {
+                let s = &a.sample;
+                s.x.iter()
+                    .chain(s.v.iter())
+                    .chain(s.x_d.iter())
+                    .chain(s.v_d.iter())
+                    .chain(s.a_d.iter())
+                    .all(|x| x.is_finite())
+            });
+        let (at, e_at, e_dot_at, v_c_at, tank_at) = match ahead {
+            None => (s, e, e_dot, v_c, booked.tank),
+            Some(a) => {
+                let (e_a, e_dot_a) = (a.sample.x - a.sample.x_d, a.sample.v - a.sample.v_d);
+                let v_c_a = self.imp.energy(&e_a, &e_dot_a);
+                let tank_a = self.booked_ahead(s, &e, v_c, booked.tank, &e_a, v_c_a);
+                (&a.sample, e_a, e_dot_a, v_c_a, tank_a)
+            }
+        };
+        let (plan, inertia_limited) = self.plan(
+            at, robot, e_at, e_dot_at, v_c_at, tank_at, h, &reference, &observed,
+        );
+        let mut force = self.force(&plan, &booked, &observed)?;
+        // a master reading the outputs again before it set new inputs gets
+        // the force it read before: that is the one its plant holds
+        if reference.departure.repeated {
+            if let Some(f) = in_flight.and_then(InFlight::newest) {
+                force.f_tau = f;
+            }
+        }
+        // what the plant holds over the next step, and the tank it leaves
+        let (acts, predicted_next) = match (ahead, acting.first()) {
+            (Some(a), Some(f)) => {
+                let (x, v) = a.next;
+                let (e1, e_dot1) = error_at(s, &reference.jerk.0, h, &x, &v);
+                let v_c1 = self.imp.energy(&e1, &e_dot1);
+                (*f, self.booked_ahead(s, &e, v_c, booked.tank, &e1, v_c1))
+            }
+            _ => (force.f_tau, force.predicted),
+        };
+
+        // 3. What the next sample books from.
+        Ok(put(self.record(
+            &plan,
+            Actual { s, e, e_dot, v_c },
+            prev,
+            reference,
+            booked,
+            observed,
+            force,
+            Acting {
+                force: acts,
+                predicted: predicted_next,
+                in_flight,
+                delay: acting.len(),
+            },
+            inertia_limited,
+        )?))
+    }
+
     pub fn new(cfg: &ControllerConfig<N>, tank_fn: TankFunction) -> Result<Self, ConfigError> {
         cfg.validate()?;
         let imp = cfg.constant_impedance();
@@ -438,130 +572,18 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
     }
 
     fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
-        check_inputs(s)?;
-        // (a memory without a tank, another controller's, counts as none)
-        let prev = self
-            .memory
-            .as_ref()
-            .and_then(|m| Some((m, m.tank.as_ref()?)));
-        let e = s.x - s.x_d;
-        let e_dot = s.v - s.v_d;
-        let v_c = self.imp.energy(&e, &e_dot); // (23)
-        let robot = match &s.robot {
-            None => RobotDynamics::inverted(&self.robot, self.f_max),
-            Some(model) => RobotDynamics::at_sample(model, self.f_max)?,
-        };
-        let robot = &robot;
-
-        // 1. Book the step that just ended (§5), as if the reference had done
-        // what the step assumed: a jump of it is not the controller's
-        // spending (§14); and what the step says about the robot model (§13).
-        let storage = |e: &Vector<N>, e_dot: &Vector<N>| self.imp.energy(e, e_dot);
-        let reference = reference::follow(
-            prev.map(|p| p.0.before()),
-            s,
-            &e,
-            &e_dot,
-            v_c,
-            storage,
-            self.tank.t_min,
-        )?;
-        let booked = L::book(
-            self,
-            prev,
-            s,
-            &reference.departure.e,
-            reference.departure.storage,
-        )?;
-        let dt = prev.map_or(0.0, |(m, _)| s.t - m.t);
-        let tank_low = booked.tank < self.tank.t_min * (1.0 - 1e-6);
-        let observed = self.model_error.observe(
-            robot,
-            prev.map(observer_before),
-            s,
-            dt,
-            booked.uncapped,
-            tank_low,
-        );
-
-        // 2. The force for the next step: the valve (26) opened as far as the
-        // tank can pay, through the robot model (29), for the state at which
-        // it will act (§16).
-        let h = planned_step(horizon, self.h_max);
-        let in_flight = prev.map(|(_, t)| &t.in_flight);
-        let acting = in_flight.map_or(&[][..], |f| f.last(self.delay));
-        let predicted_ahead = (!acting.is_empty()).then(|| {
-            delay::ahead(
-                s,
-                robot,
-                acting,
-                &observed.disturbance,
-                &reference.jerk.0,
-                h,
-            )
-        });
-        // (by reference: the prediction holds a whole sample)
-        let ahead = predicted_ahead
-            .as_ref()
-            // an absurd horizon predicts nothing: plan at the sample
-            .filter(|a| {
-                let s = &a.sample;
-                s.x.iter()
-                    .chain(s.v.iter())
-                    .chain(s.x_d.iter())
-                    .chain(s.v_d.iter())
-                    .chain(s.a_d.iter())
-                    .all(|x| x.is_finite())
-            });
-        let (at, e_at, e_dot_at, v_c_at, tank_at) = match ahead {
-            None => (s, e, e_dot, v_c, booked.tank),
-            Some(a) => {
-                let (e_a, e_dot_a) = (a.sample.x - a.sample.x_d, a.sample.v - a.sample.v_d);
-                let v_c_a = self.imp.energy(&e_a, &e_dot_a);
-                let tank_a = self.booked_ahead(s, &e, v_c, booked.tank, &e_a, v_c_a);
-                (&a.sample, e_a, e_dot_a, v_c_a, tank_a)
-            }
-        };
-        let (plan, inertia_limited) = self.plan(
-            at, robot, e_at, e_dot_at, v_c_at, tank_at, h, &reference, &observed,
-        );
-        let mut force = self.force(&plan, &booked, &observed)?;
-        // a master reading the outputs again before it set new inputs gets
-        // the force it read before: that is the one its plant holds
-        if reference.departure.repeated {
-            if let Some(f) = in_flight.and_then(InFlight::newest) {
-                force.f_tau = f;
-            }
-        }
-        // what the plant holds over the next step, and the tank it leaves
-        let (acts, predicted_next) = match (ahead, acting.first()) {
-            (Some(a), Some(f)) => {
-                let (x, v) = a.next;
-                let (e1, e_dot1) = error_at(s, &reference.jerk.0, h, &x, &v);
-                let v_c1 = self.imp.energy(&e1, &e_dot1);
-                (*f, self.booked_ahead(s, &e, v_c, booked.tank, &e1, v_c1))
-            }
-            _ => (force.f_tau, force.predicted),
-        };
-
-        // 3. What the next sample books from.
-        self.record(
-            &plan,
-            Actual { s, e, e_dot, v_c },
-            prev,
-            reference,
-            booked,
-            observed,
-            force,
-            Acting {
-                force: acts,
-                predicted: predicted_next,
-                in_flight,
-                delay: acting.len(),
-            },
-            inertia_limited,
-        )
+        self.evaluate_then(s, horizon, |step| step)
     }
+
+    fn evaluate_into(
+        &self,
+        s: &Sample<N>,
+        horizon: f64,
+        out: &mut Option<Step<N>>,
+    ) -> Result<(), ControlError> {
+        self.evaluate_then(s, horizon, |step| *out = Some(step))
+    }
+
     /// Accept an evaluation, and keep the closed valve's factor for its step
     /// length (the next step is likely as long).
     fn commit(&mut self, step: &Step<N>) {

@@ -261,6 +261,36 @@ fn evaluate_is_pure_and_commit_advances() {
     assert_eq!(c.state(), None);
 }
 
+/// `evaluate_into` is `evaluate` built in the caller's slot: the same step,
+/// bit for bit (compared by their `Debug`, which NaN outputs do not defeat),
+/// along a run of committed steps; on an error the slot keeps what it held.
+#[test]
+fn evaluate_into_builds_the_same_step_in_place() {
+    for kind in ControllerKind::ALL {
+        let mut c = build_controller(kind, &config(0.1, 20.0, 1.0)).unwrap();
+        let mut slot = None;
+        for k in 0..50 {
+            let mut s = hand_sample(k as f64 * 1e-3);
+            s.x[0] += 1e-4 * k as f64;
+            s.v[0] -= 2e-3 * k as f64;
+            let returned = c.evaluate(&s, 1e-3).unwrap();
+            c.evaluate_into(&s, 1e-3, &mut slot).unwrap();
+            let built = slot.as_ref().unwrap();
+            assert_eq!(
+                format!("{returned:?}"),
+                format!("{built:?}"),
+                "{kind:?} at {k}"
+            );
+            c.commit(built);
+        }
+        let kept = format!("{slot:?}");
+        let mut bad = hand_sample(1.0);
+        bad.x[0] = f64::INFINITY;
+        assert!(c.evaluate_into(&bad, 1e-3, &mut slot).is_err());
+        assert_eq!(format!("{slot:?}"), kept, "{kind:?}");
+    }
+}
+
 #[test]
 fn non_finite_inputs_are_errors_not_forces() {
     for kind in ControllerKind::ALL {
