@@ -150,18 +150,27 @@ impl<const N: usize> ControllerFmu<N> {
     /// What the importer is told of the step from `t`, once per event: a
     /// jump of the reference or of the measured state (info), and the tank
     /// falling below `T_min`, with why (warning).
-    fn tell(&mut self, values: &Values, t: f64, o: &Step<N>) {
+    /// (the instance's fields it needs, not `&mut self`: `o` is read where
+    /// the instance keeps it, in its pending slot)
+    fn tell(
+        notices: &mut VecDeque<Notice>,
+        vars: &Vars<N>,
+        late_reads: bool,
+        values: &Values,
+        t: f64,
+        o: &Step<N>,
+    ) {
         if let (Some(jump), true) = (o.reference_jump(), o.reference_jump_started()) {
             let notice = notices::jump(t, &jump, o.reference_energy());
-            self.notices.push_back(notice);
+            notices.push_back(notice);
         }
         if let Some(why) = o.tank_low_started() {
-            self.notices.push_back(notices::low(notices::Low {
+            notices.push_back(notices::low(notices::Low {
                 t,
-                t_min: values.real(self.vars.t_min),
+                t_min: values.real(vars.t_min),
                 tank: o.tank_energy().unwrap_or(f64::NAN),
                 why,
-                late_reads: self.late_reads,
+                late_reads,
                 model_error_energy: o.model_error_energy(),
             }));
         }
@@ -204,8 +213,9 @@ impl<const N: usize> Model for ControllerFmu<N> {
             return Ok(());
         }
         self.holding = false;
-        // (into the pending slot: a step is 1 kB at N = 7)
-        let step = self.pending.insert(c.evaluate(&sample, horizon)?);
+        // (built in the pending slot: a step is 1.2 kB at N = 7)
+        c.evaluate_into(&sample, horizon, &mut self.pending)?;
+        let step = self.pending.as_ref().expect("evaluated");
         self.late_reads |= step.repeated_sample();
         self.vars.write(values, step);
         Ok(())
@@ -232,14 +242,23 @@ impl<const N: usize> Model for ControllerFmu<N> {
             self.last_step = Some(h);
             return Ok(());
         }
-        let step = self.pending.take().expect("evaluated above");
+        // (read in the pending slot, not moved out of it)
+        let step = self.pending.as_ref().expect("evaluated above");
         if step.actuation_delay() > self.declared_delay && !self.told_delay {
             self.told_delay = true;
             let notice = notices::jacobi(t, step.actuation_delay());
             self.notices.push_back(notice);
         }
-        self.tell(values, t, &step);
-        self.controller.as_mut().expect("initialized").commit(&step);
+        Self::tell(
+            &mut self.notices,
+            &self.vars,
+            self.late_reads,
+            values,
+            t,
+            step,
+        );
+        self.controller.as_mut().expect("initialized").commit(step);
+        self.pending = None;
         self.last_step = Some(h);
         Ok(())
     }
