@@ -1,4 +1,5 @@
-//! One controller step (evaluate + commit) and one plant step, N = 1, 3, 7,
+//! One controller step (evaluate + commit; the step returned, and built in
+//! the caller's slot) and one plant step, N = 1, 3, 7,
 //! one 1 ms step of the Panda as a plant (10 RK4 sub-steps), and one step of
 //! the pose controller on the Panda.
 //! `cargo bench --bench step`; docs/performance.md quotes the medians.
@@ -10,19 +11,30 @@ use tank_impedance_core::{build_controller, ControllerKind, Plant, Vector};
 use tank_impedance_sim::scenario::{ForceProfile, Preset};
 
 fn controller_step<const N: usize>(c: &mut Criterion) {
-    controller_step_with::<N>(c, false);
+    controller_step_with::<N>(c, false, Path::Returned);
+    controller_step_with::<N>(c, false, Path::InPlace);
+}
+
+/// How the caller takes the step: returned (`evaluate`, the `Result` moved
+/// into the caller's variable) or built where it keeps it (`evaluate_into`
+/// its slot, as the FMU does).
+#[derive(Clone, Copy, PartialEq)]
+enum Path {
+    Returned,
+    InPlace,
 }
 
 /// `model_inputs`: the sample carries the robot model (`robot_model =
 /// inputs`), here the configuration's own, so the step does the same work
 /// plus checking and factoring the model.
-fn controller_step_with<const N: usize>(c: &mut Criterion, model_inputs: bool) {
+fn controller_step_with<const N: usize>(c: &mut Criterion, model_inputs: bool, path: Path) {
     let sc = Preset::Step.scenario();
     let force = ForceProfile::new(&sc.force, N);
-    let name = if model_inputs {
-        format!("controller_step_model_inputs/N={N}")
-    } else {
-        format!("controller_step/N={N}")
+    let name = match (model_inputs, path) {
+        (false, Path::Returned) => format!("controller_step/N={N}"),
+        (false, Path::InPlace) => format!("controller_step_in_place/N={N}"),
+        (true, Path::Returned) => format!("controller_step_model_inputs/N={N}"),
+        (true, Path::InPlace) => format!("controller_step_model_inputs_in_place/N={N}"),
     };
     let mut group = c.benchmark_group(name);
     for kind in ControllerKind::ALL {
@@ -43,13 +55,21 @@ fn controller_step_with<const N: usize>(c: &mut Criterion, model_inputs: bool) {
         if model_inputs {
             s.robot = Some(sc.controller_config::<N>().robot);
         }
-        group.bench_function(BenchmarkId::from_parameter(kind.name()), |b| {
-            b.iter(|| {
+        let mut slot = None;
+        group.bench_function(BenchmarkId::from_parameter(kind.name()), |b| match path {
+            Path::Returned => b.iter(|| {
                 ctrl.set_state(state).unwrap();
                 let step = ctrl.evaluate(black_box(&s), sc.dt).unwrap();
                 ctrl.commit(&step);
                 black_box(*step.f_tau())
-            })
+            }),
+            Path::InPlace => b.iter(|| {
+                ctrl.set_state(state).unwrap();
+                ctrl.evaluate_into(black_box(&s), sc.dt, &mut slot).unwrap();
+                let step = slot.as_ref().unwrap();
+                ctrl.commit(step);
+                black_box(*step.f_tau())
+            }),
         });
     }
     group.finish();
@@ -161,7 +181,8 @@ fn all(c: &mut Criterion) {
     controller_step::<1>(c);
     controller_step::<3>(c);
     controller_step::<7>(c);
-    controller_step_with::<7>(c, true);
+    controller_step_with::<7>(c, true, Path::Returned);
+    controller_step_with::<7>(c, true, Path::InPlace);
     plant_step::<1>(c);
     plant_step::<3>(c);
     plant_step::<7>(c);
