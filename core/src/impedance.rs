@@ -244,9 +244,7 @@ impl<const N: usize> InertiaFloor<N> {
             None => (rhs / self.floor, true),
         }
     }
-}
 
-impl<const N: usize> InertiaFloor<N> {
     /// [`Self::solve`] for a diagonal `lambda_d` above the floor (the
     /// paper's schedules), without a factorisation: what the Cholesky solve
     /// computes there, `rhs_i / l_i / l_i` with `l_i = sqrt(Lambda_ii)`, to

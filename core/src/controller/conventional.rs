@@ -2,7 +2,7 @@
 //! baseline.
 
 use super::interface::{Controller, ControllerKind};
-use super::sampled::{carried, check_inputs, feedforward, horizon_or_zero};
+use super::sampled::{carried, check_inputs, feedforward, planned_step};
 use super::step::{ControllerState, Keeper, Memory, StateError, Step};
 use crate::config::{ConfigError, ControllerConfig, ForceSensing};
 use crate::error::ControlError;
@@ -67,7 +67,7 @@ impl<const N: usize> Conventional<N> {
             &s.lambda_d,
             &impedance_rhs(&s.d_d, &s.k_d, &e, &e_dot, &s.f_ext),
         );
-        let h = horizon_or_zero(horizon);
+        let h = planned_step(horizon, 0.0);
         let a_ff = feedforward(s, &reference.jerk, h);
         let f_tau = match &s.robot {
             None => RobotDynamics::inverted(&self.robot, self.f_max).force(s, &a_ff, &e_dd),

@@ -22,24 +22,15 @@ pub(super) fn feedforward<const N: usize>(
     s.a_d + jerk.0 * (0.5 * h.min(jerk.1))
 }
 
-/// The step the tank plans for: the master's `horizon`, at least `h_max` (a
-/// number >= 0, not -0), and `h_max` for a horizon that is not a positive
-/// finite number. This is `horizon_or_zero(horizon).max(h_max)`, in two
-/// comparisons.
+/// The step a controller plans for: the master's `horizon`, at least `h_max`
+/// (a number >= 0, not -0; the conventional controller's is 0), and `h_max`
+/// for a horizon that is not a positive finite number. In two comparisons.
 #[inline(always)]
 pub(super) fn planned_step(horizon: f64, h_max: f64) -> f64 {
     if horizon > h_max && horizon < f64::INFINITY {
         horizon
     } else {
         h_max
-    }
-}
-
-pub(super) fn horizon_or_zero(h: f64) -> f64 {
-    if h.is_finite() && h > 0.0 {
-        h
-    } else {
-        0.0
     }
 }
 
@@ -84,6 +75,16 @@ pub(super) fn port_work<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The horizon if it is a positive finite number, else 0, and at
+    /// least `h_max`: the two steps `planned_step` does in one.
+    fn horizon_or_zero(h: f64) -> f64 {
+        if h.is_finite() && h > 0.0 {
+            h
+        } else {
+            0.0
+        }
+    }
 
     #[test]
     fn the_planned_step_is_the_horizon_or_zero_at_least_h_max() {

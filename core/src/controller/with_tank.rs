@@ -10,6 +10,7 @@ use super::sampled::{carried, check_inputs, feedforward, planned_step};
 use super::step::{ControllerState, Memory, StateError, Step, TankLow, TankMemory, TankReading};
 use crate::config::{ConfigError, ControllerConfig, ForceSensing, TankParams};
 use crate::error::ControlError;
+use crate::finite;
 use crate::impedance::{impedance_rhs, ConstantImpedance, InertiaFloor, Newmark};
 use crate::model_error::{self, ModelErrorCompensation, Observation};
 use crate::reference::{self, Followed};
@@ -361,12 +362,13 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
             // an absurd horizon predicts nothing: plan at the sample
             .filter(|a| {
                 let s = &a.sample;
-                s.x.iter()
-                    .chain(s.v.iter())
-                    .chain(s.x_d.iter())
-                    .chain(s.v_d.iter())
-                    .chain(s.a_d.iter())
-                    .all(|x| x.is_finite())
+                finite::all_finite([
+                    s.x.as_slice(),
+                    s.v.as_slice(),
+                    s.x_d.as_slice(),
+                    s.v_d.as_slice(),
+                    s.a_d.as_slice(),
+                ])
             });
         let (at, e_at, e_dot_at, v_c_at, tank_at) = match ahead {
             None => (s, e, e_dot, v_c, booked.tank),
