@@ -30,16 +30,27 @@ impl<const N: usize> InFlight<N> {
         }
     }
 
-    /// These forces and then `f`, the oldest dropped when full.
+    /// These forces and then `f`, the oldest dropped when full. Built entry
+    /// by entry from `self`: a copy of `self` shifted in place read its
+    /// entries back across the stores that had just written them, which the
+    /// processor cannot forward (docs/performance.md, "Stalls").
     pub fn pushed(&self, f: Vector<N>) -> Self {
-        let mut next = *self;
-        if next.len == MAX_ACTUATION_DELAY {
-            next.forces.copy_within(1.., 0);
-            next.len -= 1;
+        // when full, every force moves down a place
+        let (from, len) = if self.len == MAX_ACTUATION_DELAY {
+            (1, self.len)
+        } else {
+            (0, self.len + 1)
+        };
+        Self {
+            forces: core::array::from_fn(|i| {
+                if i == len - 1 {
+                    f
+                } else {
+                    self.forces[(i + from).min(MAX_ACTUATION_DELAY - 1)]
+                }
+            }),
+            len,
         }
-        next.forces[next.len] = f;
-        next.len += 1;
-        next
     }
 
     /// The last `d` forces (fewer at the start of a run), oldest first: what
@@ -128,6 +139,30 @@ mod tests {
             [top - 2.0, top - 1.0, top]
         );
         assert_eq!(f.last(100).len(), MAX_ACTUATION_DELAY);
+    }
+
+    /// `pushed` gives the whole array a copy shifted in place gave, the
+    /// entries past `len` included (a state compares them).
+    #[test]
+    fn pushing_keeps_every_entry_as_a_shifted_copy_does() {
+        let shifted = |f: &InFlight<2>, x: Vector<2>| {
+            let mut next = *f;
+            if next.len == MAX_ACTUATION_DELAY {
+                next.forces.copy_within(1.., 0);
+                next.len -= 1;
+            }
+            next.forces[next.len] = x;
+            next.len += 1;
+            next
+        };
+        for len in 0..=MAX_ACTUATION_DELAY {
+            let f = InFlight {
+                forces: core::array::from_fn(|i| Vector::<2>::new(i as f64, -(i as f64) - 0.5)),
+                len,
+            };
+            let x = Vector::<2>::new(7.0, -7.0);
+            assert_eq!(f.pushed(x), shifted(&f, x), "len {len}");
+        }
     }
 
     #[test]
