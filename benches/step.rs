@@ -1,5 +1,6 @@
-//! One controller step (evaluate + commit; the step returned, and built in
-//! the caller's slot) and one plant step, N = 1, 3, 7,
+//! One controller step (evaluate + commit; the step returned, built in the
+//! caller's slot, and kept in the controller's) and one plant step, N = 1,
+//! 3, 7,
 //! one 1 ms step of the Panda as a plant (10 RK4 sub-steps), and one step of
 //! the pose controller on the Panda.
 //! `cargo bench --bench step`; docs/performance.md quotes the medians.
@@ -13,15 +14,18 @@ use tank_impedance_sim::scenario::{ForceProfile, Preset};
 fn controller_step<const N: usize>(c: &mut Criterion) {
     controller_step_with::<N>(c, false, Path::Returned);
     controller_step_with::<N>(c, false, Path::InPlace);
+    controller_step_with::<N>(c, false, Path::Kept);
 }
 
 /// How the caller takes the step: returned (`evaluate`, the `Result` moved
-/// into the caller's variable) or built where it keeps it (`evaluate_into`
-/// its slot, as the FMU does).
+/// into the caller's variable), built where it keeps it (`evaluate_into`
+/// its slot, as the FMU does), or kept in the controller's own slot and
+/// committed there (`evaluate_kept`, `commit_kept`: no copy of the memory).
 #[derive(Clone, Copy, PartialEq)]
 enum Path {
     Returned,
     InPlace,
+    Kept,
 }
 
 /// `model_inputs`: the sample carries the robot model (`robot_model =
@@ -33,6 +37,8 @@ fn controller_step_with<const N: usize>(c: &mut Criterion, model_inputs: bool, p
     let name = match (model_inputs, path) {
         (false, Path::Returned) => format!("controller_step/N={N}"),
         (false, Path::InPlace) => format!("controller_step_in_place/N={N}"),
+        (false, Path::Kept) => format!("controller_step_kept/N={N}"),
+        (true, Path::Kept) => format!("controller_step_model_inputs_kept/N={N}"),
         (true, Path::Returned) => format!("controller_step_model_inputs/N={N}"),
         (true, Path::InPlace) => format!("controller_step_model_inputs_in_place/N={N}"),
     };
@@ -69,6 +75,12 @@ fn controller_step_with<const N: usize>(c: &mut Criterion, model_inputs: bool, p
                 let step = slot.as_ref().unwrap();
                 ctrl.commit(step);
                 black_box(*step.f_tau())
+            }),
+            Path::Kept => b.iter(|| {
+                ctrl.set_state(state).unwrap();
+                let f = *ctrl.evaluate_kept(black_box(&s), sc.dt).unwrap().f_tau();
+                ctrl.commit_kept();
+                black_box(f)
             }),
         });
     }
@@ -183,6 +195,7 @@ fn all(c: &mut Criterion) {
     controller_step::<7>(c);
     controller_step_with::<7>(c, true, Path::Returned);
     controller_step_with::<7>(c, true, Path::InPlace);
+    controller_step_with::<7>(c, true, Path::Kept);
     plant_step::<1>(c);
     plant_step::<3>(c);
     plant_step::<7>(c);

@@ -68,9 +68,17 @@ impl<const N: usize> AnyController<N> {
     ) -> Result<(), ControlError> {
         each!(self, c => c.evaluate_into(s, horizon, out))
     }
+    /// See [`Controller::evaluate_kept`].
+    pub fn evaluate_kept(&mut self, s: &Sample<N>, horizon: f64) -> Result<&Step<N>, ControlError> {
+        each!(self, c => c.evaluate_kept(s, horizon))
+    }
     /// See [`Controller::commit`].
     pub fn commit(&mut self, step: &Step<N>) {
         each!(self, c => c.commit(step))
+    }
+    /// See [`Controller::commit_kept`].
+    pub fn commit_kept(&mut self) -> bool {
+        each!(self, c => c.commit_kept())
     }
     /// See [`Controller::state`].
     pub fn state(&self) -> ControllerState<N> {
@@ -111,8 +119,14 @@ impl<const N: usize> Controller<N> for AnyController<N> {
     ) -> Result<(), ControlError> {
         AnyController::evaluate_into(self, s, horizon, out)
     }
+    fn evaluate_kept(&mut self, s: &Sample<N>, horizon: f64) -> Result<&Step<N>, ControlError> {
+        AnyController::evaluate_kept(self, s, horizon)
+    }
     fn commit(&mut self, step: &Step<N>) {
         AnyController::commit(self, step)
+    }
+    fn commit_kept(&mut self) -> bool {
+        AnyController::commit_kept(self)
     }
     fn state(&self) -> ControllerState<N> {
         AnyController::state(self)

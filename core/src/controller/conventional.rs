@@ -2,6 +2,7 @@
 //! baseline.
 
 use super::interface::{Controller, ControllerKind};
+use super::kept::Kept;
 use super::sampled::{carried, check_inputs, feedforward, planned_step};
 use super::step::{ControllerState, Keeper, Memory, StateError, Step};
 use crate::config::{ConfigError, ControllerConfig, ForceSensing};
@@ -15,37 +16,48 @@ use crate::Vector;
 /// The desired impedance (18) applied directly, no tank.
 #[derive(Clone, Debug)]
 pub struct Conventional<const N: usize> {
+    eval: Evaluator<N>,
+    kept: Kept<N>,
+}
+
+/// What evaluates a step: the configuration.
+#[derive(Clone, Debug)]
+struct Evaluator<const N: usize> {
     robot: Inverted<N>,
     f_max: f64,
     sensing: ForceSensing,
     /// The energy scale of a reference discontinuity (§14).
     t_min: f64,
-    memory: ControllerState<N>,
 }
 
 impl<const N: usize> Conventional<N> {
     pub fn new(cfg: &ControllerConfig<N>) -> Result<Self, ConfigError> {
         cfg.validate()?;
         Ok(Self {
-            robot: Inverted::new(cfg.robot),
-            f_max: cfg.f_max,
-            sensing: cfg.force_sensing,
-            t_min: cfg.tank.t_min,
-            memory: None,
+            eval: Evaluator {
+                robot: Inverted::new(cfg.robot),
+                f_max: cfg.f_max,
+                sensing: cfg.force_sensing,
+                t_min: cfg.tank.t_min,
+            },
+            kept: Kept::new(),
         })
     }
+}
 
-    /// The evaluation at `s`, handed to `put` where it is built (so that
-    /// [`Controller::evaluate_into`] writes it in place).
+impl<const N: usize> Evaluator<N> {
+    /// The evaluation at `s` after `prev`, handed to `put` where it is built
+    /// (so that [`Controller::evaluate_into`] and
+    /// [`Controller::evaluate_kept`] write it in place).
     #[inline(always)]
     fn evaluate_then<R>(
         &self,
+        prev: Option<&Memory<N>>,
         s: &Sample<N>,
         horizon: f64,
         put: impl FnOnce(Step<N>) -> R,
     ) -> Result<R, ControlError> {
         check_inputs(s)?;
-        let prev = self.memory.as_ref();
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
         // (19)
@@ -113,7 +125,8 @@ impl<const N: usize> Controller<N> for Conventional<N> {
     }
 
     fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
-        self.evaluate_then(s, horizon, |step| step)
+        self.eval
+            .evaluate_then(self.kept.memory(), s, horizon, |step| step)
     }
 
     fn evaluate_into(
@@ -122,24 +135,35 @@ impl<const N: usize> Controller<N> for Conventional<N> {
         horizon: f64,
         out: &mut Option<Step<N>>,
     ) -> Result<(), ControlError> {
-        self.evaluate_then(s, horizon, |step| *out = Some(step))
+        self.eval
+            .evaluate_then(self.kept.memory(), s, horizon, |step| *out = Some(step))
+    }
+
+    fn evaluate_kept(&mut self, s: &Sample<N>, horizon: f64) -> Result<&Step<N>, ControlError> {
+        let (memory, slot) = self.kept.memory_and_slot();
+        self.eval
+            .evaluate_then(memory, s, horizon, |step| slot.put(step))
     }
 
     fn commit(&mut self, step: &Step<N>) {
-        self.memory = Some(step.memory);
+        self.kept.set(Some(step.memory));
+    }
+
+    fn commit_kept(&mut self) -> bool {
+        self.kept.commit_evaluated().is_some()
     }
 
     fn state(&self) -> ControllerState<N> {
-        self.memory
+        self.kept.state()
     }
 
     fn set_state(&mut self, state: ControllerState<N>) -> Result<(), StateError> {
         StateError::check(&state, Keeper::Conventional)?;
-        self.memory = state;
+        self.kept.set(state);
         Ok(())
     }
 
     fn reset(&mut self) {
-        self.memory = None;
+        self.kept.set(None);
     }
 }

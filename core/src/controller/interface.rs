@@ -90,6 +90,19 @@ pub trait Controller<const N: usize>: Send + Sync {
         Ok(())
     }
 
+    /// [`Controller::evaluate`] into the controller's own slot, for a loop
+    /// that commits what it evaluates (a robot's cycle): the same step, bit
+    /// for bit, built where [`Controller::commit_kept`] makes its memory the
+    /// controller's without a copy. The memory is not changed: evaluating
+    /// again replaces the step, and after an error none is kept.
+    fn evaluate_kept(&mut self, s: &Sample<N>, horizon: f64) -> Result<&Step<N>, ControlError>;
+
+    /// Commit the step [`Controller::evaluate_kept`] returned, as
+    /// [`Controller::commit`] would, without copying it. `false`, and
+    /// nothing changes, when no step was kept since the last commit,
+    /// restore or reset.
+    fn commit_kept(&mut self) -> bool;
+
     /// Accept an evaluation of this controller: its force is held from now
     /// on. (A step of another kind of controller restarts a tank controller,
     /// as [`Controller::reset`] does.)

@@ -5,6 +5,8 @@
 //! - [`interface`]: [`ControllerKind`] and the [`Controller`] trait;
 //! - [`step`]: what an evaluation reports ([`Step`]) and what a commit keeps
 //!   ([`Memory`]);
+//! - [`kept`]: where a controller keeps its memory, and the steps it
+//!   evaluates in place to commit them without a copy;
 //! - [`sampled`]: what both kinds compute of a sampled step (the inputs'
 //!   check, the feedforward, the port's work);
 //! - [`conventional`]: (18) applied directly;
@@ -20,6 +22,7 @@ mod any;
 mod conventional;
 mod delay;
 mod interface;
+mod kept;
 mod law;
 mod plan;
 mod sampled;

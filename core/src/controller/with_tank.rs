@@ -4,6 +4,7 @@
 
 use super::delay::{self, InFlight};
 use super::interface::{Controller, ControllerKind};
+use super::kept::Kept;
 use super::law::{Booked, Parts, TankLaw};
 use super::plan::Plan;
 use super::sampled::{carried, check_inputs, feedforward, planned_step};
@@ -24,6 +25,14 @@ use crate::Vector;
 /// or the paper's own ODE.
 #[derive(Clone, Debug)]
 pub struct TankController<const N: usize, L> {
+    eval: Evaluator<N, L>,
+    kept: Kept<N>,
+}
+
+/// What evaluates a step: the configuration, the observer, and the closed
+/// valve's factor for the step length last committed.
+#[derive(Clone, Debug)]
+struct Evaluator<const N: usize, L> {
     imp: ConstantImpedance<N>,
     floor: InertiaFloor<N>,
     robot: Inverted<N>,
@@ -36,7 +45,6 @@ pub struct TankController<const N: usize, L> {
     sensing: ForceSensing,
     /// The model-error observer, reserve and recovery (§13).
     model_error: ModelErrorCompensation,
-    memory: ControllerState<N>,
     /// The closed valve's factor for the step length last committed.
     newmark: Option<Newmark<N>>,
     /// Samples by which the plant holds each force late (§16).
@@ -103,7 +111,7 @@ struct Force<const N: usize> {
     recovery: f64,
 }
 
-impl<const N: usize, L: TankLaw> TankController<N, L> {
+impl<const N: usize, L: TankLaw> Evaluator<N, L> {
     /// Step 2's plan: the constant impedance (22) and the desired one (18),
     /// each as the error acceleration it commands, planned for the longest
     /// step `h` the master may take, and the feedforward. Also whether the
@@ -285,21 +293,20 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         (tank + s.f_ext.dot(&(e_a - e)) - (v_c_a - v_c)).min(self.tank.t_max)
     }
 
-    /// The evaluation at `s`, handed to `put` where it is built (so that
-    /// [`Controller::evaluate_into`] writes it in place).
+    /// The evaluation at `s` after `memory`, handed to `put` where it is
+    /// built (so that [`Controller::evaluate_into`] and
+    /// [`Controller::evaluate_kept`] write it in place).
     #[inline(always)]
     fn evaluate_then<R>(
         &self,
+        memory: Option<&Memory<N>>,
         s: &Sample<N>,
         horizon: f64,
         put: impl FnOnce(Step<N>) -> R,
     ) -> Result<R, ControlError> {
         check_inputs(s)?;
         // (a memory without a tank, another controller's, counts as none)
-        let prev = self
-            .memory
-            .as_ref()
-            .and_then(|m| Some((m, m.tank.as_ref()?)));
+        let prev = memory.and_then(|m| Some((m, m.tank.as_ref()?)));
         let e = s.x - s.x_d;
         let e_dot = s.v - s.v_d;
         let v_c = self.imp.energy(&e, &e_dot); // (23)
@@ -420,53 +427,12 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
         )?))
     }
 
-    pub fn new(cfg: &ControllerConfig<N>, tank_fn: TankFunction) -> Result<Self, ConfigError> {
-        cfg.validate()?;
-        let imp = cfg.constant_impedance();
-        let floor = InertiaFloor {
-            floor: cfg.inertia_floor * imp.min_inertia(),
-        };
-        Ok(Self {
-            imp,
-            floor,
-            robot: Inverted::new(cfg.robot),
-            f_max: cfg.f_max,
-            tank: cfg.tank,
-            tank_fn,
-            // (validated finite and >= 0; a -0 is 0)
-            h_max: if cfg.h_max == 0.0 { 0.0 } else { cfg.h_max },
-            sensing: cfg.force_sensing,
-            model_error: ModelErrorCompensation::new(
-                cfg.model_error_gain,
-                cfg.overdraw_recovery,
-                cfg.force_sensing,
-                cfg.tank.t_min,
-            )
-            .for_delay(cfg.actuation_delay),
-            memory: None,
-            newmark: None,
-            delay: cfg.actuation_delay,
-            law: core::marker::PhantomData,
-        })
-    }
-
-    /// From now on the plant holds each force `delay` samples late (at most
-    /// [`crate::MAX_ACTUATION_DELAY`]; more is that). A master that changes
-    /// its call order, or a robot whose cycle changes, says so here.
-    pub fn set_actuation_delay(&mut self, delay: usize) {
-        self.delay = delay.min(crate::config::MAX_ACTUATION_DELAY);
-        self.model_error = self.model_error.for_delay(self.delay);
-    }
-
-    /// The model-error observer's gain in use: `model_error_gain / (1 +
-    /// delay)` (§16).
-    pub fn model_error_gain(&self) -> f64 {
-        self.model_error.gain()
-    }
-
-    /// The actuation delay the controller plans for, samples.
-    pub fn actuation_delay(&self) -> usize {
-        self.delay
+    /// The closed valve's factor for a step of `h`, kept (the next step is
+    /// likely as long).
+    fn keep_factor(&mut self, h: f64) {
+        if self.newmark.is_none_or(|n| n.h() != h) {
+            self.newmark = self.imp.newmark(h);
+        }
     }
 
     /// Tank energy predicted at the end of the next step for a commanded
@@ -546,8 +512,63 @@ impl<const N: usize, L: TankLaw> TankController<N, L> {
     }
 }
 
+impl<const N: usize, L: TankLaw> TankController<N, L> {
+    pub fn new(cfg: &ControllerConfig<N>, tank_fn: TankFunction) -> Result<Self, ConfigError> {
+        cfg.validate()?;
+        let imp = cfg.constant_impedance();
+        let floor = InertiaFloor {
+            floor: cfg.inertia_floor * imp.min_inertia(),
+        };
+        let eval = Evaluator {
+            imp,
+            floor,
+            robot: Inverted::new(cfg.robot),
+            f_max: cfg.f_max,
+            tank: cfg.tank,
+            tank_fn,
+            // (validated finite and >= 0; a -0 is 0)
+            h_max: if cfg.h_max == 0.0 { 0.0 } else { cfg.h_max },
+            sensing: cfg.force_sensing,
+            model_error: ModelErrorCompensation::new(
+                cfg.model_error_gain,
+                cfg.overdraw_recovery,
+                cfg.force_sensing,
+                cfg.tank.t_min,
+            )
+            .for_delay(cfg.actuation_delay),
+            newmark: None,
+            delay: cfg.actuation_delay,
+            law: core::marker::PhantomData,
+        };
+        Ok(Self {
+            eval,
+            kept: Kept::new(),
+        })
+    }
+
+    /// From now on the plant holds each force `delay` samples late (at most
+    /// [`crate::MAX_ACTUATION_DELAY`]; more is that). A master that changes
+    /// its call order, or a robot whose cycle changes, says so here.
+    pub fn set_actuation_delay(&mut self, delay: usize) {
+        let e = &mut self.eval;
+        e.delay = delay.min(crate::config::MAX_ACTUATION_DELAY);
+        e.model_error = e.model_error.for_delay(e.delay);
+    }
+
+    /// The model-error observer's gain in use: `model_error_gain / (1 +
+    /// delay)` (§16).
+    pub fn model_error_gain(&self) -> f64 {
+        self.eval.model_error.gain()
+    }
+
+    /// The actuation delay the controller plans for, samples.
+    pub fn actuation_delay(&self) -> usize {
+        self.eval.delay
+    }
+}
+
 /// What the tank's law reads of its controller.
-impl<const N: usize, L: TankLaw> Parts<N> for TankController<N, L> {
+impl<const N: usize, L: TankLaw> Parts<N> for Evaluator<N, L> {
     fn tank_params(&self) -> &TankParams {
         &self.tank
     }
@@ -561,20 +582,21 @@ impl<const N: usize, L: TankLaw> Parts<N> for TankController<N, L> {
         &self.imp
     }
     fn choose_valve(&self, p: &Plan<N>, need: f64) -> (f64, f64) {
-        TankController::choose_valve(self, p, need)
+        Evaluator::choose_valve(self, p, need)
     }
 }
 
 impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
     fn kind(&self) -> ControllerKind {
-        match self.tank_fn {
+        match self.eval.tank_fn {
             TankFunction::Quadratic => ControllerKind::Quadratic,
             TankFunction::Exponential => ControllerKind::Exponential,
         }
     }
 
     fn evaluate(&self, s: &Sample<N>, horizon: f64) -> Result<Step<N>, ControlError> {
-        self.evaluate_then(s, horizon, |step| step)
+        self.eval
+            .evaluate_then(self.kept.memory(), s, horizon, |step| step)
     }
 
     fn evaluate_into(
@@ -583,29 +605,42 @@ impl<const N: usize, L: TankLaw> Controller<N> for TankController<N, L> {
         horizon: f64,
         out: &mut Option<Step<N>>,
     ) -> Result<(), ControlError> {
-        self.evaluate_then(s, horizon, |step| *out = Some(step))
+        self.eval
+            .evaluate_then(self.kept.memory(), s, horizon, |step| *out = Some(step))
+    }
+
+    fn evaluate_kept(&mut self, s: &Sample<N>, horizon: f64) -> Result<&Step<N>, ControlError> {
+        let (memory, slot) = self.kept.memory_and_slot();
+        self.eval
+            .evaluate_then(memory, s, horizon, |step| slot.put(step))
     }
 
     /// Accept an evaluation, and keep the closed valve's factor for its step
     /// length (the next step is likely as long).
     fn commit(&mut self, step: &Step<N>) {
-        self.memory = Some(step.memory);
-        if self.newmark.is_none_or(|n| n.h() != step.horizon) {
-            self.newmark = self.imp.newmark(step.horizon);
-        }
+        self.kept.set(Some(step.memory));
+        self.eval.keep_factor(step.horizon);
+    }
+
+    fn commit_kept(&mut self) -> bool {
+        let Some(step) = self.kept.commit_evaluated() else {
+            return false;
+        };
+        self.eval.keep_factor(step.horizon);
+        true
     }
 
     fn state(&self) -> ControllerState<N> {
-        self.memory
+        self.kept.state()
     }
 
     fn set_state(&mut self, state: ControllerState<N>) -> Result<(), StateError> {
         StateError::check(&state, L::KEEPER)?;
-        self.memory = state;
+        self.kept.set(state);
         Ok(())
     }
 
     fn reset(&mut self) {
-        self.memory = None;
+        self.kept.set(None);
     }
 }

@@ -291,6 +291,77 @@ fn evaluate_into_builds_the_same_step_in_place() {
     }
 }
 
+/// `evaluate_kept` + `commit_kept` are `evaluate` + `commit` with the step
+/// in the controller's own slots: the same steps and states, bit for bit,
+/// for each controller and both tank laws, along a run that also
+/// evaluates twice before committing, commits a step the caller holds,
+/// restores a state and resets. After an error, or with nothing evaluated,
+/// there is nothing to commit.
+#[test]
+fn evaluate_kept_and_commit_kept_are_evaluate_and_commit() {
+    let mut paper = config(0.1, 20.0, 1.0);
+    paper.update = TankUpdate::Paper;
+    let configs = [config(0.1, 20.0, 1.0), paper];
+    for (cfg, kind) in configs
+        .iter()
+        .flat_map(|c| ControllerKind::ALL.map(|k| (c, k)))
+    {
+        let mut by_copy = build_controller(kind, cfg).unwrap();
+        let mut kept = build_controller(kind, cfg).unwrap();
+        assert!(!kept.commit_kept(), "{kind:?}: nothing evaluated yet");
+        let mut saved = None;
+        for k in 0..60 {
+            let mut s = hand_sample(k as f64 * 1e-3);
+            s.x[0] += 1e-4 * k as f64;
+            s.v[0] -= 2e-3 * k as f64;
+            let step = by_copy.evaluate(&s, 1e-3).unwrap();
+            by_copy.commit(&step);
+            if k % 7 == 3 {
+                // an evaluation of another sample, replaced before the commit
+                let mut other = s;
+                other.v[0] += 0.5;
+                kept.evaluate_kept(&other, 1e-3).unwrap();
+            }
+            let built = format!("{:?}", kept.evaluate_kept(&s, 1e-3).unwrap());
+            assert_eq!(format!("{step:?}"), built, "{kind:?} at {k}");
+            match k {
+                // the caller's copy committed, as commit does
+                20 => kept.commit(&step),
+                _ => assert!(kept.commit_kept(), "{kind:?} at {k}"),
+            }
+            assert!(!kept.commit_kept(), "{kind:?} at {k}: committed once");
+            // (by `Debug`: the paper's law predicts NaN)
+            let state = |c: &tank_impedance_core::AnyController<1>| format!("{:?}", c.state());
+            assert_eq!(state(&kept), state(&by_copy), "{kind:?} at {k}");
+            if k == 30 {
+                saved = kept.state();
+            }
+            if k == 40 {
+                // a restore: the next step books from the state restored
+                by_copy.set_state(saved).unwrap();
+                kept.set_state(saved).unwrap();
+            }
+        }
+        let mut bad = hand_sample(1.0);
+        bad.x[0] = f64::INFINITY;
+        let before = format!("{:?}", kept.state());
+        kept.evaluate_kept(&hand_sample(0.061), 1e-3).unwrap();
+        assert!(kept.evaluate_kept(&bad, 1e-3).is_err());
+        assert!(!kept.commit_kept(), "{kind:?}: nothing kept after an error");
+        assert_eq!(format!("{:?}", kept.state()), before, "{kind:?}");
+        kept.evaluate_kept(&hand_sample(0.061), 1e-3).unwrap();
+        kept.reset();
+        by_copy.reset();
+        assert!(!kept.commit_kept(), "{kind:?}: a reset drops the step kept");
+        let s = hand_sample(0.0);
+        let fresh = format!("{:?}", by_copy.evaluate(&s, 1e-3).unwrap());
+        assert_eq!(
+            format!("{:?}", kept.evaluate_kept(&s, 1e-3).unwrap()),
+            fresh
+        );
+    }
+}
+
 #[test]
 fn non_finite_inputs_are_errors_not_forces() {
     for kind in ControllerKind::ALL {
