@@ -261,6 +261,14 @@ fn evaluate_is_pure_and_commit_advances() {
     assert_eq!(c.state(), None);
 }
 
+/// The hand sample at sample `k` of 1 ms, the robot drifting off it.
+fn moving_sample(k: usize) -> Sample<1> {
+    let mut s = hand_sample(k as f64 * 1e-3);
+    s.x[0] += 1e-4 * k as f64;
+    s.v[0] -= 2e-3 * k as f64;
+    s
+}
+
 /// `evaluate_into` is `evaluate` built in the caller's slot: the same step,
 /// bit for bit (compared by their `Debug`, which NaN outputs do not defeat),
 /// along a run of committed steps; on an error the slot keeps what it held.
@@ -270,9 +278,7 @@ fn evaluate_into_builds_the_same_step_in_place() {
         let mut c = build_controller(kind, &config(0.1, 20.0, 1.0)).unwrap();
         let mut slot = None;
         for k in 0..50 {
-            let mut s = hand_sample(k as f64 * 1e-3);
-            s.x[0] += 1e-4 * k as f64;
-            s.v[0] -= 2e-3 * k as f64;
+            let s = moving_sample(k);
             let returned = c.evaluate(&s, 1e-3).unwrap();
             c.evaluate_into(&s, 1e-3, &mut slot).unwrap();
             let built = slot.as_ref().unwrap();
@@ -311,9 +317,7 @@ fn evaluate_kept_and_commit_kept_are_evaluate_and_commit() {
         assert!(!kept.commit_kept(), "{kind:?}: nothing evaluated yet");
         let mut saved = None;
         for k in 0..60 {
-            let mut s = hand_sample(k as f64 * 1e-3);
-            s.x[0] += 1e-4 * k as f64;
-            s.v[0] -= 2e-3 * k as f64;
+            let s = moving_sample(k);
             let step = by_copy.evaluate(&s, 1e-3).unwrap();
             by_copy.commit(&step);
             if k % 7 == 3 {
