@@ -33,7 +33,8 @@ impl<const N: usize> InFlight<N> {
     /// These forces and then `f`, the oldest dropped when full. Built entry
     /// by entry from `self`: a copy of `self` shifted in place read its
     /// entries back across the stores that had just written them, which the
-    /// processor cannot forward (docs/performance.md, "Stalls").
+    /// processor cannot forward (docs/performance.md, "Where the N = 1 step
+    /// waits").
     pub fn pushed(&self, f: Vector<N>) -> Self {
         // when full, every force moves down a place
         let (from, len) = if self.len == MAX_ACTUATION_DELAY {

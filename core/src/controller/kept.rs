@@ -16,15 +16,15 @@ pub(crate) struct Kept<const N: usize> {
     slots: [Option<Step<N>>; 2],
     /// Whose memory is the controller's: a slot's, or `own`.
     committed: Option<usize>,
-    /// The slot that holds a step evaluated since the last commit.
-    evaluated: Option<usize>,
+    /// The other slot ([`Kept::spare`]) holds a step evaluated since the
+    /// last commit.
+    evaluated: bool,
 }
 
 /// The slot an evaluation is written into.
 pub(crate) struct Slot<'a, const N: usize> {
     step: &'a mut Option<Step<N>>,
-    evaluated: &'a mut Option<usize>,
-    index: usize,
+    evaluated: &'a mut bool,
 }
 
 impl<'a, const N: usize> Slot<'a, N> {
@@ -32,7 +32,7 @@ impl<'a, const N: usize> Slot<'a, N> {
     /// commits.
     #[inline(always)]
     pub fn put(self, step: Step<N>) -> &'a Step<N> {
-        *self.evaluated = Some(self.index);
+        *self.evaluated = true;
         self.step.insert(step)
     }
 }
@@ -43,7 +43,15 @@ impl<const N: usize> Kept<N> {
             own: None,
             slots: [None, None],
             committed: None,
-            evaluated: None,
+            evaluated: false,
+        }
+    }
+
+    /// The slot an evaluation goes into: not the committed one.
+    fn spare(&self) -> usize {
+        match self.committed {
+            Some(0) => 1,
+            _ => 0,
         }
     }
 
@@ -65,7 +73,7 @@ impl<const N: usize> Kept<N> {
     pub fn set(&mut self, state: ControllerState<N>) {
         self.own = state;
         self.committed = None;
-        self.evaluated = None;
+        self.evaluated = false;
     }
 
     /// The memory, and the slot that is not the committed one, for the next
@@ -73,26 +81,24 @@ impl<const N: usize> Kept<N> {
     /// leaves nothing to commit.
     #[inline(always)]
     pub fn memory_and_slot(&mut self) -> (Option<&Memory<N>>, Slot<'_, N>) {
-        self.evaluated = None;
+        self.evaluated = false;
         let evaluated = &mut self.evaluated;
         let [a, b] = &mut self.slots;
-        let (memory, step, index) = match self.committed {
-            Some(0) => (a.as_ref().map(|s| &s.memory), b, 1),
-            Some(_) => (b.as_ref().map(|s| &s.memory), a, 0),
-            None => (self.own.as_ref(), a, 0),
+        let (memory, step) = match self.committed {
+            Some(0) => (a.as_ref().map(|s| &s.memory), b),
+            Some(_) => (b.as_ref().map(|s| &s.memory), a),
+            None => (self.own.as_ref(), a),
         };
-        let slot = Slot {
-            step,
-            evaluated,
-            index,
-        };
-        (memory, slot)
+        (memory, Slot { step, evaluated })
     }
 
     /// The step evaluated since the last commit is committed: its memory is
     /// the controller's. `None` (and nothing changes) when there is none.
     pub fn commit_evaluated(&mut self) -> Option<&Step<N>> {
-        let i = self.evaluated.take()?;
+        if !core::mem::take(&mut self.evaluated) {
+            return None;
+        }
+        let i = self.spare();
         self.committed = Some(i);
         self.slots[i].as_ref()
     }
